@@ -1,0 +1,1 @@
+"""ttbi numerical core (SI units throughout)."""

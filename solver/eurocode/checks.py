@@ -1,0 +1,281 @@
+"""Design checks: envelopes of responses turned into results with value, limit and verdict.
+
+Each function takes responses the solver has computed (SI units) and the limit of the
+clause it checks, and returns :class:`CheckResult` objects. The functions do no analysis;
+:mod:`solver.analysis` runs the analyses and calls them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from solver.eurocode.en1990_a2 import (
+    CLAUSE_COMFORT,
+    FigureA23Table,
+    SpanFactors,
+    delta_limit_comfort,
+    delta_limit_l600,
+)
+
+FloatArray = NDArray[np.float64]
+
+CLAUSE_ACCELERATION = "EN 1990 A2.4.4.2.1(4)P"
+CLAUSE_L600 = "EN 1990 A2.4.4.2.3(1)"
+
+
+@dataclass(frozen=True)
+class CheckResult:
+    """One design check.
+
+    Attributes
+    ----------
+    name : str
+        What is checked, e.g. ``"deck acceleration"``.
+    clause : str
+        The clause of the standard.
+    value : float
+        The governing response, in ``unit``.
+    limit : float
+        The permissible value, in ``unit``.
+    unit : str
+        SI unit of ``value`` and ``limit``.
+    utilisation : float
+        ``value / limit`` [-].
+    passed : bool
+        ``value <= limit``.
+    train : str or None
+        Governing train (or load model).
+    speed : float or None
+        Governing speed [m/s]; None for static load models.
+    position : float or None
+        Governing deck position from the left end [m].
+    span : int or None
+        Governing span, counted from 1.
+    provisional : bool
+        True where the limit rests on provisional data (label the result so).
+    note : str
+        How the value and the limit were obtained.
+    """
+
+    name: str
+    clause: str
+    value: float
+    limit: float
+    unit: str
+    utilisation: float
+    passed: bool
+    train: str | None = None
+    speed: float | None = None
+    position: float | None = None
+    span: int | None = None
+    provisional: bool = False
+    note: str = ""
+
+    @classmethod
+    def make(
+        cls, name: str, clause: str, value: float, limit: float, unit: str, **kw: Any
+    ) -> CheckResult:
+        """Build a result, deriving the utilisation and the verdict from value and limit."""
+        util = value / limit if limit > 0 else math.inf
+        return cls(
+            name, clause, float(value), float(limit), unit, float(util), bool(value <= limit), **kw
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain mapping of the fields (SI units)."""
+        return asdict(self)
+
+
+def nan_argmax(a: FloatArray) -> tuple[int, ...]:
+    """Index tuple of the largest entry of ``a``, NaN entries (passages not run) ignored."""
+    return tuple(
+        int(i) for i in np.unravel_index(int(np.argmax(np.nan_to_num(a, nan=-np.inf))), a.shape)
+    )
+
+
+def span_of(x: float, supports: FloatArray) -> int:
+    """Span number (from 1) containing deck position ``x`` [m]."""
+    return int(np.clip(np.searchsorted(supports[1:-1], x, side="right"), 0, supports.size - 2)) + 1
+
+
+def check_deck_acceleration(
+    train_names: tuple[str, ...],
+    speeds: FloatArray,
+    x: FloatArray,
+    max_acceleration: FloatArray,
+    limit: float,
+    supports: FloatArray,
+    track: str,
+) -> CheckResult:
+    """Peak deck acceleration over all trains, speeds and deck points against γ_bt/γ_df.
+
+    Parameters
+    ----------
+    max_acceleration : ndarray, shape (n_trains, n_speeds, n_points)
+        Envelope of the deck acceleration [m/s²] with modes up to the cut-off frequency
+        (NaN where a train was not run at a speed).
+    limit : float
+        3.5 m/s² ballasted, 5.0 m/s² direct-fastened (slab) track, or a user value.
+    """
+    i, k, p = nan_argmax(max_acceleration)
+    return CheckResult.make(
+        "deck acceleration",
+        CLAUSE_ACCELERATION,
+        float(max_acceleration[i, k, p]),
+        limit,
+        "m/s²",
+        train=train_names[i],
+        speed=float(speeds[k]),
+        position=float(x[p]),
+        span=span_of(float(x[p]), supports),
+        note=f"peak over all trains, speeds and deck points; {track} track",
+    )
+
+
+def check_deflection_l600(
+    span_lengths: FloatArray,
+    span_max: FloatArray,
+    span_xmax: FloatArray,
+    alpha: float,
+    Phi: float,
+    phi_name: str,
+) -> list[CheckResult]:
+    """Largest deflection under α·LM71·Φ in each span against L/600.
+
+    Parameters
+    ----------
+    span_lengths : ndarray, shape (n_spans,)
+        [m].
+    span_max, span_xmax : ndarray, shape (n_spans,)
+        Largest static deflection under α·LM71 (before Φ) in each span [m] and where [m].
+    """
+    out = []
+    for s, (L, d, xm) in enumerate(zip(span_lengths, span_max, span_xmax, strict=True)):
+        out.append(
+            CheckResult.make(
+                "deflection L/600 (LM71)",
+                CLAUSE_L600,
+                float(d * Phi),
+                delta_limit_l600(float(L)),
+                "m",
+                train=f"LM71 α={alpha:g}",
+                position=float(xm),
+                span=s + 1,
+                note=f"static α·LM71 × {phi_name} = {Phi:.3f}, unfavourable parts of the "
+                "influence line loaded",
+            )
+        )
+    return out
+
+
+def check_comfort_lm71(
+    span_lengths: FloatArray,
+    span_max: FloatArray,
+    span_xmax: FloatArray,
+    Phi: float,
+    phi_name: str,
+    line_speed: float,
+    continuous: bool,
+    b_v: float,
+    table: FigureA23Table,
+    factors: SpanFactors,
+) -> list[CheckResult]:
+    """Deflection under LM71·Φ with α = 1 against the comfort limit of Figure A2.3.
+
+    Parameters
+    ----------
+    span_max, span_xmax : ndarray, shape (n_spans,)
+        Largest static deflection under LM71 with α = 1 (before Φ) per span [m] and where.
+    line_speed : float
+        Maximum line speed V [m/s] at which Figure A2.3 is read.
+    """
+    n = span_lengths.size
+    out = []
+    for s, (L, d, xm) in enumerate(zip(span_lengths, span_max, span_xmax, strict=True)):
+        lim = delta_limit_comfort(float(L), line_speed, n, continuous, b_v, table, factors)
+        out.append(
+            CheckResult.make(
+                "deflection for comfort (LM71)",
+                CLAUSE_COMFORT,
+                float(d * Phi),
+                lim.delta_max,
+                "m",
+                train="LM71 α=1",
+                position=float(xm),
+                span=s + 1,
+                provisional=lim.provisional,
+                note=f"LM71 × {phi_name} = {Phi:.3f}; L/δ = {lim.l_over_delta:.0f} "
+                f"(figure {lim.l_over_delta_figure:.0f} × k {lim.k_span:g} / b_v {lim.b_v:g})"
+                + (" — PROVISIONAL Figure A2.3 curve" if lim.provisional else ""),
+            )
+        )
+    return out
+
+
+def check_comfort_dynamic(
+    train_names: tuple[str, ...],
+    speeds: FloatArray,
+    span_max: FloatArray,
+    span_xmax: FloatArray,
+    span_lengths: FloatArray,
+    line_speed: float,
+    continuous: bool,
+    b_v: float,
+    table: FigureA23Table,
+    factors: SpanFactors,
+) -> list[CheckResult]:
+    """Dynamic HSLM deflection against the Figure A2.3 limit read at the train speed.
+
+    The approach of the KTH report (Svedholm and Andersson's design limits): at each speed
+    ``v`` up to the line speed the largest dynamic deflection of each span is compared with
+    the comfort limit for ``v``; the worst utilisation over trains and speeds governs.
+
+    Parameters
+    ----------
+    span_max, span_xmax : ndarray, shape (n_trains, n_speeds, n_spans)
+        Largest dynamic deflection in each span [m] and where [m].
+    """
+    n = span_lengths.size
+    use = np.flatnonzero(speeds <= line_speed * (1 + 1e-9))
+    if use.size == 0:
+        return []
+    top = float(table.speeds.max())
+    out = []
+    for s, L in enumerate(span_lengths):
+        limits = np.array(
+            [
+                delta_limit_comfort(
+                    float(L), min(float(v), top), n, continuous, b_v, table, factors
+                )
+                for v in speeds[use]
+            ],
+            dtype=object,
+        )
+        dmax = np.array([lim.delta_max for lim in limits])
+        util = span_max[:, use, s] / dmax[None, :]
+        i, k = nan_argmax(util)
+        lim = limits[k]
+        value = float(span_max[i, use[k], s])
+        out.append(
+            CheckResult.make(
+                "deflection for comfort (HSLM dynamic)",
+                CLAUSE_COMFORT,
+                value,
+                float(lim.delta_max),
+                "m",
+                train=train_names[int(i)],
+                speed=float(speeds[use[k]]),
+                position=float(span_xmax[i, use[k], s]),
+                span=s + 1,
+                provisional=bool(lim.provisional),
+                note="dynamic deflection at each speed up to the line speed against Figure A2.3 "
+                f"read at that speed; L/δ = {lim.l_over_delta:.0f}"
+                + (" — PROVISIONAL Figure A2.3 curve" if lim.provisional else ""),
+            )
+        )
+    return out

@@ -1,0 +1,611 @@
+"""EN 1990 Annex A2 (A2.4.4), serviceability limits of railway bridges: one function per clause.
+
+Everything is SI: lengths and deflections in m, speeds in m/s, accelerations in m/s².
+
+The values of the standard are module-level data objects with a
+:class:`~solver.provenance.Provenance`; each function takes its table as an
+argument so a user can replace values that are not VERIFIED (see ``docs/eurocode-data.md``).
+Sources and statuses are those of ``eurocode-facts.md`` §5 and its Addendum.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+
+import numpy as np
+import numpy.typing as npt
+
+from solver._validate import positive
+from solver.provenance import (
+    DERIVED,
+    UNVERIFIED_CRUDE,
+    UNVERIFIED_RECOLLECTION,
+    UNVERIFIED_SINGLE,
+    VERIFIED,
+    Provenance,
+)
+from solver.units import kmh_to_ms
+
+__all__ = [
+    "COMFORT_LEVELS",
+    "COMFORT_LEVELS_PROVENANCE",
+    "FIGURE_A2_3_DEFAULT",
+    "FIGURE_A2_3_RULES",
+    "GAMMA_DECK",
+    "GAMMA_DECK_PROVENANCE",
+    "L600_PROVENANCE",
+    "SPAN_FACTORS",
+    "DeflectionLimit",
+    "FigureA23Curve",
+    "FigureA23Reading",
+    "FigureA23Table",
+    "SpanFactors",
+    "b_v",
+    "delta_limit_comfort",
+    "delta_limit_l600",
+    "gamma_deck",
+    "span_factor",
+]
+
+FloatArray = npt.NDArray[np.float64]
+
+CLAUSE_COMFORT = "EN 1990 A2.4.4.3.2, Figure A2.3"
+
+
+def _readonly(values: npt.ArrayLike, name: str) -> FloatArray:
+    arr = np.array(values, dtype=np.float64, copy=True)
+    if arr.ndim != 1:
+        raise ValueError(f"{name}: expected a 1-D array, got shape {arr.shape}")
+    arr.setflags(write=False)
+    return arr
+
+
+def _normalise(name: object, sep: str) -> str | None:
+    """Lower case, with runs of spaces, hyphens and underscores replaced by ``sep``."""
+    if not isinstance(name, str):
+        return None
+    return sep.join(name.lower().replace("_", " ").replace("-", " ").split())
+
+
+# =========================================================================== A2.4.4.2.1
+
+GAMMA_DECK: Mapping[str, float] = MappingProxyType(
+    {"ballasted": 3.5, "slab": 5.0, "direct-fastened": 5.0}
+)
+"""Peak deck acceleration limits [m/s²] by track type (EN 1990 A2.4.4.2.1(4));
+UNVERIFIED – single source family."""
+
+GAMMA_DECK_PROVENANCE = Provenance(
+    status=UNVERIFIED_SINGLE,
+    source=(
+        "eurocode-facts §5.1: Belgian NBN EN 1990 ANB:2021 knowledge-base notes "
+        "('valeurs recommandées de l'EN … normatives'), two notes of one knowledge base"
+    ),
+    clause="EN 1990 A2.4.4.2.1(4)",
+)
+
+
+def gamma_deck(track: str, table: Mapping[str, float] = GAMMA_DECK) -> float:
+    """Maximum peak deck acceleration γ (EN 1990 A2.4.4.2.1(4)).
+
+    γ_bt = 3.5 m/s² for ballasted track, γ_df = 5.0 m/s² for direct-fastened (slab) track
+    (UNVERIFIED – single source family).
+
+    Parameters
+    ----------
+    track : str
+        ``"ballasted"``, ``"slab"`` or ``"direct-fastened"`` (case-insensitive; spaces or
+        underscores may replace the hyphen).
+    table : Mapping[str, float], optional
+        Track type → limit [m/s²]; default :data:`GAMMA_DECK`.
+
+    Returns
+    -------
+    float
+        γ [m/s²].
+    """
+    key = _normalise(track, "-")
+    if key is None or key not in table:
+        raise ValueError(f"track = {track!r}: expected one of {sorted(table)}")
+    return float(table[key])
+
+
+# =========================================================================== A2.4.4.3.1
+
+COMFORT_LEVELS: Mapping[str, float] = MappingProxyType(
+    {"very good": 1.0, "good": 1.3, "acceptable": 2.0}
+)
+"""Level of comfort → maximum vertical coach-body acceleration b_v [m/s²]
+(EN 1990 Table A2.9, VERIFIED)."""
+
+COMFORT_LEVELS_PROVENANCE = Provenance(
+    status=VERIFIED,
+    source=(
+        "eurocode-facts §5.5: bacadra/bacadra bacadra/bicad/railb/ecode.py; Belgian KB note "
+        "'Tableau A2.9'"
+    ),
+    clause="EN 1990 A2.4.4.3.1, Table A2.9",
+)
+
+
+def b_v(level: str, levels: Mapping[str, float] = COMFORT_LEVELS) -> float:
+    """Maximum vertical coach-body acceleration b_v (EN 1990 A2.4.4.3.1, Table A2.9).
+
+    Parameters
+    ----------
+    level : str
+        ``"very good"``, ``"good"`` or ``"acceptable"`` (case-insensitive; ``"very_good"``
+        and ``"very-good"`` accepted).
+    levels : Mapping[str, float], optional
+        Level → b_v [m/s²]; default :data:`COMFORT_LEVELS`.
+
+    Returns
+    -------
+    float
+        b_v [m/s²].
+    """
+    key = _normalise(level, " ")
+    if key is None or key not in levels:
+        raise ValueError(f"level = {level!r}: expected one of {sorted(levels)}")
+    return float(levels[key])
+
+
+# =========================================================================== A2.4.4.2.3
+
+L600_PROVENANCE = Provenance(
+    status=VERIFIED,
+    source=(
+        "eurocode-facts §5.3: bacadra/bacadra .../ecode.py dz_limit(L) = L/600; Belgian KB "
+        "note 'Flèche verticale max. sous trafic L/600'"
+    ),
+    clause="EN 1990 A2.4.4.2.3(1)",
+)
+
+
+def delta_limit_l600(L: float) -> float:
+    """Maximum total vertical deflection under rail traffic, L/600 (EN 1990 A2.4.4.2.3(1)).
+
+    Parameters
+    ----------
+    L : float
+        Span length [m].
+
+    Returns
+    -------
+    float
+        δ_max = L/600 [m].
+    """
+    positive("L", L, "m")
+    return L / 600.0
+
+
+# =========================================================================== Figure A2.3
+
+
+@dataclass(frozen=True, eq=False)
+class FigureA23Curve:
+    """One curve of EN 1990 Figure A2.3: the minimum L/δ against span for one speed.
+
+    Parameters
+    ----------
+    V : float
+        Speed of the curve [m/s].
+    L : ndarray, shape (n_points,)
+        Breakpoint spans [m], strictly increasing. Below ``L[0]`` the first value holds.
+    l_over_delta : ndarray, shape (n_points,)
+        L/δ at each breakpoint [-], for "very good" comfort (b_v = 1.0 m/s²), a series of
+        three or more simply supported spans, before the floor of 600.
+    provenance : Provenance
+    provisional : bool
+        True if the curve is a stand-in that must be labelled provisional in every output.
+    """
+
+    V: float
+    L: FloatArray
+    l_over_delta: FloatArray
+    provenance: Provenance
+    provisional: bool
+
+    def __post_init__(self) -> None:
+        positive("V", self.V, "m/s")
+        L = _readonly(self.L, "L")
+        y = _readonly(self.l_over_delta, "l_over_delta")
+        if L.size < 1 or y.shape != L.shape:
+            raise ValueError(
+                f"L, l_over_delta: expected equal non-empty shapes, got {L.shape}, {y.shape}"
+            )
+        if not np.all(np.isfinite(L)) or np.any(L < 0) or np.any(np.diff(L) <= 0):
+            raise ValueError(f"L = {L!r}: expected spans >= 0, strictly increasing [m]")
+        if not np.all(np.isfinite(y)) or np.any(y <= 0):
+            raise ValueError(f"l_over_delta = {y!r}: expected positive numbers [-]")
+        object.__setattr__(self, "L", L)
+        object.__setattr__(self, "l_over_delta", y)
+
+    def at(self, L: float) -> float:
+        """L/δ of this curve at span L [m], linear between breakpoints."""
+        return float(np.interp(L, self.L, self.l_over_delta))
+
+
+@dataclass(frozen=True)
+class FigureA23Reading:
+    """L/δ read from Figure A2.3 at one (L, V) (result of :meth:`FigureA23Table.lookup`).
+
+    Parameters
+    ----------
+    l_over_delta : float
+        Figure value of L/δ [-] (very good comfort, ≥ 3 simply supported spans, no floor).
+    provisional : bool
+        True if any curve used is provisional.
+    provenance : str
+        Provenance of the curve(s) used.
+    """
+
+    l_over_delta: float
+    provisional: bool
+    provenance: str
+
+
+FIGURE_A2_3_RULES = Provenance(
+    status=UNVERIFIED_SINGLE,
+    source="eurocode-facts §5.6: bacadra/bacadra bacadra/bicad/railb/ecode.py dz_comfort",
+    clause=CLAUSE_COMFORT,
+    note="valid for L ≤ 120 m; L/δ never below 600",
+)
+"""Provenance of the Figure A2.3 range (L ≤ 120 m) and floor (L/δ ≥ 600)."""
+
+
+@dataclass(frozen=True, eq=False)
+class FigureA23Table:
+    """EN 1990 Figure A2.3 as data: L/δ curves by speed, plus the rules around them.
+
+    Lookup: linear in L on each curve; linear in V between the two neighbouring curves.
+    Below the lowest curve speed, the lowest curve is used (the figure has no lower curve;
+    this is ttbi's choice). Above the highest curve speed, and for L > ``L_max``, lookups
+    raise ``ValueError``.
+
+    Parameters
+    ----------
+    curves : tuple of FigureA23Curve
+        Strictly increasing speeds; every curve must reach ``L_max``.
+    L_max : float, optional
+        Longest span the figure covers [m]; beyond it a special analysis is required.
+        Default 120 m (UNVERIFIED – single source).
+    floor : float, optional
+        L/δ is never taken below this value [-]. Default 600 (UNVERIFIED – single source).
+    rules : Provenance, optional
+        Provenance of ``L_max`` and ``floor``.
+    """
+
+    curves: tuple[FigureA23Curve, ...]
+    L_max: float = 120.0
+    floor: float = 600.0
+    rules: Provenance = FIGURE_A2_3_RULES
+
+    def __post_init__(self) -> None:
+        curves = tuple(self.curves)
+        if not curves:
+            raise ValueError("curves = (): expected at least one Figure A2.3 curve")
+        positive("L_max", self.L_max, "m")
+        positive("floor", self.floor, "-")
+        speeds = [c.V for c in curves]
+        if any(b <= a for a, b in itertools.pairwise(speeds)):
+            raise ValueError(f"curves: speeds {speeds!r} expected strictly increasing [m/s]")
+        for i, c in enumerate(curves):
+            if c.L[-1] < self.L_max:
+                raise ValueError(
+                    f"curves[{i}].L[-1] = {c.L[-1]!r}: expected the curve to reach "
+                    f"L_max = {self.L_max!r} [m]"
+                )
+        object.__setattr__(self, "curves", curves)
+
+    @property
+    def speeds(self) -> FloatArray:
+        """Curve speeds, shape (n_curves,) [m/s]."""
+        return np.array([c.V for c in self.curves], dtype=np.float64)
+
+    def lookup(self, L: float, V: float) -> FigureA23Reading:
+        """Figure value of L/δ at span L [m] and speed V [m/s] (no span factor, no floor).
+
+        Parameters
+        ----------
+        L : float
+            Span [m], 0 < L ≤ ``L_max``.
+        V : float
+            Speed [m/s], 0 < V ≤ the highest curve speed.
+
+        Returns
+        -------
+        FigureA23Reading
+        """
+        positive("L", L, "m")
+        positive("V", V, "m/s")
+        if self.L_max < L:
+            raise ValueError(
+                f"L = {L!r}: expected L <= {self.L_max:g} m; Figure A2.3 does not cover longer "
+                "spans: special analysis required [m]"
+            )
+        top = self.curves[-1].V
+        if top < V:
+            raise ValueError(
+                f"V = {V!r}: expected V <= {top:.4g} m/s, the highest Figure A2.3 curve in the "
+                "table; supply curves for higher speeds [m/s]"
+            )
+        if self.curves[0].V >= V:
+            used: tuple[tuple[FigureA23Curve, float], ...] = ((self.curves[0], 1.0),)
+        else:
+            j = next(i for i, c in enumerate(self.curves) if c.V >= V)
+            hi, lo = self.curves[j], self.curves[j - 1]
+            if hi.V == V:
+                used = ((hi, 1.0),)
+            else:
+                w = (V - lo.V) / (hi.V - lo.V)
+                used = ((lo, 1.0 - w), (hi, w))
+        value = sum(w * c.at(L) for c, w in used)
+        return FigureA23Reading(
+            l_over_delta=float(value),
+            provisional=any(c.provisional for c, _ in used),
+            provenance=" | ".join(str(c.provenance) for c, _ in used),
+        )
+
+
+def _bacadra_curve(v_kmh: float, L: list[float], y: list[float], note: str = "") -> FigureA23Curve:
+    return FigureA23Curve(
+        V=kmh_to_ms(v_kmh),
+        L=np.array(L),
+        l_over_delta=np.array(y),
+        provenance=Provenance(
+            status=UNVERIFIED_CRUDE,
+            source="eurocode-facts §5.6: bacadra/bacadra bacadra/bicad/railb/ecode.py dz_comfort",
+            clause=f"{CLAUSE_COMFORT}, curve {v_kmh:g} km/h",
+            note=note,
+        ),
+        provisional=False,
+    )
+
+
+_ADDENDUM_L = [5.0, 15.0, 20.0, 25.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0, 110.0, 120.0]
+_ADDENDUM_VALUES: dict[float, list[float]] = {
+    250.0: [1422, 1422, 1446, 1534, 1623, 1802, 1823, 1632, 1441, 1305, 1127, 969, 791, 793],
+    280.0: [1592, 1592, 1595, 1664, 1753, 1933, 2112, 1966, 1775, 1584, 1454, 1277, 1099, 943],
+    300.0: [1706, 1706, 1706, 1751, 1840, 2019, 2198, 2188, 1997, 1806, 1672, 1495, 1317, 1163],
+    350.0: [1990, 1990, 1990, 1993, 2058, 2237, 2416, 2595, 2552, 2361, 2170, 1979, 1862, 1685],
+}
+
+
+def _placeholder_curve(v_kmh: float) -> FigureA23Curve:
+    return FigureA23Curve(
+        V=kmh_to_ms(v_kmh),
+        L=np.array(_ADDENDUM_L),
+        l_over_delta=np.array(_ADDENDUM_VALUES[v_kmh], dtype=np.float64),
+        provenance=Provenance(
+            status=DERIVED,
+            source=(
+                "eurocode-facts Addendum: similarity placeholder L/δ = V·g(V/(3.6 L)) averaged "
+                "over the four bacadra curves; not from the standard"
+            ),
+            clause=f"{CLAUSE_COMFORT}, curve {v_kmh:g} km/h",
+            note="PROVISIONAL: replace with values digitised from EN 1990 Figure A2.3",
+        ),
+        provisional=True,
+    )
+
+
+FIGURE_A2_3_DEFAULT = FigureA23Table(
+    curves=(
+        _bacadra_curve(120.0, [0, 10, 22, 35, 120], [800, 800, 900, 600, 600]),
+        _bacadra_curve(160.0, [0, 12, 29, 63, 120], [900, 900, 1200, 600, 600]),
+        _bacadra_curve(200.0, [0, 14, 37, 90, 120], [1000, 1000, 1550, 600, 600]),
+        _bacadra_curve(
+            220.0,
+            [0, 17, 40, 102, 120],
+            [1200, 1200, 1700, 600, 600],
+            note="source has 170 at 40 m, a typo for 1700 (fixed)",
+        ),
+        _placeholder_curve(250.0),
+        _placeholder_curve(280.0),
+        _placeholder_curve(300.0),
+        _placeholder_curve(350.0),
+    ),
+)
+"""Default Figure A2.3: bacadra breakpoints for 120/160/200/220 km/h (UNVERIFIED – single
+source, crude; the 1700 typo fixed) and DERIVED **provisional** placeholders for
+250/280/300/350 km/h. Replace with a :class:`FigureA23Table` digitised from the standard."""
+
+
+# =========================================================================== span factor
+
+
+@dataclass(frozen=True)
+class SpanFactors:
+    """Multiplication factors of the Figure A2.3 values by span arrangement, as data.
+
+    Parameters
+    ----------
+    one_or_two : float
+        One span, two successive simply supported spans, or two continuous spans (0.7).
+    continuous_three_plus : float
+        Continuous beam with three or more spans (0.9).
+    simply_supported_three_plus : float
+        Series of three or more simply supported spans (1.0, the figure's own case).
+    provenance : Mapping[str, Provenance]
+        Field name → provenance of that factor.
+    """
+
+    one_or_two: float
+    continuous_three_plus: float
+    simply_supported_three_plus: float
+    provenance: Mapping[str, Provenance]
+
+    def __post_init__(self) -> None:
+        for name in ("one_or_two", "continuous_three_plus", "simply_supported_three_plus"):
+            positive(name, getattr(self, name), "-")
+            if name not in self.provenance:
+                raise ValueError(f"provenance: expected an entry for {name!r}")
+
+
+SPAN_FACTORS = SpanFactors(
+    one_or_two=0.7,
+    continuous_three_plus=0.9,
+    simply_supported_three_plus=1.0,
+    provenance=MappingProxyType(
+        {
+            "one_or_two": Provenance(
+                status=UNVERIFIED_SINGLE,
+                source="eurocode-facts §5.6: bacadra/bacadra .../ecode.py",
+                clause="EN 1990 A2.4.4.3.2(4)",
+            ),
+            "continuous_three_plus": Provenance(
+                status=UNVERIFIED_RECOLLECTION,
+                source="eurocode-facts §5.6 (recollection; bacadra wrongly uses 0.7)",
+                clause="EN 1990 A2.4.4.3.2(4)",
+            ),
+            "simply_supported_three_plus": Provenance(
+                status=UNVERIFIED_SINGLE,
+                source="eurocode-facts §5.6: bacadra/bacadra .../ecode.py",
+                clause="EN 1990 A2.4.4.3.2(4)",
+                note="Figure A2.3 is drawn for this case",
+            ),
+        }
+    ),
+)
+"""Span factors 0.7 / 0.9 / 1.0 (0.9 is UNVERIFIED – recollection)."""
+
+
+def _span_factor_key(n_spans: int, continuous: bool) -> str:
+    if isinstance(n_spans, bool) or not isinstance(n_spans, int) or n_spans < 1:
+        raise ValueError(f"n_spans = {n_spans!r}: expected an integer >= 1 [-]")
+    if n_spans <= 2:
+        return "one_or_two"
+    return "continuous_three_plus" if continuous else "simply_supported_three_plus"
+
+
+def span_factor(n_spans: int, continuous: bool, factors: SpanFactors = SPAN_FACTORS) -> float:
+    """Factor on the Figure A2.3 values for the span arrangement (EN 1990 A2.4.4.3.2(4)).
+
+    0.7 for one span, two successive simply supported spans or two continuous spans;
+    0.9 for continuous beams of three or more spans (UNVERIFIED – recollection);
+    1.0 for a series of three or more simply supported spans.
+
+    Parameters
+    ----------
+    n_spans : int
+        Number of spans, >= 1.
+    continuous : bool
+        True if the deck is continuous over the spans (ignored for one span).
+    factors : SpanFactors, optional
+        Default :data:`SPAN_FACTORS`.
+
+    Returns
+    -------
+    float
+        k_span [-].
+    """
+    return float(getattr(factors, _span_factor_key(n_spans, continuous)))
+
+
+# =========================================================================== A2.4.4.3.2
+
+
+@dataclass(frozen=True)
+class DeflectionLimit:
+    """Maximum permissible deflection for passenger comfort (result of
+    :func:`delta_limit_comfort`).
+
+    Parameters
+    ----------
+    delta_max : float
+        Maximum vertical deflection δ [m] (LM71 × Φ, α = 1, one track loaded).
+    l_over_delta : float
+        Governing L/δ [-] = max(floor, (L/δ)_fig · k_span / b_v).
+    provisional : bool
+        True if a provisional (placeholder) curve was used: label the result provisional.
+    provenance : str
+        Provenance of every value used.
+    clause : str
+    l_over_delta_figure : float
+        (L/δ)_fig read from Figure A2.3 [-].
+    k_span : float
+        Span factor [-].
+    b_v : float
+        Coach-body acceleration limit used [m/s²].
+    floor_governs : bool
+        True if the floor (600) governs.
+    """
+
+    delta_max: float
+    l_over_delta: float
+    provisional: bool
+    provenance: str
+    clause: str
+    l_over_delta_figure: float
+    k_span: float
+    b_v: float
+    floor_governs: bool
+
+
+def delta_limit_comfort(
+    L: float,
+    V: float,
+    n_spans: int,
+    continuous: bool,
+    b_v: float = 1.0,
+    table: FigureA23Table = FIGURE_A2_3_DEFAULT,
+    factors: SpanFactors = SPAN_FACTORS,
+) -> DeflectionLimit:
+    """Deflection limit for passenger comfort (EN 1990 A2.4.4.3.2, Figure A2.3).
+
+    L/δ = max(600, (L/δ)_fig(V, L) · k_span / b_v) and δ_max = L / (L/δ): Figure A2.3 is
+    for b_v = 1.0 m/s² ("very good"); for another level its L/δ values are divided by b_v
+    [m/s²], and multiplied by the span factor (:func:`span_factor`).
+
+    Parameters
+    ----------
+    L : float
+        Span [m], ≤ ``table.L_max`` (120 m; longer spans need special analysis →
+        ``ValueError``).
+    V : float
+        Speed [m/s]; below the lowest curve (120 km/h) the lowest curve is used, above the
+        highest curve → ``ValueError``.
+    n_spans : int
+        Number of spans.
+    continuous : bool
+        True for a continuous deck.
+    b_v : float, optional
+        Coach-body acceleration limit [m/s²] (:func:`b_v`); default 1.0 ("very good").
+    table : FigureA23Table, optional
+        Default :data:`FIGURE_A2_3_DEFAULT` (120–220 km/h crude single source; 250–350 km/h
+        provisional placeholders).
+    factors : SpanFactors, optional
+        Default :data:`SPAN_FACTORS`.
+
+    Returns
+    -------
+    DeflectionLimit
+    """
+    positive("b_v", b_v, "m/s²")
+    key = _span_factor_key(n_spans, continuous)
+    k = float(getattr(factors, key))
+    reading = table.lookup(L, V)
+    scaled = reading.l_over_delta * k / b_v
+    floor_governs = table.floor > scaled
+    l_over_delta = max(table.floor, scaled)
+    provenance = (
+        f"Figure A2.3: {reading.provenance} || span factor {k:g}: {factors.provenance[key]}"
+        f" || L_max {table.L_max:g} m and floor {table.floor:g}: {table.rules}"
+    )
+    if reading.provisional:
+        provenance = "PROVISIONAL || " + provenance
+    return DeflectionLimit(
+        delta_max=L / l_over_delta,
+        l_over_delta=float(l_over_delta),
+        provisional=reading.provisional,
+        provenance=provenance,
+        clause=CLAUSE_COMFORT,
+        l_over_delta_figure=reading.l_over_delta,
+        k_span=k,
+        b_v=float(b_v),
+        floor_governs=bool(floor_governs),
+    )

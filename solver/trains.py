@@ -1,0 +1,594 @@
+"""Axle layouts: HSLM-A1..A10, HSLM-B, user trains (EN 1991-2 6.4.6.1.1, Annex E).
+
+A :class:`Train` is a row of vertical point forces: axle positions measured backwards from
+the first axle and the axle loads. Everything is SI: positions in m, loads in N.
+
+::
+
+    direction of travel  <──
+    axle:      0     1          2     3        ...          n-1
+               v     v          v     v                      v
+    x [m]:     0    x[1]       x[2]  x[3]                  x[n-1] = length
+
+The standard's HSLM-A table (:data:`HSLM_A_TABLE`) and the HSLM-B default
+(:data:`HSLM_B_DEFAULT`, a placeholder) are module-level data that a user can read and
+replace; every function that uses them takes the table as an argument.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from fractions import Fraction
+from types import MappingProxyType
+
+import numpy as np
+import numpy.typing as npt
+
+from solver._validate import in_range, positive
+from solver.provenance import (
+    PLACEHOLDER,
+    UNVERIFIED_RECOLLECTION,
+    VERIFIED,
+    Provenance,
+)
+
+__all__ = [
+    "HSLM_A_PROVENANCE",
+    "HSLM_A_TABLE",
+    "HSLM_B_DEFAULT",
+    "HSLM_B_FORCE",
+    "HSLM_B_SPAN_LIMIT",
+    "HSLMAParameters",
+    "HSLMBTable",
+    "HSLMSelection",
+    "Train",
+    "hslm_a",
+    "hslm_a_all",
+    "hslm_b",
+    "hslm_b_for_span",
+    "hslm_selection_rule",
+    "train_names",
+    "trains_by_name",
+    "user_train",
+]
+
+FloatArray = npt.NDArray[np.float64]
+
+
+def _readonly(values: npt.ArrayLike, name: str) -> FloatArray:
+    arr = np.array(values, dtype=np.float64, copy=True)
+    if arr.ndim != 1:
+        raise ValueError(f"{name}: expected a 1-D array, got shape {arr.shape}")
+    arr.setflags(write=False)
+    return arr
+
+
+@dataclass(frozen=True, eq=False)
+class Train:
+    """A train as a row of vertical axle forces.
+
+    Parameters
+    ----------
+    name : str
+        Display name, e.g. ``"HSLM-A1"``.
+    positions : ndarray, shape (n_axles,)
+        Distance of each axle behind the first axle [m]. Must start at exactly 0 and be
+        non-decreasing (use :func:`user_train` to shift an arbitrary origin to the first
+        axle). Stored as a read-only copy.
+    loads : ndarray, shape (n_axles,)
+        Axle loads [N], each > 0. Stored as a read-only copy.
+    coach_length : float or None
+        The regular coach length D [m] that governs the resonance speeds
+        ``v_i = f·D/i``; ``None`` for a train without a regular spacing.
+    provenance : str
+        Where the layout comes from (standard clause and status, or "user").
+    """
+
+    name: str
+    positions: FloatArray
+    loads: FloatArray
+    coach_length: float | None = None
+    provenance: str = "user-defined train"
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not self.name.strip():
+            raise ValueError(f"name = {self.name!r}: expected a non-empty string")
+        positions = _readonly(self.positions, "positions")
+        loads = _readonly(self.loads, "loads")
+        if positions.size == 0:
+            raise ValueError("positions: expected at least one axle, got none [m]")
+        if positions.shape != loads.shape:
+            raise ValueError(
+                f"loads: expected shape {positions.shape} (one load per axle position), "
+                f"got {loads.shape} [N]"
+            )
+        if not np.all(np.isfinite(positions)):
+            raise ValueError(f"positions = {positions!r}: expected finite numbers [m]")
+        if positions[0] != 0.0:
+            raise ValueError(
+                f"positions[0] = {positions[0]!r}: expected 0 (first axle at the origin) [m]"
+            )
+        steps = np.diff(positions)
+        if np.any(steps < 0.0):
+            i = int(np.argmax(steps < 0.0)) + 1
+            raise ValueError(
+                f"positions[{i}] = {positions[i]!r} < positions[{i - 1}] = "
+                f"{positions[i - 1]!r}: expected non-decreasing positions [m]"
+            )
+        bad = ~(np.isfinite(loads) & (loads > 0.0))
+        if np.any(bad):
+            i = int(np.argmax(bad))
+            raise ValueError(f"loads[{i}] = {loads[i]!r}: expected a positive number [N]")
+        if self.coach_length is not None:
+            positive("coach_length", self.coach_length, "m")
+        object.__setattr__(self, "positions", positions)
+        object.__setattr__(self, "loads", loads)
+
+    @property
+    def n_axles(self) -> int:
+        """Number of axles."""
+        return int(self.positions.size)
+
+    @property
+    def length(self) -> float:
+        """Distance from the first to the last axle [m]."""
+        return float(self.positions[-1])
+
+    @property
+    def total_load(self) -> float:
+        """Sum of the axle loads [N]."""
+        return float(np.sum(self.loads))
+
+
+def user_train(
+    name: str,
+    positions: npt.ArrayLike,
+    loads: npt.ArrayLike,
+    coach_length: float | None = None,
+    provenance: str = "user-defined train",
+) -> Train:
+    """Build a :class:`Train` from user data.
+
+    Parameters
+    ----------
+    name : str
+        Display name.
+    positions : array_like, shape (n_axles,)
+        Axle positions along the train [m], in any origin, front axle first,
+        non-decreasing. The first position is subtracted so the result starts at 0.
+    loads : array_like, shape (n_axles,)
+        Axle loads [N].
+    coach_length : float, optional
+        Regular coach length D [m], if the train has one.
+    provenance : str, optional
+        Where the data come from.
+
+    Returns
+    -------
+    Train
+    """
+    pos = np.asarray(positions, dtype=np.float64)
+    if pos.ndim == 1 and pos.size > 0:
+        pos = pos - pos[0]
+    return Train(
+        name=name,
+        positions=pos,
+        loads=np.asarray(loads, dtype=np.float64),
+        coach_length=coach_length,
+        provenance=provenance,
+    )
+
+
+# --------------------------------------------------------------------------- HSLM-A
+
+
+@dataclass(frozen=True)
+class HSLMAParameters:
+    """One row of EN 1991-2 Table 6.3 (HSLM-A).
+
+    Parameters
+    ----------
+    N : int
+        Number of intermediate coaches.
+    D : float
+        Coach length [m].
+    d : float
+        Bogie axle spacing [m].
+    P : float
+        Point force (axle load) [N].
+    """
+
+    N: int
+    D: float
+    d: float
+    P: float
+
+    def __post_init__(self) -> None:
+        if isinstance(self.N, bool) or not isinstance(self.N, int) or self.N < 0:
+            raise ValueError(f"N = {self.N!r}: expected an integer >= 0 [-]")
+        positive("D", self.D, "m")
+        positive("d", self.d, "m")
+        positive("P", self.P, "N")
+        # The end-coach gap D - 1.5 d - 1.7625 must not be negative.
+        if self.D - 1.5 * self.d - 1.7625 < 0:
+            raise ValueError(
+                f"D = {self.D!r}, d = {self.d!r}: expected D >= 1.5 d + 1.7625 so that the "
+                "end-coach axle gap is not negative [m]"
+            )
+
+
+HSLM_A_TABLE: Mapping[int, HSLMAParameters] = MappingProxyType(
+    {
+        1: HSLMAParameters(N=18, D=18.0, d=2.0, P=170e3),
+        2: HSLMAParameters(N=17, D=19.0, d=3.5, P=200e3),
+        3: HSLMAParameters(N=16, D=20.0, d=2.0, P=180e3),
+        4: HSLMAParameters(N=15, D=21.0, d=3.0, P=190e3),
+        5: HSLMAParameters(N=14, D=22.0, d=2.0, P=170e3),
+        6: HSLMAParameters(N=13, D=23.0, d=2.0, P=180e3),
+        7: HSLMAParameters(N=13, D=24.0, d=2.0, P=190e3),
+        8: HSLMAParameters(N=12, D=25.0, d=2.5, P=190e3),
+        9: HSLMAParameters(N=11, D=26.0, d=2.0, P=210e3),
+        10: HSLMAParameters(N=11, D=27.0, d=2.0, P=210e3),
+    }
+)
+"""EN 1991-2 Table 6.3: HSLM-A number → (N, D [m], d [m], P [N]). Read-only; pass a
+different mapping to :func:`hslm_a` to override."""
+
+HSLM_A_PROVENANCE = Provenance(
+    status=VERIFIED,
+    source=(
+        "eurocode-facts §1.1–1.2: Kawkabi1/HSR_Bridge_dynamic MATLAB_FEM/HSLMA.m (Karoumi 2003, "
+        "prEN 1991-2:2002); antonioaro/SincBridgeDynamics.jl src/TRAIN_MODELS.jl; BeamDyn2D "
+        "trainLoad; sarahtell/hslm-viewer-backend src/train_properties.py"
+    ),
+    clause="EN 1991-2 6.4.6.1.1, Table 6.3, Figure 6.12",
+)
+"""Provenance of :data:`HSLM_A_TABLE` and of the axle-position construction rule."""
+
+_POWER_CAR = (Fraction(3), Fraction(11), Fraction(3))
+_COUPLING = Fraction("3.525")
+_HALF_COUPLING = _COUPLING / 2  # 1.7625 m
+
+
+def _hslm_a_positions(p: HSLMAParameters) -> FloatArray:
+    """Axle positions of an HSLM-A train (eurocode-facts §1.2), exact decimal arithmetic.
+
+    The spacings are summed as exact fractions and rounded to float once, so the result is
+    the float nearest to each exact position (no accumulated round-off).
+    """
+    D = Fraction(p.D)
+    d = Fraction(p.d)
+    end_gap = D - Fraction(3, 2) * d - _HALF_COUPLING
+    spacings: list[Fraction] = [*_POWER_CAR, _COUPLING, d, end_gap]
+    for _ in range(p.N):
+        spacings += [d, D - d]
+    spacings += [d, end_gap, d, _COUPLING, *_POWER_CAR]
+    x = Fraction(0)
+    out = [x]
+    for s in spacings:
+        x += s
+        out.append(x)
+    return np.array([float(v) for v in out], dtype=np.float64)
+
+
+def hslm_a(number: int, table: Mapping[int, HSLMAParameters] = HSLM_A_TABLE) -> Train:
+    """HSLM-A train number 1..10 (EN 1991-2 6.4.6.1.1, Table 6.3, Figure 6.12).
+
+    Built by the construction rule of eurocode-facts §1.2, front to rear: power car
+    (spacings 3, 11, 3 m), coupling 3.525 m, end coach (d, D − 1.5 d − 1.7625), N
+    intermediate coaches (d, D − d each), rear end coach (d, D − 1.5 d − 1.7625, d),
+    coupling 3.525 m, rear power car (3, 11, 3). The train has 2 N + 14 axles of load P and
+    a first-to-last-axle length of 37.525 + (N + 2)·D [m].
+
+    Parameters
+    ----------
+    number : int
+        HSLM-A number, a key of ``table`` (1..10 for the default table).
+    table : Mapping[int, HSLMAParameters], optional
+        The Table 6.3 data; default :data:`HSLM_A_TABLE`.
+
+    Returns
+    -------
+    Train
+        ``coach_length`` is D.
+    """
+    if isinstance(number, bool) or not isinstance(number, int) or number not in table:
+        raise ValueError(f"number = {number!r}: expected one of {sorted(table)} [-]")
+    p = table[number]
+    positions = _hslm_a_positions(p)
+    return Train(
+        name=f"HSLM-A{number}",
+        positions=positions,
+        loads=np.full(positions.shape, p.P),
+        coach_length=p.D,
+        provenance=str(HSLM_A_PROVENANCE),
+    )
+
+
+def hslm_a_all(table: Mapping[int, HSLMAParameters] = HSLM_A_TABLE) -> tuple[Train, ...]:
+    """All HSLM-A trains of ``table`` in key order (EN 1991-2 6.4.6.1.1, Table 6.3).
+
+    Parameters
+    ----------
+    table : Mapping[int, HSLMAParameters], optional
+        The Table 6.3 data; default :data:`HSLM_A_TABLE`.
+
+    Returns
+    -------
+    tuple of Train
+        HSLM-A1 .. HSLM-A10 for the default table.
+    """
+    return tuple(hslm_a(n, table) for n in sorted(table))
+
+
+# --------------------------------------------------------------------------- HSLM-B
+
+HSLM_B_FORCE = 170e3
+"""HSLM-B point force [N] (eurocode-facts §1.3: form of the model from
+michalzeg/TrainLoad HSLMBBuilder.ts, UNVERIFIED)."""
+
+HSLM_B_SPAN_LIMIT = 7.0
+"""HSLM-B applies to simply supported spans L < 7 m [m] (eurocode-facts §1.3/§1.4,
+UNVERIFIED – recollection)."""
+
+
+@dataclass(frozen=True, eq=False)
+class HSLMBTable:
+    """The HSLM-B curves N(L) and d(L) of EN 1991-2 Figure 6.14, as breakpoints.
+
+    Linear interpolation in L between breakpoints; N is rounded to the nearest integer.
+
+    Parameters
+    ----------
+    L : ndarray, shape (n_points,)
+        Span lengths [m], strictly increasing.
+    N : ndarray, shape (n_points,)
+        Number of point forces [-] at each L.
+    d : ndarray, shape (n_points,)
+        Spacing of the point forces [m] at each L.
+    provenance : Provenance
+        Where the breakpoints come from.
+    """
+
+    L: FloatArray
+    N: FloatArray
+    d: FloatArray
+    provenance: Provenance
+
+    def __post_init__(self) -> None:
+        L = _readonly(self.L, "L")
+        N = _readonly(self.N, "N")
+        d = _readonly(self.d, "d")
+        if L.size < 1 or N.shape != L.shape or d.shape != L.shape:
+            raise ValueError(
+                f"L, N, d: expected equal non-empty shapes, got {L.shape}, {N.shape}, {d.shape}"
+            )
+        if not np.all(np.isfinite(L)) or np.any(L <= 0) or np.any(np.diff(L) <= 0):
+            raise ValueError(f"L = {L!r}: expected positive, strictly increasing spans [m]")
+        if not np.all(np.isfinite(N)) or np.any(N < 1):
+            raise ValueError(f"N = {N!r}: expected numbers of forces >= 1 [-]")
+        if not np.all(np.isfinite(d)) or np.any(d <= 0):
+            raise ValueError(f"d = {d!r}: expected positive spacings [m]")
+        object.__setattr__(self, "L", L)
+        object.__setattr__(self, "N", N)
+        object.__setattr__(self, "d", d)
+
+
+HSLM_B_DEFAULT = HSLMBTable(
+    L=np.array([1.0, 7.0]),
+    N=np.array([20.0, 10.0]),
+    d=np.array([2.5, 3.5]),
+    provenance=Provenance(
+        status=PLACEHOLDER,
+        source="none: ranges N ≈ 10–20, d ≈ 2.5–3.5 m over L = 1–7 m from recollection "
+        "(eurocode-facts §1.3)",
+        clause="EN 1991-2 Figure 6.14",
+        note="not from the standard: placeholder, replace with values digitised from "
+        "EN 1991-2 Figure 6.14",
+    ),
+)
+"""Placeholder HSLM-B curves — **not from the standard**. Replace with values digitised
+from EN 1991-2 Figure 6.14 (build an :class:`HSLMBTable` and pass it to
+:func:`hslm_b_for_span`)."""
+
+
+def hslm_b(N: int, d: float, P: float = HSLM_B_FORCE) -> Train:
+    """HSLM-B: N equal point forces P at uniform spacing d (EN 1991-2 6.4.6.1.1, Figure 6.13).
+
+    Parameters
+    ----------
+    N : int
+        Number of point forces, >= 1.
+    d : float
+        Spacing of the forces [m].
+    P : float, optional
+        Point force [N]; default :data:`HSLM_B_FORCE` (170 kN).
+
+    Returns
+    -------
+    Train
+        ``coach_length`` is d (the regular spacing that governs resonance).
+    """
+    if not isinstance(N, int | np.integer) or isinstance(N, bool) or N < 1:
+        raise ValueError(f"N = {N!r}: expected an integer >= 1 [-]")
+    positive("d", d, "m")
+    positive("P", P, "N")
+    n = int(N)
+    return Train(
+        name=f"HSLM-B (N={n}, d={d:g} m)",
+        positions=np.arange(n, dtype=np.float64) * float(d),
+        loads=np.full(n, float(P)),
+        coach_length=float(d),
+        provenance=(
+            "EN 1991-2 Figure 6.13; form N × 170 kN at spacing d: UNVERIFIED – single source "
+            "(michalzeg/TrainLoad HSLMBBuilder.ts)"
+        ),
+    )
+
+
+def hslm_b_for_span(L: float, table: HSLMBTable = HSLM_B_DEFAULT) -> Train:
+    """HSLM-B for span L with N(L), d(L) read from ``table`` (EN 1991-2 Figure 6.14).
+
+    Parameters
+    ----------
+    L : float
+        Span length [m], within ``[table.L[0], table.L[-1]]``.
+    table : HSLMBTable, optional
+        The N(L), d(L) curves. The default :data:`HSLM_B_DEFAULT` is a **placeholder not
+        from the standard**; its status is written into the train's provenance.
+
+    Returns
+    -------
+    Train
+    """
+    in_range("L", L, float(table.L[0]), float(table.L[-1]), "m")
+    N = int(np.rint(np.interp(L, table.L, table.N)))
+    d = float(np.interp(L, table.L, table.d))
+    train = hslm_b(N, d)
+    return Train(
+        name=train.name,
+        positions=train.positions,
+        loads=train.loads,
+        coach_length=train.coach_length,
+        provenance=f"{train.provenance}; N(L), d(L): {table.provenance}",
+    )
+
+
+# --------------------------------------------------------------------------- selection
+
+
+@dataclass(frozen=True)
+class HSLMSelection:
+    """Which HSLM applies to a structure (result of :func:`hslm_selection_rule`).
+
+    Parameters
+    ----------
+    model : str
+        ``"HSLM-B"``, ``"HSLM-A"`` (a single critical train may be chosen with Annex E.2,
+        or all ten used) or ``"HSLM-A (all)"``.
+    reason : str
+        Why, in words.
+    clause : str
+        The clause applied.
+    provenance : str
+        Status of the rule.
+    """
+
+    model: str
+    reason: str
+    clause: str
+    provenance: str
+
+
+_SELECTION_PROVENANCE = Provenance(
+    status=UNVERIFIED_RECOLLECTION,
+    source="eurocode-facts §1.4 (recollection)",
+    clause="EN 1991-2 6.4.6.1.1, Table E.4",
+)
+
+
+def hslm_selection_rule(
+    L: float, simply_supported: bool, L_limit_b: float = HSLM_B_SPAN_LIMIT
+) -> HSLMSelection:
+    """Which HSLM to apply (EN 1991-2 6.4.6.1.1 / Table E.4, UNVERIFIED – recollection).
+
+    Simply supported span L < 7 m: HSLM-B. Simply supported span L ≥ 7 m: HSLM-A (one
+    critical train by Annex E.2, or all of A1..A10). Continuous or complex structures: all of
+    HSLM-A1..A10.
+
+    Parameters
+    ----------
+    L : float
+        Span length [m].
+    simply_supported : bool
+        True for a simply supported span; False for continuous or complex structures.
+    L_limit_b : float, optional
+        Span below which HSLM-B applies [m]; default :data:`HSLM_B_SPAN_LIMIT`.
+
+    Returns
+    -------
+    HSLMSelection
+    """
+    positive("L", L, "m")
+    positive("L_limit_b", L_limit_b, "m")
+    clause = "EN 1991-2 6.4.6.1.1, Table E.4"
+    prov = str(_SELECTION_PROVENANCE)
+    if not simply_supported:
+        return HSLMSelection(
+            "HSLM-A (all)",
+            "continuous or complex structure: apply all of HSLM-A1 to A10",
+            clause,
+            prov,
+        )
+    if L_limit_b > L:
+        return HSLMSelection(
+            "HSLM-B",
+            f"simply supported span L = {L:g} m < {L_limit_b:g} m: apply HSLM-B",
+            clause,
+            prov,
+        )
+    return HSLMSelection(
+        "HSLM-A",
+        f"simply supported span L = {L:g} m >= {L_limit_b:g} m: apply HSLM-A (a single "
+        "critical train may be selected with Annex E.2, or all of A1 to A10 used)",
+        clause,
+        prov,
+    )
+
+
+# --------------------------------------------------------------------------- by name
+
+
+def train_names(table: Mapping[int, HSLMAParameters] = HSLM_A_TABLE) -> tuple[str, ...]:
+    """The names accepted by :func:`trains_by_name` (canonical spelling).
+
+    Parameters
+    ----------
+    table : Mapping[int, HSLMAParameters], optional
+        The Table 6.3 data; default :data:`HSLM_A_TABLE`.
+
+    Returns
+    -------
+    tuple of str
+        ``("HSLM-A", "HSLM-A1", ..., "HSLM-A10")`` for the default table.
+    """
+    return ("HSLM-A", *(f"HSLM-A{n}" for n in sorted(table)))
+
+
+def _key(name: str) -> str:
+    return "".join(ch for ch in name.upper() if ch not in "-_ ")
+
+
+def trains_by_name(
+    name: str, table: Mapping[int, HSLMAParameters] = HSLM_A_TABLE
+) -> tuple[Train, ...]:
+    """Standard trains by name (EN 1991-2 6.4.6.1.1, Table 6.3).
+
+    Parameters
+    ----------
+    name : str
+        ``"HSLM-A1"`` .. ``"HSLM-A10"`` for one train or ``"HSLM-A"`` for all ten;
+        case-insensitive, with or without hyphen (``"hslma3"``, ``"HSLM A3"``).
+        HSLM-B needs N and d: use :func:`hslm_b` or :func:`hslm_b_for_span`.
+    table : Mapping[int, HSLMAParameters], optional
+        The Table 6.3 data; default :data:`HSLM_A_TABLE`.
+
+    Returns
+    -------
+    tuple of Train
+        One train, or all of ``table`` for ``"HSLM-A"``.
+    """
+    if not isinstance(name, str):
+        raise ValueError(f"name = {name!r}: expected a string such as 'HSLM-A1'")
+    key = _key(name)
+    if key == "HSLMA":
+        return hslm_a_all(table)
+    for n in sorted(table):
+        if key == f"HSLMA{n}":
+            return (hslm_a(n, table),)
+    valid = ", ".join(train_names(table))
+    raise ValueError(
+        f"name = {name!r}: unknown train; expected one of {valid} (case-insensitive, hyphen "
+        "optional); for HSLM-B use hslm_b(N, d) or hslm_b_for_span(L)"
+    )
