@@ -340,8 +340,10 @@ def mesh_bridge(bridge: Bridge) -> BridgeMesh:
         n_min_span = 10
         if i_span == 0 or not bridge.continuous:
             xs.append(x0)
+            # a new node: the support's own (on a continuous deck the left node of this
+            # span is the right node of the previous one, already listed)
+            support_nodes[i_span].append(len(xs) - 1)
         left = len(xs) - 1
-        support_nodes[i_span].append(left)
         span_els: list[tuple[float, float, float]] = []
         for seg in span.segments:
             n_el = max(

@@ -427,10 +427,20 @@ class MovingForceSolver:
         bq_s, bqd_s = _iir(Phi, W[:, 1], W[:, 3])
         q = np.empty((self.basis.n_modes, n_t))
         qd = np.empty_like(q)
+        steps = np.arange(n_t)
         for j in range(self.basis.n_modes):
             a = np.array([1.0, -(Phi[j, 0, 0] + Phi[j, 1, 1]), np.linalg.det(Phi[j])])
             q[j] = sig.lfilter(bq_f[j], a, F[j]) + sig.lfilter(bq_s[j], a, S[j])
             qd[j] = sig.lfilter(bqd_f[j], a, F[j]) + sig.lfilter(bqd_s[j], a, S[j])
+            # The transfer function treats sample 0 as the end of a step from rest before
+            # the train arrives, i.e. it starts from s0 = W2 F_0 + W3 S_0 instead of rest;
+            # remove the free response Phi^n s0 of that state (exact, by eigen-decomposition).
+            s0 = W[j, 2] * F[j, 0] + W[j, 3] * S[j, 0]
+            lam, V = np.linalg.eig(Phi[j])
+            c = np.linalg.solve(V, s0.astype(complex))
+            free = np.real(V @ (c[:, None] * lam[:, None] ** steps[None, :]))
+            q[j] -= free[0]
+            qd[j] -= free[1]
         qdd = F - (2.0 * self._zeta * self._omega)[:, None] * qd - (self._omega**2)[:, None] * q
         u = self._phi_x @ q
         if tab.R is not None:
