@@ -25,7 +25,7 @@ from types import MappingProxyType
 import numpy as np
 import numpy.typing as npt
 
-from solver._validate import in_range, positive
+from solver._validate import in_range, positive, readonly_vector
 from solver.provenance import (
     PLACEHOLDER,
     UNVERIFIED_RECOLLECTION,
@@ -54,14 +54,6 @@ __all__ = [
 ]
 
 FloatArray = npt.NDArray[np.float64]
-
-
-def _readonly(values: npt.ArrayLike, name: str) -> FloatArray:
-    arr = np.array(values, dtype=np.float64, copy=True)
-    if arr.ndim != 1:
-        raise ValueError(f"{name}: expected a 1-D array, got shape {arr.shape}")
-    arr.setflags(write=False)
-    return arr
 
 
 @dataclass(frozen=True, eq=False)
@@ -94,8 +86,8 @@ class Train:
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name.strip():
             raise ValueError(f"name = {self.name!r}: expected a non-empty string")
-        positions = _readonly(self.positions, "positions")
-        loads = _readonly(self.loads, "loads")
+        positions = readonly_vector(self.positions, "positions")
+        loads = readonly_vector(self.loads, "loads")
         if positions.size == 0:
             raise ValueError("positions: expected at least one axle, got none [m]")
         if positions.shape != loads.shape:
@@ -357,9 +349,9 @@ class HSLMBTable:
     provenance: Provenance
 
     def __post_init__(self) -> None:
-        L = _readonly(self.L, "L")
-        N = _readonly(self.N, "N")
-        d = _readonly(self.d, "d")
+        L = readonly_vector(self.L, "L")
+        N = readonly_vector(self.N, "N")
+        d = readonly_vector(self.d, "d")
         if L.size < 1 or N.shape != L.shape or d.shape != L.shape:
             raise ValueError(
                 f"L, N, d: expected equal non-empty shapes, got {L.shape}, {N.shape}, {d.shape}"

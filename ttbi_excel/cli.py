@@ -203,6 +203,15 @@ def _print_check(case: Case, result: EurocodeCheckResult, elapsed: float) -> Non
         "Dynamic analysis required (EN 1991-2 Figure 6.9): "
         f"{'yes' if d.required else 'no'} — {d.reason}"
     )
+    for fl in result.frequency_limits:
+        if fl.within is None:
+            print(f"Fig. 6.10: span {fl.span} ({fl.L:g} m) outside the figure's 4–100 m range")
+        else:
+            where = "within" if fl.within else "OUTSIDE"
+            print(
+                f"Fig. 6.10: n0 = {fl.n0:.2f} Hz {where} the limits "
+                f"[{fl.n0_lower:.2f}, {fl.n0_upper:.2f}] Hz of span {fl.span} ({fl.L:g} m)"
+            )
     worst = max(result.dynamic_factors, key=lambda f: f.phi_dyn)
     print(
         f"φ'_dyn   : largest {worst.phi_dyn:.3f} ({worst.train} at "

@@ -18,7 +18,7 @@ from types import MappingProxyType
 import numpy as np
 import numpy.typing as npt
 
-from solver._validate import positive
+from solver._validate import positive, readonly_vector
 from solver.provenance import (
     DERIVED,
     UNVERIFIED_CRUDE,
@@ -53,14 +53,6 @@ __all__ = [
 FloatArray = npt.NDArray[np.float64]
 
 CLAUSE_COMFORT = "EN 1990 A2.4.4.3.2, Figure A2.3"
-
-
-def _readonly(values: npt.ArrayLike, name: str) -> FloatArray:
-    arr = np.array(values, dtype=np.float64, copy=True)
-    if arr.ndim != 1:
-        raise ValueError(f"{name}: expected a 1-D array, got shape {arr.shape}")
-    arr.setflags(write=False)
-    return arr
 
 
 def _normalise(name: object, sep: str) -> str | None:
@@ -211,8 +203,8 @@ class FigureA23Curve:
 
     def __post_init__(self) -> None:
         positive("V", self.V, "m/s")
-        L = _readonly(self.L, "L")
-        y = _readonly(self.l_over_delta, "l_over_delta")
+        L = readonly_vector(self.L, "L")
+        y = readonly_vector(self.l_over_delta, "l_over_delta")
         if L.size < 1 or y.shape != L.shape:
             raise ValueError(
                 f"L, l_over_delta: expected equal non-empty shapes, got {L.shape}, {y.shape}"
