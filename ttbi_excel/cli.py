@@ -284,6 +284,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--strict", action="store_true", help="exit with code 1 when a check fails"
     )
     p_check.set_defaults(func=cmd_check)
+    from ttbi_excel.cli_excel import register  # workbook commands: template, run, report
+
+    register(sub)
     return parser
 
 

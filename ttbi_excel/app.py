@@ -1,0 +1,234 @@
+"""Run a workbook: read → validate → solve → write, identical for every port.
+
+:func:`run_workbook` is what the live Excel button (an ``XlwingsPort``) and the headless
+command (``ttbi run``, an :class:`~ttbi_excel.ports.OpenpyxlPort`) both call. It never
+writes an input cell. With input problems it writes only the Messages area (every problem
+with its ``Sheet!Cell``) and returns them; otherwise it computes every result block in
+memory first and then writes the result sheets, the Messages and the status.
+
+:func:`run_file` wraps it for files: the results go to a new workbook (``IN_results.xlsx``
+by default), saved through a temporary file and a rename, so the input file stays
+byte-identical and a crash never leaves a half-written workbook.
+"""
+
+from __future__ import annotations
+
+import platform
+import time
+from dataclasses import dataclass
+from datetime import datetime
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+from typing import Literal
+
+from solver.analysis import EurocodeCheckResult, run_eurocode_check
+from solver.moving_force import ProgressCallback
+from ttbi_excel import schema as sc
+from ttbi_excel import writer as wr
+from ttbi_excel.convert import Conversion, Message, convert_inputs
+from ttbi_excel.errors import InputError, InputProblem
+from ttbi_excel.ports import OpenpyxlPort, WorkbookPort
+from ttbi_excel.reader import read_inputs, resolve_names
+
+
+@dataclass(frozen=True)
+class RunOutcome:
+    """What a run did.
+
+    Attributes
+    ----------
+    status : {"ok", "input_error"}
+    messages : tuple of Message
+        Everything written to the Messages sheet (errors first).
+    conversion : Conversion
+        The inputs as read and converted (the case mapping, locations, settings).
+    result : EurocodeCheckResult or None
+        The moving-force check; None on input errors.
+    run_time : float
+        Wall time [s].
+    status_text : str
+        The text written into the status cell.
+    """
+
+    status: Literal["ok", "input_error"]
+    messages: tuple[Message, ...]
+    conversion: Conversion
+    result: EurocodeCheckResult | None
+    run_time: float
+    status_text: str
+
+    @property
+    def ok(self) -> bool:
+        """True when the run completed and the results were written."""
+        return self.status == "ok"
+
+    @property
+    def problems(self) -> list[InputProblem]:
+        """The input problems (empty when the run completed)."""
+        return [m.problem() for m in self.messages if m.level == "ERROR"]
+
+    @property
+    def passed(self) -> bool | None:
+        """Verdict of the moving-force checks (None without results)."""
+        return None if self.result is None else self.result.passed
+
+    def raise_for_problems(self, source: str = "workbook") -> None:
+        """Raise :class:`InputError` with every input problem, if any."""
+        if self.problems:
+            raise InputError(source, self.problems)
+
+
+def versions() -> dict[str, str]:
+    """Versions of ttbi, Python and the numerical and workbook libraries."""
+    out = {}
+    for pkg in ("ttbi", "numpy", "scipy", "pandas", "numba", "openpyxl"):
+        try:
+            out[pkg] = version(pkg)
+        except PackageNotFoundError:
+            out[pkg] = "unknown"
+    out["python"] = platform.python_version()
+    return out
+
+
+def _output_names() -> tuple[dict[str, sc.Ref], dict[str, str]]:
+    wanted = {b.name: b.ref for b in sc.RESULT_BLOCKS}
+    wanted.update(sc.RESULT_CELLS)
+    what = {n: f"the result block {n}" for n in wanted}
+    return wanted, what
+
+
+def _write_messages(port: WorkbookPort, messages: list[Message], status: str,
+                    available: set[str]) -> None:
+    rows = wr.message_rows(messages)
+    cap = sc.MESSAGES.n_rows
+    if len(rows) > cap:
+        more = len(rows) - (cap - 1)
+        rows = [*rows[: cap - 1], ["INFO", "", "", f"… {more} more messages (see the CLI)", ""]]
+    blocks = {sc.MESSAGES.name: rows} if sc.MESSAGES.name in available else {}
+    cells = {sc.STATUS_NAME: status} if sc.STATUS_NAME in available else {}
+    wr.write_blocks(port, blocks, cells)
+
+
+def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -> RunOutcome:
+    """Read, check, solve and write one workbook.
+
+    Parameters
+    ----------
+    port : WorkbookPort
+        The workbook (file or live Excel).
+    progress : callable, optional
+        ``progress(done, total)`` in train passages.
+
+    Returns
+    -------
+    RunOutcome
+        With ``status == "input_error"`` only the Messages area was written and
+        ``problems`` lists every problem with its ``Sheet!Cell``.
+    """
+    t0 = time.perf_counter()
+    started = datetime.now()
+    inp = read_inputs(port)
+    wanted, what = _output_names()
+    found_out, out_problems, _ = resolve_names(port, wanted, what)
+    conv = convert_inputs(inp)
+    errors = conv.errors + [
+        Message("ERROR", p.where, p.value, f"{p.expected} (needed to write the results)")
+        for p in out_problems
+    ]
+    available = set(found_out)
+    if errors:
+        others = [m for m in conv.messages if m.level != "ERROR"]
+        n = len(errors)
+        status = (
+            f"INPUT PROBLEMS — {n} problem{'s' if n != 1 else ''} listed below; no results "
+            f"written ({started:%Y-%m-%d %H:%M})"
+        )
+        msgs = [*errors, *others]
+        _write_messages(port, msgs, status, available)
+        return RunOutcome("input_error", tuple(msgs), conv, None,
+                          time.perf_counter() - t0, status)
+    case = conv.case
+    assert case is not None
+    messages = list(conv.messages)
+    if conv.interaction is not None and conv.interaction.requested:
+        messages.insert(0, Message("WARNING", f"{sc.SHEET_ANALYSIS}!"
+                                   f"{sc.input_field('in_method').ref.local}",
+                                   repr(conv.method), wr.INTERACTION_UNAVAILABLE))
+    try:
+        result = run_eurocode_check(case.check, progress=progress)
+    except Exception as exc:
+        status = f"FAILED — internal error: {type(exc).__name__}: {exc}"
+        _write_messages(port, [*messages, Message("ERROR", "", "", status)], status, available)
+        raise
+    messages += [Message("WARNING", "", "", w) for w in result.warnings]
+    info = wr.RunInfo(started, time.perf_counter() - t0, port.label, versions())
+    env_warnings = wr.envelope_rows(result)[2]
+    messages += [Message("WARNING", str(sc.ENVELOPE.ref.sheet), "", w) for w in env_warnings]
+    notes = [m.text for m in messages if m.level in ("WARNING", "NOTE")]
+    blocks, cells, _ = wr.result_blocks(conv, result, info, messages, notes)
+    cut = wr.write_blocks(port, blocks, cells)
+    for name in cut:
+        messages.append(Message("WARNING", name, "", "the block is full: further rows are not "
+                                "shown in the workbook"))
+    port.set_page_header(
+        sc.SHEET_REPORT,
+        f"ttbi — {case.name}",
+        conv.report.get("reference", ""),
+        f"{info.stamp} · ttbi {info.ttbi}",
+    )
+    verdict = "PASS" if result.passed else "FAIL"
+    n_fail = sum(not c.passed for c in result.checks)
+    status = (
+        f"OK — {verdict}"
+        + ("" if result.passed else f" ({n_fail} of {len(result.checks)} checks fail)")
+        + f"; run {info.stamp}, {info.run_time:.1f} s; results on the Summary sheet"
+    )
+    _write_messages(port, messages, status, available)
+    return RunOutcome("ok", tuple(messages), conv, result, time.perf_counter() - t0, status)
+
+
+def results_path(src: str | Path) -> Path:
+    """Default output of ``ttbi run IN.xlsx``: ``IN_results.xlsx`` next to the input."""
+    p = Path(src)
+    return p.with_name(f"{p.stem}_results{p.suffix}")
+
+
+def run_file(
+    src: str | Path,
+    dst: str | Path | None = None,
+    *,
+    in_place: bool = False,
+    progress: ProgressCallback | None = None,
+) -> tuple[RunOutcome, Path | None]:
+    """Run a workbook file and save the results.
+
+    Parameters
+    ----------
+    src : path
+        The input workbook; never written unless ``in_place``.
+    dst : path, optional
+        Where to save the results (default :func:`results_path`).
+    in_place : bool
+        Write the results (or, on input problems, the Messages) into ``src``.
+    progress : callable, optional
+
+    Returns
+    -------
+    outcome : RunOutcome
+    saved : Path or None
+        The file written (None when nothing was written: input problems, not in place).
+    """
+    src = Path(src)
+    if in_place:
+        target = src
+    else:
+        target = Path(dst) if dst is not None else results_path(src)
+        if target.resolve() == src.resolve():
+            raise ValueError(
+                f"output {target} is the input workbook: use --in-place to write into it"
+            )
+    port = OpenpyxlPort.open(src)
+    outcome = run_workbook(port, progress)
+    if outcome.ok or in_place:
+        return outcome, port.save(target)
+    return outcome, None

@@ -1,0 +1,169 @@
+"""The workbook subcommands of ``ttbi`` (registered by :func:`register`).
+
+::
+
+    ttbi template OUT.xlsx [--force]                 a fresh workbook template
+    ttbi run IN.xlsx [-o OUT.xlsx | --in-place] [-q] [--strict]
+                                                     run a workbook headless
+    ttbi report OUT.xlsx [--pdf [PDF]] [--sheets S,…] [--csv DIR] [--md FILE]
+                                                     PDF (LibreOffice), CSV and Markdown
+
+Exit codes as for the other commands (docs/cli.md): 0 done, 1 a check fails with
+``--strict``, 2 input problems (every problem listed with its ``Sheet!Cell``) or usage,
+3 internal error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from tqdm import tqdm
+
+from ttbi_excel import report_tables as rt
+from ttbi_excel import schema as sc
+from ttbi_excel.errors import InputError, InputProblem
+
+EXIT_OK, EXIT_FAIL, EXIT_INPUT = 0, 1, 2
+
+
+class _Bar:
+    def __init__(self, enabled: bool) -> None:
+        self.enabled = enabled
+        self.bar: tqdm[Any] | None = None
+
+    def __call__(self, done: int, total: int) -> None:
+        if not self.enabled:
+            return
+        if self.bar is None:
+            self.bar = tqdm(total=total, unit="passage", desc="HSLM passages", file=sys.stderr)
+        self.bar.total = total
+        self.bar.n = done
+        self.bar.refresh()
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def cmd_template(args: argparse.Namespace) -> int:
+    """``ttbi template OUT.xlsx``."""
+    from ttbi_excel.template import write_template
+
+    out = Path(args.out)
+    if out.suffix.lower() != ".xlsx":
+        raise InputError(str(out), [InputProblem(str(out), repr(out.suffix), "a .xlsx file")])
+    if out.exists() and not args.force:
+        raise InputError(
+            str(out), [InputProblem(str(out), "(file exists)", "a new file, or --force")]
+        )
+    write_template(out)
+    print(f"ttbi template {sc.TEMPLATE_VERSION} written to {out}")
+    return EXIT_OK
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    """``ttbi run IN.xlsx``: read, check, solve, write the results workbook."""
+    from ttbi_excel.app import run_file
+
+    src = Path(args.workbook)
+    if not src.is_file():
+        raise InputError(str(src), [InputProblem(str(src), "(no such file)", "a workbook file")])
+    if args.in_place and args.out:
+        raise InputError(str(src), [InputProblem("-o/--in-place", "(both given)", "one of them")])
+    bar = _Bar(enabled=not args.quiet)
+    try:
+        outcome, saved = run_file(src, args.out, in_place=args.in_place, progress=bar)
+    except ValueError as exc:
+        raise InputError(str(src), [InputProblem(str(src), "(output)", str(exc))]) from None
+    finally:
+        bar.close()
+    if not outcome.ok:
+        if saved is not None:
+            print(f"Messages written into {saved}", file=sys.stderr)
+        outcome.raise_for_problems(src.name)
+    result = outcome.result
+    assert result is not None
+    print(f"ttbi — {outcome.conversion.case.name if outcome.conversion.case else src.name}"
+          f" ({src.name})")
+    for m in outcome.messages:
+        if m.level in ("WARNING", "NOTE"):
+            print(f"{m.level.capitalize():8} : {m.text}" + (f" [{m.where}]" if m.where else ""))
+    table = rt.checks_table(result)
+    print()
+    for r in table.to_dict("records"):
+        span = "" if r["span"] is None or r["span"] != r["span"] else f" span {int(r['span'])}"
+        gov = r["train"] or ""
+        if r["speed_kmh"] is not None and r["speed_kmh"] == r["speed_kmh"]:
+            gov += f" at {r['speed_kmh']:.1f} km/h"
+        prov = " (provisional)" if r["provisional"] else ""
+        print(f"{r['result'] + prov:18} {r['check']}{span}: {r['value']:.4g} / {r['limit']:.4g} "
+              f"{r['unit']} = {r['utilisation']:.3f} — {gov}")
+    print(f"\n{outcome.status_text}")
+    print(f"Results  : {saved}")
+    return EXIT_FAIL if args.strict and not result.passed else EXIT_OK
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    """``ttbi report OUT.xlsx``: PDF of the Report sheet, CSV and Markdown tables."""
+    from ttbi_excel import report
+    from ttbi_excel.ports import OpenpyxlPort
+
+    src = Path(args.workbook)
+    if not src.is_file():
+        raise InputError(str(src), [InputProblem(str(src), "(no such file)", "a workbook file")])
+    if args.pdf is None and not args.csv and not args.md:
+        args.pdf = ""
+    done = []
+    if args.csv or args.md:
+        port = OpenpyxlPort.open(src)
+        try:
+            tables = report.report_tables(port)
+        except (ValueError, KeyError) as exc:
+            raise InputError(src.name, [InputProblem(src.name, "(no results)", str(exc))]) from None
+        if args.csv:
+            paths = report.export_csv(tables, args.csv)
+            done.append(f"CSV      : {Path(args.csv)}/ ({', '.join(p.name for p in paths)})")
+        if args.md:
+            name = str(tables["summary"].set_index("item")["value"].get("Project", src.stem))
+            done.append(f"Markdown : {report.export_markdown(tables, args.md, name)}")
+    if args.pdf is not None:
+        sheets = [s.strip() for s in args.sheets.split(",") if s.strip()]
+        pdf = Path(args.pdf) if args.pdf else src.with_suffix(".pdf")
+        try:
+            done.append(f"PDF      : {report.export_pdf(src, pdf, sheets)}")
+        except report.LibreOfficeError as exc:
+            raise InputError(src.name, [InputProblem("--pdf", "(LibreOffice)", str(exc))]) from None
+        except ValueError as exc:
+            raise InputError(src.name, [InputProblem("--sheets", args.sheets, str(exc))]) from None
+    print("\n".join(done))
+    return EXIT_OK
+
+
+def register(sub: Any) -> None:
+    """Add ``template``, ``run`` and ``report`` to the ``ttbi`` subparsers."""
+    p = sub.add_parser("template", help="write a fresh ttbi workbook template (.xlsx)")
+    p.add_argument("out", help="file to write, e.g. my_bridge.xlsx")
+    p.add_argument("--force", action="store_true", help="overwrite an existing file")
+    p.set_defaults(func=cmd_template)
+
+    p = sub.add_parser("run", help="run a ttbi workbook headless (results in IN_results.xlsx)")
+    p.add_argument("workbook", help="the filled-in workbook (.xlsx or .xlsm)")
+    p.add_argument("-o", "--out", help="results workbook (default IN_results.xlsx)")
+    p.add_argument("--in-place", action="store_true",
+                   help="write the results (or the Messages) into the input workbook")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--strict", action="store_true", help="exit with code 1 when a check fails")
+    p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("report", help="PDF (LibreOffice), CSV and Markdown of a results workbook")
+    p.add_argument("workbook", help="a results workbook written by ttbi run")
+    p.add_argument("--pdf", nargs="?", const="", default=None, metavar="PDF",
+                   help="render the Report sheet to PDF (default name: WORKBOOK.pdf)")
+    p.add_argument("--sheets", default=sc.SHEET_REPORT,
+                   help=f"comma-separated sheets for the PDF (default {sc.SHEET_REPORT})")
+    p.add_argument("--csv", metavar="DIR", help="write the report tables as CSV files")
+    p.add_argument("--md", metavar="FILE", help="write the report tables as Markdown")
+    p.set_defaults(func=cmd_report)
