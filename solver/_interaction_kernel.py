@@ -1,0 +1,437 @@
+"""Numba time loop of the coupled train–track–bridge model (see :mod:`solver.interaction`).
+
+Newmark average acceleration on two blocks, coupled only through the contact forces:
+
+- the structure (reduced coordinates ``z``): ``K̂s z = r_s + Σ_j F_j g_j``, with the sparse
+  LU factors of ``K̂s`` (SuperLU) and precomputed, truncated columns ``K̂s⁻¹ e_k``;
+- the vehicle: ``K̂v u = r_v − E F`` with the dense inverse of ``K̂v``.
+
+The contact forces ``F`` of the active wheels solve the small system
+``(1/k + Gv + Gs + R) F = u_w⁰ − u_r⁰ − r`` (``R`` the residual flexibility of the truncated
+modes); the active set is iterated within the step.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def _lu_solve(b, Lp, Ls, Lx, Ld, Up, Us, Ux, Ud, perm_r, perm_c, work, out):  # type: ignore[no-untyped-def]
+    """x = Pc U⁻¹ L⁻¹ Pr b.
+
+    L and U are strictly triangular in envelope form: row ``i`` holds the contiguous
+    values ``x[p[i]:p[i+1]]`` of the columns from ``s[i]`` on; ``Ld``, ``Ud`` the inverse
+    diagonals.
+    """
+    n = b.shape[0]
+    for i in range(n):
+        work[perm_r[i]] = b[i]
+    for i in range(n):
+        acc = work[i]
+        p0 = Lp[i]
+        c0 = Ls[i]
+        for k in range(Lp[i + 1] - p0):
+            acc -= Lx[p0 + k] * work[c0 + k]
+        work[i] = acc * Ld[i]
+    for i in range(n - 1, -1, -1):
+        acc = work[i]
+        p0 = Up[i]
+        c0 = Us[i]
+        for k in range(Up[i + 1] - p0):
+            acc -= Ux[p0 + k] * work[c0 + k]
+        work[i] = acc * Ud[i]
+    for i in range(n):
+        out[i] = work[perm_c[i]]
+
+
+@njit(cache=True)
+def truncated_columns(dofs, tol, Lp, Li, Lx, Ld, Up, Ui, Ux, Ud, perm_r, perm_c):  # type: ignore[no-untyped-def]
+    """Columns ``K̂⁻¹ e_k`` of the DOFs ``dofs``, each cut to the window where
+    ``|value| > tol · max``: returns (lo, length, pointer, values) indexed by DOF."""
+    n = Ld.shape[0]
+    lo = np.zeros(n, dtype=np.int64)
+    ln = np.zeros(n, dtype=np.int64)
+    ptr = np.zeros(n, dtype=np.int64)
+    cols = np.empty((dofs.shape[0], n))
+    e = np.zeros(n)
+    work = np.zeros(n)
+    out = np.zeros(n)
+    total = 0
+    for j in range(dofs.shape[0]):
+        d = dofs[j]
+        e[d] = 1.0
+        _lu_solve(e, Lp, Li, Lx, Ld, Up, Ui, Ux, Ud, perm_r, perm_c, work, out)
+        e[d] = 0.0
+        big = 0.0
+        for i in range(n):
+            if abs(out[i]) > big:
+                big = abs(out[i])
+        a = 0
+        while abs(out[a]) <= tol * big:
+            a += 1
+        b = n - 1
+        while abs(out[b]) <= tol * big:
+            b -= 1
+        lo[d] = a
+        ln[d] = b + 1 - a
+        ptr[d] = total
+        total += b + 1 - a
+        cols[j] = out
+    vals = np.empty(total)
+    for j in range(dofs.shape[0]):
+        d = dofs[j]
+        for i in range(ln[d]):
+            vals[ptr[d] + i] = cols[j, lo[d] + i]
+    return lo, ln, ptr, vals
+
+
+@njit(cache=True)
+def _chol_solve(A, b, n):  # type: ignore[no-untyped-def]
+    """Solve the leading ``n × n`` SPD block in place (Cholesky; ``b`` becomes x)."""
+    for j in range(n):
+        s = A[j, j]
+        for k in range(j):
+            s -= A[j, k] * A[j, k]
+        d = np.sqrt(s)
+        A[j, j] = d
+        for i in range(j + 1, n):
+            s = A[i, j]
+            for k in range(j):
+                s -= A[i, k] * A[j, k]
+            A[i, j] = s / d
+    for i in range(n):
+        s = b[i]
+        for k in range(i):
+            s -= A[i, k] * b[k]
+        b[i] = s / A[i, i]
+    for i in range(n - 1, -1, -1):
+        s = b[i]
+        for k in range(i + 1, n):
+            s -= A[k, i] * b[k]
+        b[i] = s / A[i, i]
+
+
+@njit(cache=True)
+def _csr_matvec_add(p, idx, val, x, alpha, out):  # type: ignore[no-untyped-def]
+    n = out.shape[0]
+    for i in range(n):
+        s = 0.0
+        for k in range(p[i], p[i + 1]):
+            s += val[k] * x[idx[k]]
+        out[i] += alpha * s
+
+
+@njit(cache=True)
+def run_kernel(  # type: ignore[no-untyped-def]
+    n_steps,
+    dt,
+    a,
+    x_wheel0,
+    speed,
+    # surface
+    el_x,
+    el_h,
+    el_gen,
+    el_map,
+    el_res,
+    # structure
+    Mp,
+    Mi,
+    Mx,
+    Cp,
+    Ci,
+    Cx,
+    Lp,
+    Li,
+    Lx,
+    Ld,
+    Up,
+    Ui,
+    Ux,
+    Ud,
+    perm_r,
+    perm_c,
+    col_lo,
+    col_len,
+    col_ptr,
+    col_val,
+    R,
+    # vehicle
+    Mvp,
+    Mvi,
+    Mvx,
+    Cvp,
+    Cvi,
+    Cvx,
+    Kv_inv,
+    wheel_dof,
+    grav,
+    inv_k,
+    unilateral,
+    max_iter,
+    # profile at each wheel and step
+    r_wheel,
+    # initial state
+    z,
+    zv,
+    za,
+    uv,
+    vv,
+    av,
+    F_prev,
+    # outputs
+    out_H_p,
+    out_H_i,
+    out_H_x,
+    out_Q,
+    out_deck_u,
+    out_deck_a,
+    out_veh_dofs,
+    out_veh_a,
+    out_q_idx,
+    out_q,
+    out_iter,
+):
+    a0, a1, a2, a3, a4, a5, gam = a[0], a[1], a[2], a[3], a[4], a[5], a[6]
+    n = z.shape[0]
+    nv = uv.shape[0]
+    nw = x_wheel0.shape[0]
+    m = el_gen.shape[1]
+    W = 0
+    for k in range(col_len.shape[0]):
+        if col_len[k] > W:
+            W = col_len[k]
+    # per-wheel data
+    gen = np.empty((nw, m), dtype=np.int64)
+    coef = np.zeros((nw, m))
+    res_i = np.empty((nw, 4), dtype=np.int64)
+    Nw = np.zeros((nw, 4))
+    on = np.zeros(nw, dtype=np.bool_)
+    wlo = np.zeros(nw, dtype=np.int64)
+    whi = np.zeros(nw, dtype=np.int64)
+    gmin = np.zeros(nw, dtype=np.int64)
+    mw = np.zeros(nw, dtype=np.int64)
+    gmax = np.zeros(nw, dtype=np.int64)
+    wbuf = np.zeros((nw, n))  # the column K̂s⁻¹ g_j of each wheel (window only is valid)
+    rhs = np.zeros(n)
+    tmp1 = np.zeros(n)
+    tmp2 = np.zeros(n)
+    y = np.zeros(n)
+    work = np.zeros(n)
+    rhs_v = np.zeros(nv)
+    tv1 = np.zeros(nv)
+    tv2 = np.zeros(nv)
+    Abuf = np.zeros((nw, nw))
+    bbuf = np.zeros(nw)
+    yv = np.zeros(nv)
+    G = np.zeros((nw, nw))
+    b = np.zeros(nw)
+    ur0 = np.zeros(nw)
+    active = np.ones(nw, dtype=np.bool_)
+    for i in range(nw):
+        active[i] = F_prev[i] > 0.0 or not unilateral
+    F = F_prev.copy()
+    n_el = el_x.shape[0]
+    x_min = el_x[0]
+    x_max = el_x[n_el - 1] + el_h[n_el - 1]
+    for step in range(n_steps):
+        t1 = (step + 1) * dt
+        # ---- predictors: structure
+        for i in range(n):
+            rhs[i] = 0.0
+            tmp1[i] = a0 * z[i] + a2 * zv[i] + a3 * za[i]
+            tmp2[i] = a1 * z[i] + a4 * zv[i] + a5 * za[i]
+        _csr_matvec_add(Mp, Mi, Mx, tmp1, 1.0, rhs)
+        _csr_matvec_add(Cp, Ci, Cx, tmp2, 1.0, rhs)
+        _lu_solve(rhs, Lp, Li, Lx, Ld, Up, Ui, Ux, Ud, perm_r, perm_c, work, y)
+        # ---- predictors: vehicle
+        for i in range(nv):
+            rhs_v[i] = grav[i]
+            tv1[i] = a0 * uv[i] + a2 * vv[i] + a3 * av[i]
+            tv2[i] = a1 * uv[i] + a4 * vv[i] + a5 * av[i]
+        _csr_matvec_add(Mvp, Mvi, Mvx, tv1, 1.0, rhs_v)
+        _csr_matvec_add(Cvp, Cvi, Cvx, tv2, 1.0, rhs_v)
+        for i in range(nv):
+            acc_ = 0.0
+            for k in range(nv):
+                acc_ += Kv_inv[i, k] * rhs_v[k]
+            yv[i] = acc_
+        # ---- wheel positions and their coupling vectors
+        for i in range(nw):
+            x = x_wheel0[i] + speed * t1
+            on[i] = False
+            if x >= x_min and x <= x_max:
+                e = np.searchsorted(el_x, x, side="right") - 1
+                if e < 0:
+                    e = 0
+                if e > n_el - 1:
+                    e = n_el - 1
+                h = el_h[e]
+                s = (x - el_x[e]) / h
+                Nw[i, 0] = 1.0 - 3.0 * s * s + 2.0 * s * s * s
+                Nw[i, 1] = h * (s - 2.0 * s * s + s * s * s)
+                Nw[i, 2] = 3.0 * s * s - 2.0 * s * s * s
+                Nw[i, 3] = h * (-s * s + s * s * s)
+                on[i] = True
+                lo = n
+                hi = 0
+                mk = 0
+                while mk < m and el_gen[e, mk] >= 0:
+                    mk += 1
+                mw[i] = mk
+                for k in range(mk):
+                    g = el_gen[e, k]
+                    gen[i, k] = g
+                    c = 0.0
+                    if g >= 0:
+                        for d in range(4):
+                            c += Nw[i, d] * el_map[e, d, k]
+                        if col_lo[g] < lo:
+                            lo = col_lo[g]
+                        if col_lo[g] + col_len[g] > hi:
+                            hi = col_lo[g] + col_len[g]
+                    coef[i, k] = c
+                for d in range(4):
+                    res_i[i, d] = el_res[e, d]
+                wlo[i] = lo
+                whi[i] = hi
+                gmin[i] = n
+                gmax[i] = -1
+                for k in range(mw[i]):
+                    g = gen[i, k]
+                    if g >= 0:
+                        if g < gmin[i]:
+                            gmin[i] = g
+                        if g > gmax[i]:
+                            gmax[i] = g
+                for j in range(lo, hi):
+                    wbuf[i, j] = 0.0
+                for k in range(mw[i]):
+                    g = gen[i, k]
+                    if g < 0 or coef[i, k] == 0.0:
+                        continue
+                    c = coef[i, k]
+                    p0 = col_ptr[g]
+                    l0 = col_lo[g]
+                    for j in range(col_len[g]):
+                        wbuf[i, l0 + j] += c * col_val[p0 + j]
+                u = 0.0
+                for k in range(mw[i]):
+                    g = gen[i, k]
+                    if g >= 0:
+                        u += coef[i, k] * y[g]
+                ur0[i] = u
+            else:
+                ur0[i] = 0.0
+        # ---- compliance matrix G = Gv + Gs + R
+        for i in range(nw):
+            for j in range(nw):
+                G[i, j] = Kv_inv[wheel_dof[i], wheel_dof[j]]
+        for i in range(nw):
+            if not on[i]:
+                continue
+            for j in range(nw):
+                if not on[j]:
+                    continue
+                no_overlap = gmax[i] < wlo[j] or gmin[i] >= whi[j]
+                no_residual = R.shape[0] == 0 or (res_i[i, 0] < 0 and res_i[i, 2] < 0)
+                if no_overlap and no_residual:
+                    continue
+                s = 0.0
+                for k in range(mw[i]):
+                    g = gen[i, k]
+                    if g >= wlo[j] and g < whi[j]:
+                        s += coef[i, k] * wbuf[j, g]
+                if R.shape[0] > 0:
+                    for d1 in range(4):
+                        p = res_i[i, d1]
+                        if p < 0:
+                            continue
+                        for d2 in range(4):
+                            q = res_i[j, d2]
+                            if q >= 0:
+                                s += Nw[i, d1] * R[p, q] * Nw[j, d2]
+                G[i, j] += s
+        for i in range(nw):
+            b[i] = yv[wheel_dof[i]] - ur0[i] - r_wheel[i, step]
+        # ---- contact forces with the active-set iteration
+        it = 0
+        while True:
+            it += 1
+            na = 0
+            for i in range(nw):
+                if active[i]:
+                    na += 1
+            idx = np.empty(na, dtype=np.int64)
+            c_ = 0
+            for i in range(nw):
+                if active[i]:
+                    idx[c_] = i
+                    c_ += 1
+            for i in range(nw):
+                F[i] = 0.0
+            if na > 0:
+                for p in range(na):
+                    for q in range(na):
+                        Abuf[p, q] = G[idx[p], idx[q]]
+                    Abuf[p, p] += inv_k[idx[p]]
+                    bbuf[p] = b[idx[p]]
+                _chol_solve(Abuf, bbuf, na)
+                for p in range(na):
+                    F[idx[p]] = bbuf[p]
+            if not unilateral or it >= max_iter:
+                break
+            changed = False
+            for i in range(nw):
+                if active[i] and F[i] < 0.0:
+                    active[i] = False
+                    changed = True
+                elif not active[i]:
+                    delta = b[i]
+                    for j in range(nw):
+                        delta -= G[i, j] * F[j]
+                    if delta > 0.0:
+                        active[i] = True
+                        changed = True
+            if not changed:
+                break
+        out_iter[step] = it
+        # ---- updates: structure
+        for i in range(nw):
+            if on[i] and F[i] != 0.0:
+                for j in range(wlo[i], whi[i]):
+                    y[j] += F[i] * wbuf[i, j]
+        for i in range(n):
+            acc = a0 * (y[i] - z[i]) - a2 * zv[i] - a3 * za[i]
+            zv[i] = zv[i] + dt * ((1.0 - gam) * za[i] + gam * acc)
+            za[i] = acc
+            z[i] = y[i]
+        # ---- vehicle
+        for i in range(nw):
+            if F[i] != 0.0:
+                d = wheel_dof[i]
+                for k in range(nv):
+                    yv[k] -= F[i] * Kv_inv[d, k]
+        for i in range(nv):
+            acc = a0 * (yv[i] - uv[i]) - a2 * vv[i] - a3 * av[i]
+            vv[i] = vv[i] + dt * ((1.0 - gam) * av[i] + gam * acc)
+            av[i] = acc
+            uv[i] = yv[i]
+        # ---- outputs
+        for i in range(nw):
+            out_Q[i, step] = F[i]
+        for p in range(out_H_p.shape[0] - 1):
+            su = 0.0
+            sa = 0.0
+            for k in range(out_H_p[p], out_H_p[p + 1]):
+                su += out_H_x[k] * z[out_H_i[k]]
+                sa += out_H_x[k] * za[out_H_i[k]]
+            out_deck_u[p, step] = su
+            out_deck_a[p, step] = sa
+        for k in range(out_veh_dofs.shape[0]):
+            out_veh_a[k, step] = av[out_veh_dofs[k]]
+        for k in range(out_q_idx.shape[0]):
+            out_q[k, step] = z[out_q_idx[k]]
+    return F
