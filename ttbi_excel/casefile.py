@@ -37,6 +37,7 @@ import numpy as np
 
 from solver.analysis import EurocodeCheckInput
 from solver.bridge import Bridge, Segment, Span, Support
+from solver.contact import CONTACT_KINDS, ContactLaw
 from solver.eurocode.en1990_a2 import (
     COMFORT_LEVELS,
     FIGURE_A2_3_DEFAULT,
@@ -44,6 +45,8 @@ from solver.eurocode.en1990_a2 import (
     FigureA23Table,
 )
 from solver.eurocode.en1991_2 import TABLE_6_6, delta_zeta, zeta_table_6_6
+from solver.interaction import InteractionSettings
+from solver.irregularity import GERMAN_HIGH, GERMAN_LOW, TRACK_QUALITIES, GermanPSD, TrackQuality
 from solver.moving_force import SweepSettings
 from solver.provenance import Provenance
 from solver.sections import (
@@ -56,6 +59,8 @@ from solver.sections import (
     TrackMass,
     report_section,
 )
+from solver.study import InteractionStudy
+from solver.track import SlabTrack
 from solver.trains import Train, hslm_b_for_span, train_names, trains_by_name, user_train
 from solver.units import kmh_to_ms
 from ttbi_excel.errors import InputError, InputProblem, Problems
@@ -69,7 +74,23 @@ DEFAULT_SPEED_STEP_KMH = 5.0
 SECTION_TYPES = ("direct", "slab", "beam", "composite")
 
 _KEYS: dict[str, set[str]] = {
-    "": {"project", "bridge", "analysis", "train", "figure_a2_3"},
+    "": {"project", "bridge", "analysis", "train", "figure_a2_3", "interaction"},
+    "interaction": {
+        "enabled",
+        "train",
+        "speed_kmh",
+        "qualities",
+        "realisations",
+        "seed",
+        "psd",
+        "track_length",
+        "step_length",
+        "f_cut",
+        "contact",
+        "references",
+        "workers",
+        "pad_stiffness_MN_per_m",
+    },
     "project": {"name", "description"},
     "bridge": {
         "spans",
@@ -139,6 +160,56 @@ _SECTION_COMMON = {"type", "tracks", "track_mass"}
 
 
 @dataclass(frozen=True)
+class InteractionCase:
+    """The ``[interaction]`` section: a train–track–bridge study of the case's bridge.
+
+    Attributes
+    ----------
+    train : int or None
+        HSLM-A number; None = the critical train of the moving-force check.
+    speeds : tuple of float
+        Speeds [m/s].
+    qualities : tuple of TrackQuality
+    n_realisations, seed, workers : int
+    psd : GermanPSD
+    track_length : float
+        [m]
+    settings : InteractionSettings
+    references : bool
+    track : SlabTrack
+    """
+
+    train: int | None
+    speeds: tuple[float, ...]
+    qualities: tuple[TrackQuality, ...]
+    n_realisations: int
+    seed: int
+    psd: GermanPSD
+    track_length: float
+    settings: InteractionSettings
+    references: bool
+    workers: int
+    track: SlabTrack
+
+    def study(self, bridge: Bridge, train: int) -> InteractionStudy:
+        """The solver's study input for ``bridge`` and the HSLM-A number ``train``."""
+        return InteractionStudy(
+            bridge=bridge,
+            train=train,
+            speeds=self.speeds,
+            qualities=self.qualities,
+            n_realisations=self.n_realisations,
+            seed=self.seed,
+            psd=self.psd,
+            track=self.track,
+            track_length=self.track_length,
+            settings=self.settings,
+            references=self.references,
+            workers=self.workers,
+        )
+
+
+@dataclass(frozen=True)
 class Case:
     """A case read from a file (or a mapping), ready for the solver.
 
@@ -158,6 +229,8 @@ class Case:
         Defaults taken and other remarks worth showing to the engineer.
     raw : Mapping
         The parsed file, for the run log.
+    interaction : InteractionCase or None
+        The interaction study, when ``[interaction]`` is present and enabled.
     """
 
     name: str
@@ -167,6 +240,7 @@ class Case:
     section_notes: tuple[str, ...]
     notes: tuple[str, ...]
     raw: Mapping[str, Any]
+    interaction: InteractionCase | None = None
 
 
 def _is_number(v: object) -> bool:
@@ -639,6 +713,101 @@ class _Reader:
             self.notes.append(f"line speed not given: taken as max speed / 1.2 = {line_v:.1f} km/h")
         return speeds, line_v
 
+    def interaction(self) -> InteractionCase | None:
+        """The ``[interaction]`` section (None when absent or ``enabled = false``)."""
+        if "interaction" not in self.data:
+            return None
+        w = "[interaction]"
+        t = self.table(self.data, "interaction", w)
+        self.unknown_keys(t, _KEYS["interaction"], w)
+        if not self.boolean(f"{w} enabled", t.get("enabled"), True):
+            return None
+        train_raw = t.get("train", "critical")
+        train: int | None = None
+        if isinstance(train_raw, str) and train_raw.strip().lower() == "critical":
+            train = None
+        elif isinstance(train_raw, str) and train_raw.strip().upper().replace(" ", "")[
+            6:
+        ].isdigit() and train_raw.strip().upper().startswith("HSLM-A"):
+            train = int(train_raw.strip().upper()[6:])
+            if not 1 <= train <= 10:
+                self.p.add(f"{w} train", train_raw, "'critical' or 'HSLM-A1' … 'HSLM-A10'")
+        else:
+            self.p.add(f"{w} train", train_raw, "'critical' or 'HSLM-A1' … 'HSLM-A10'")
+        sp = t.get("speed_kmh", {"min": 148.0, "max": 400.0, "step": 5.04})
+        speeds: list[float] = []
+        if isinstance(sp, list):
+            for i, v in enumerate(sp):
+                x = self.number(f"{w} speed_kmh[{i}]", v, "km/h")
+                if x is not None:
+                    speeds.append(x)
+            if not sp:
+                self.p.add(f"{w} speed_kmh", sp, "one or more speeds [km/h]")
+        elif isinstance(sp, dict):
+            self.unknown_keys(sp, _KEYS["speed_kmh"], f"{w} speed_kmh")
+            lo = self.number(f"{w} speed_kmh min", sp.get("min", 148.0), "km/h")
+            hi = self.number(f"{w} speed_kmh max", sp.get("max", 400.0), "km/h")
+            step = self.number(f"{w} speed_kmh step", sp.get("step", 5.04), "km/h")
+            if lo is not None and hi is not None and step is not None:
+                if hi < lo:
+                    self.p.add(f"{w} speed_kmh", f"(min = {lo:g}, max = {hi:g})",
+                               "max >= min (the speed range is upside down or empty)")
+                else:
+                    n = math.floor((hi - lo) / step + 1e-9)
+                    speeds = [lo + i * step for i in range(n + 1)]
+                    if hi - speeds[-1] > 1e-6:
+                        speeds.append(hi)
+        else:
+            self.p.add(f"{w} speed_kmh", sp, "a table {min, max, step} or a list [km/h]")
+        qual_raw = t.get("qualities", ["lower"])
+        qualities: list[TrackQuality] = []
+        if not isinstance(qual_raw, list) or not qual_raw:
+            self.p.add(f"{w} qualities", qual_raw, "a list of 'lower' and/or 'higher'")
+        else:
+            for i, q in enumerate(qual_raw):
+                if isinstance(q, str) and q.strip().lower() in TRACK_QUALITIES:
+                    qualities.append(TRACK_QUALITIES[q.strip().lower()])
+                else:
+                    self.p.add(f"{w} qualities[{i}]", q, "'lower' or 'higher'")
+        n_real = t.get("realisations", 24)
+        if isinstance(n_real, bool) or not isinstance(n_real, int) or not 1 <= n_real <= 1000:
+            self.p.add(f"{w} realisations", n_real, "an integer 1..1000")
+            n_real = 24
+        seed = t.get("seed", 2017)
+        if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+            self.p.add(f"{w} seed", seed, "an integer >= 0")
+            seed = 2017
+        workers = t.get("workers", 0)
+        if isinstance(workers, bool) or not isinstance(workers, int) or workers < 0:
+            self.p.add(f"{w} workers", workers, "an integer >= 0 (0 = all cores)")
+            workers = 0
+        psd_name = self.choice(f"{w} psd", t.get("psd"), ("low", "high"), "low")
+        length = self.number(f"{w} track_length", t.get("track_length", 400.0), "m")
+        step_l = self.number(f"{w} step_length", t.get("step_length", 0.0375), "m", 0.0, 0.6)
+        f_cut = self.number(f"{w} f_cut", t.get("f_cut", 400.0), "Hz", 20.0)
+        kp = self.number(
+            f"{w} pad_stiffness_MN_per_m", t.get("pad_stiffness_MN_per_m", 45.0), "MN/m"
+        )
+        contact = self.choice(f"{w} contact", t.get("contact"), CONTACT_KINDS, "hertz")
+        refs = self.boolean(f"{w} references", t.get("references"), True)
+        if length is None or step_l is None or f_cut is None or kp is None:
+            return None
+        return InteractionCase(
+            train=train,
+            speeds=tuple(kmh_to_ms(v) for v in speeds),
+            qualities=tuple(qualities),
+            n_realisations=n_real,
+            seed=seed,
+            psd=GERMAN_LOW if psd_name == "low" else GERMAN_HIGH,
+            track_length=length,
+            settings=InteractionSettings(
+                step_length=step_l, f_cut=f_cut, contact=ContactLaw(contact)
+            ),
+            references=refs,
+            workers=workers,
+            track=SlabTrack(pad_stiffness=kp * 1e6),
+        )
+
     def figure_a23(self) -> FigureA23Table:
         items = self.data.get("figure_a2_3")
         if items is None:
@@ -718,6 +887,7 @@ class _Reader:
             lo_open=False,
         )
         fig = self.figure_a23()
+        inter = self.interaction()
         self.p.raise_if_any()
         if bridge is None or sp is None or alpha is None or spp is None or not trains:
             # every path that leaves one of these unset has recorded a problem
@@ -748,6 +918,7 @@ class _Reader:
             section_notes=tuple(self.section_notes),
             notes=tuple(self.notes),
             raw=self.data,
+            interaction=inter,
         )
 
 

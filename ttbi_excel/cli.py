@@ -27,7 +27,9 @@ import pandas as pd
 from tqdm import tqdm
 
 from solver.analysis import EurocodeCheckResult, run_eurocode_check
+from solver.eurocode.checks import CheckResult
 from solver.modal import ModalBasis, compute_modes
+from solver.study import InteractionStudyResult, critical_hslm_train, run_interaction_study
 from solver.units import ms_to_kmh
 from ttbi_excel import report_tables as rt
 from ttbi_excel.casefile import Case, load_case
@@ -126,15 +128,16 @@ def cmd_modes(args: argparse.Namespace) -> int:
 
 
 class _Progress:
-    def __init__(self, enabled: bool) -> None:
+    def __init__(self, enabled: bool, desc: str = "HSLM passages") -> None:
         self.bar: tqdm[Any] | None = None
         self.enabled = enabled
+        self.desc = desc
 
     def __call__(self, done: int, total: int) -> None:
         if not self.enabled:
             return
         if self.bar is None:
-            self.bar = tqdm(total=total, unit="passage", desc="HSLM passages", file=sys.stderr)
+            self.bar = tqdm(total=total, unit="passage", desc=self.desc, file=sys.stderr)
         self.bar.total = total
         self.bar.n = done
         self.bar.refresh()
@@ -240,6 +243,17 @@ def cmd_check(args: argparse.Namespace) -> int:
         "dynamic_factors": rt.dynamic_factors_table(result),
         "modes": rt.modes_table(result.basis),
     }
+    study = None
+    if case.interaction is not None:
+        ic = case.interaction
+        train = ic.train if ic.train is not None else critical_hslm_train(result)
+        bar = _Progress(enabled=not args.quiet, desc=f"interaction HSLM-A{train}")
+        try:
+            study = run_interaction_study(ic.study(case.check.bridge, train), progress=bar)
+        finally:
+            bar.close()
+        tables["interaction_passages"] = study.passages
+        tables["interaction_envelope"] = study.envelope()
     written = _write_csv(tables, out)
     if args.json:
         payload = {
@@ -247,6 +261,7 @@ def cmd_check(args: argparse.Namespace) -> int:
             "case": case.source,
             "name": case.name,
             **rt.result_json(result),
+            "interaction": None if study is None else _interaction_json(case, study),
             "notes": list(case.notes),
             "run_time_s": elapsed,
             "tables": [str(p) for p in written],
@@ -255,8 +270,56 @@ def cmd_check(args: argparse.Namespace) -> int:
         print()
     else:
         _print_check(case, result, elapsed)
+        if study is not None:
+            _print_interaction(case, study)
         print(f"Tables   : {out}/ ({', '.join(p.name for p in written)})")
-    return EXIT_FAIL if args.strict and not result.passed else EXIT_OK
+    passed = result.passed and (study is None or all(
+        c.passed for c in _interaction_checks(case, study) if "comparison" not in c.name
+    ))
+    return EXIT_FAIL if args.strict and not passed else EXIT_OK
+
+
+def _interaction_checks(case: Case, study: InteractionStudyResult) -> list[CheckResult]:
+    inp = case.check
+    return study.checks(inp.comfort_level, max_speed=1.2 * inp.line_speed)
+
+
+def _interaction_json(case: Case, study: InteractionStudyResult) -> dict[str, Any]:
+    """The interaction study for ``--json`` (docs/cli.md): indices per speed in SI units."""
+    return {
+        "train": study.study.vehicle().name,
+        "n_realisations": study.study.n_realisations,
+        "qualities": [q.name for q in study.study.qualities],
+        "seed": study.study.seed,
+        "seeds": {k: [str(x) for x in v] for k, v in study.seeds.items()},
+        "checks": [c.to_dict() for c in _interaction_checks(case, study)],
+        "indices": study.records(),
+        "run_time_s": study.elapsed,
+    }
+
+
+def _print_interaction(case: Case, study: InteractionStudyResult) -> None:
+    st = study.study
+    print()
+    print(
+        f"Interaction: {st.vehicle().name}, {st.n_realisations} profiles per quality "
+        f"({', '.join(q.name for q in st.qualities)}), seed {st.seed}, "
+        f"{len(st.speeds)} speeds, {study.elapsed:.0f} s"
+    )
+    env = study.envelope()
+    print(f"  {'speed':>7} {'ΔQ/Q0 20Hz':>10} {'ΔQ/Q0':>7} {'loss':>7} {'car body':>9} {'deck':>7}")
+    print(f"  {'km/h':>7} {'-':>10} {'-':>7} {'ms':>7} {'m/s²':>9} {'m/s²':>7}")
+    for r in env.to_dict("records"):
+        print(
+            f"  {r['speed_kmh']:7.1f} {r['delta_q_filtered']:10.3f} {r['delta_q_unfiltered']:7.3f} "
+            f"{1e3 * r['contact_loss_duration']:7.1f} {r['car_body_acceleration']:9.3f} "
+            f"{r['deck_acceleration']:7.2f}"
+        )
+    for c in _interaction_checks(case, study):
+        verdict = "PASS" if c.passed else "FAIL"
+        speed = "" if c.speed is None else f" at {ms_to_kmh(c.speed):.1f} km/h"
+        print(f"{verdict:18} {c.name}: {c.value:.4g} / {c.limit:.4g} {c.unit} = "
+              f"{c.utilisation:.3f} — {c.train}{speed}")
 
 
 def build_parser() -> argparse.ArgumentParser:
