@@ -12,8 +12,10 @@ output definitions, which is what makes it a reference for the reduced model.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
+import numpy.typing as npt
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
@@ -32,6 +34,8 @@ from solver.vehicle import VehicleModel
 
 __all__ = ["reference_simulate"]
 
+FloatArray = npt.NDArray[np.float64]
+
 
 def reference_simulate(
     structure: Structure,
@@ -45,11 +49,15 @@ def reference_simulate(
     x_front0: float = 0.0,
     x_front_end: float | None = None,
     profile_taper: float = 20.0,
+    observer: Callable[[int, FloatArray, FloatArray, FloatArray], None] | None = None,
 ) -> InteractionResult:
     """Direct Newmark integration of the full physical model (see module docstring).
 
     Parameters are those of :func:`solver.interaction.simulate`; rigid contact is not
-    offered here (use a stiff ``ContactLaw(stiffness=...)``).
+    offered here (use a stiff ``ContactLaw(stiffness=...)``). ``observer(step, u, v,
+    f_contact)`` is called after every step with the state of structure and vehicle
+    stacked ``[structure; vehicle]`` and the contact forces on those DOFs (for energy
+    checks).
     """
     law = contact or ContactLaw()
     if law.kind == "rigid":
@@ -124,6 +132,8 @@ def reference_simulate(
         acc = a1
         u = u1
         Q[:, step] = F
+        if observer is not None:
+            observer(step, u, v, -(B.T @ F))
         if H is not None:
             du[:, step] = H @ u[:ns]
             da[:, step] = H @ acc[:ns]

@@ -323,9 +323,7 @@ class InteractionStudyResult:
     def envelope(self, case: str = "bridge") -> pd.DataFrame:
         """Maximum over the realisations per quality and speed (one row per speed)."""
         df = self.passages[self.passages["case"] == case]
-        return (
-            df.groupby(["quality", "speed_kmh"])[list(self.INDICES)].max().reset_index()
-        )
+        return df.groupby(["quality", "speed_kmh"])[list(self.INDICES)].max().reset_index()
 
     def statistics(self, case: str = "bridge") -> pd.DataFrame:
         """Mean, standard deviation and maximum over the realisations per speed."""
@@ -349,21 +347,46 @@ class InteractionStudyResult:
         train = self.study.vehicle().name
         out: list[CheckResult] = []
         for col, name, clause, limit, unit in (
-            ("delta_q_filtered", "filtered wheel unloading ΔQ/Q0", CLAUSE_DELTA_Q_FILTERED,
-             DELTA_Q_LIMIT_FILTERED, "-"),
-            ("contact_loss_duration", "duration of contact loss", CLAUSE_CONTACT_LOSS,
-             CONTACT_LOSS_LIMIT, "s"),
-            ("car_body_acceleration", "car-body acceleration", CLAUSE_COMFORT_ACCELERATION,
-             b_v(comfort_level), "m/s²"),
-            ("delta_q_unfiltered", "unfiltered wheel unloading ΔQ/Q0 (comparison)",
-             CLAUSE_DELTA_Q_UNFILTERED, DELTA_Q_LIMIT_UNFILTERED, "-"),
+            (
+                "delta_q_filtered",
+                "filtered wheel unloading ΔQ/Q0",
+                CLAUSE_DELTA_Q_FILTERED,
+                DELTA_Q_LIMIT_FILTERED,
+                "-",
+            ),
+            (
+                "contact_loss_duration",
+                "duration of contact loss",
+                CLAUSE_CONTACT_LOSS,
+                CONTACT_LOSS_LIMIT,
+                "s",
+            ),
+            (
+                "car_body_acceleration",
+                "car-body acceleration",
+                CLAUSE_COMFORT_ACCELERATION,
+                b_v(comfort_level),
+                "m/s²",
+            ),
+            (
+                "delta_q_unfiltered",
+                "unfiltered wheel unloading ΔQ/Q0 (comparison)",
+                CLAUSE_DELTA_Q_UNFILTERED,
+                DELTA_Q_LIMIT_UNFILTERED,
+                "-",
+            ),
         ):
             if df.empty:
                 continue
             row = df.iloc[int(np.argmax(df[col].to_numpy()))]
             out.append(
                 CheckResult.make(
-                    name, clause, float(row[col]), limit, unit, train=train,
+                    name,
+                    clause,
+                    float(row[col]),
+                    limit,
+                    unit,
+                    train=train,
                     speed=kmh_to_ms(float(row["speed_kmh"])),
                     note=f"maximum over {self.study.n_realisations} realisations "
                     f"({row['quality']} quality, seed {row['seed']}), central carriages",
@@ -395,7 +418,14 @@ _MODELS: dict[str, object] = {}
 
 
 def _models(study: InteractionStudy) -> tuple[ReducedStructure, ReducedStructure | None]:
-    key = f"{id(study)}"
+    key = (
+        study.bridge,
+        study.track,
+        study.track_length,
+        study.settings.f_cut,
+        study.settings.residual_flexibility,
+        study.references,
+    )
     if _MODELS.get("key") != key:
         s = build_structure(study.bridge, study.track, track_length=study.track_length)
         red = reduce_structure(s, study.settings.f_cut, study.settings.residual_flexibility)
@@ -449,7 +479,11 @@ def run_interaction_study(
     profiles: dict[str, tuple[Profile, ...]] = {}
     for q in study.qualities:
         profiles[q.name] = realisations(
-            study.psd, q, study.n_realisations, study.seed, x_target=target,
+            study.psd,
+            q,
+            study.n_realisations,
+            study.seed,
+            x_target=target,
             cut_length=study.track_length,
         )
     jobs: list[tuple[str, str, int, Profile | None]] = []

@@ -214,3 +214,60 @@ def test_bad_inputs_are_named() -> None:
         ContactLaw("glue")
     with pytest.raises(ValueError, match="speed"):
         simulate(red, veh, 0.0)
+
+
+def test_energy_balance_without_damping() -> None:
+    """Reference: the discrete energy identity of Newmark's average-acceleration method
+    for an undamped linear block, ``E(n+1) − E(n) = ½ Δuᵀ (f(n) + f(n+1))``. Without any
+    damping (bridge, pads, bed, suspensions) the energy of the structure and of the train
+    changes only by the work of the contact forces and of gravity: no numerical
+    dissipation or creation of energy, step by step, over a whole passage with moving
+    contact points and a rough rail."""
+    bridge = Bridge.uniform([20.0], EI=2.4317e10, mass=15000.0, damping=0.0)
+    track = SlabTrack(pad_damping=0.0, bed_damping_ratio=0.0)
+    structure = build_structure(bridge, track, track_length=60.0)
+    car = V.carriage_10dof()
+    veh = V.VehicleModel.from_matrices(
+        "undamped car",
+        car.M,
+        np.zeros_like(car.C),
+        car.K,
+        car.dof_labels,
+        car.wheel_dofs,
+        car.wheel_offsets,
+        rotational_dofs=[1, 3, 5],
+        carriages=car.carriages,
+    )
+    assert np.abs(structure.C).max() == 0.0
+    ns = structure.n_dof
+    import scipy.sparse as sp
+
+    M = sp.block_diag([structure.M, sp.csr_matrix(veh.M)]).tocsr()
+    K = sp.block_diag([structure.K, sp.csr_matrix(veh.K)]).tocsr()
+    g = np.concatenate([np.zeros(ns), veh.gravity_load])
+    rows: list[tuple[float, float]] = []
+    state: dict[str, np.ndarray] = {}
+
+    def observe(step: int, u: np.ndarray, v: np.ndarray, f: np.ndarray) -> None:
+        energy = 0.5 * v @ (M @ v) + 0.5 * u @ (K @ u)
+        f_all = f + g
+        if state:
+            work = 0.5 * (u - state["u"]) @ (f_all + state["f"])
+            rows.append((energy - state["E"], work))
+        state.update(u=u.copy(), f=f_all.copy(), E=energy)
+
+    reference_simulate(
+        structure,
+        veh,
+        70.0,
+        _sine_profile(-1, 61, 1e-3, 4.3),
+        step_length=0.075,
+        contact=ContactLaw("bilateral"),
+        x_front0=0.0,
+        x_front_end=50.0,
+        observer=observe,
+    )
+    d = np.array(rows)
+    scale = np.max(np.abs(d[:, 1]))
+    assert np.max(np.abs(d[:, 0] - d[:, 1])) < 1e-8 * scale
+    assert np.max(np.abs(np.cumsum(d[:, 0] - d[:, 1]))) < 1e-7 * np.sum(np.abs(d[:, 1]))

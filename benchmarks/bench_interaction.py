@@ -1,0 +1,147 @@
+"""Benchmark of the interaction solver (issue 3, item 10).
+
+Case: HSLM-A1 (all carriages, articulated multibody), 20 m simply supported slab bridge
+(m = 15 t/m, EI = 2.4317e10 N m², 1 % damping), 400 m of slab track, a lower-quality
+profile (German low-disturbance PSD, σ3–25 = 1 mm, worst of 1000, largest deviation at
+mid-span), 320 km/h.
+
+Measured in one run, side by side:
+
+1. the product: ``simulate`` on the reduced model (bridge zone by Craig–Bampton up to
+   400 Hz + residual flexibility, physical approach tracks), the model built once and
+   the per-speed operator once (reported separately), the passage timed;
+2. the project's full-FE reference (``reference_simulate``: one sparse solve of the whole
+   physical model per step), on the same case, and the deviations of the product from
+   it (peak wheel–rail force, deck displacement and acceleration, car-body acceleration);
+3. the per-step cost of the alternative we rejected for the approach tracks: one modal
+   basis of the whole 400 m track + bridge up to the same cut-off, whose contact
+   compliance between ~50 wheels is dense (``n_wheels² × n_modes`` per step);
+4. a slice of the study (24 profiles at ``--study-speeds`` speeds, 2 local processes)
+   and its extrapolation to 51 speeds.
+
+Run: ``python -m benchmarks.bench_interaction [--no-reference] [--study-speeds N]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+
+import numpy as np
+import scipy.linalg as sla
+
+from solver.bridge import Bridge
+from solver.interaction import InteractionSettings, reduce_structure, simulate
+from solver.interaction_reference import reference_simulate
+from solver.irregularity import GERMAN_LOW, LOWER_QUALITY, place_on_bridge, worst_of
+from solver.study import InteractionStudy, run_interaction_study
+from solver.track import SlabTrack, build_structure
+from solver.vehicle import hslm_a_vehicle
+
+SPEED = 320 / 3.6
+
+
+def _peak_dev(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.max(np.abs(a)) / np.max(np.abs(b)) - 1.0)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--no-reference", action="store_true", help="skip the full-FE reference")
+    ap.add_argument("--study-speeds", type=int, default=2, help="speeds of the study slice")
+    args = ap.parse_args()
+    print(
+        f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+        f"python {platform.python_version()}"
+    )
+    bridge = Bridge.uniform([20.0], EI=2.4317e10, mass=15000.0, damping=0.01)
+    t0 = time.perf_counter()
+    structure = build_structure(bridge, SlabTrack(), track_length=400.0)
+    reduced = reduce_structure(structure, 400.0)
+    t_model = time.perf_counter() - t0
+    vehicle = hslm_a_vehicle(1)
+    base = worst_of(GERMAN_LOW, LOWER_QUALITY, seed=2017)
+    profile = place_on_bridge(base, x_target=200.0, cut_length=400.0)
+    settings = InteractionSettings()
+    # warm-up: numba compile/cache load, operator of this time step
+    t0 = time.perf_counter()
+    simulate(reduced, vehicle, SPEED, profile, settings, x_front_end=1.0)
+    t_setup = time.perf_counter() - t0
+    times = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        res = simulate(reduced, vehicle, SPEED, profile, settings)
+        times.append(time.perf_counter() - t0)
+    t_prod = min(times)
+    print(
+        f"model: {structure.n_dof} physical DOFs -> {reduced.n_dof} reduced "
+        f"({len(reduced.frequencies)} bridge-zone modes ≤ 400 Hz); built in {t_model:.2f} s"
+    )
+    print(f"operator of the time step + compile/cache load: {t_setup:.2f} s (once per speed)")
+    print(
+        f"product passage: {t_prod:.2f} s (best of 3: "
+        f"{', '.join(f'{t:.2f}' for t in times)}), {res.t.size} steps of "
+        f"{res.dt * 1e3:.3f} ms, {vehicle.n_wheels} wheelsets, {vehicle.n_dof} vehicle DOFs"
+    )
+
+    # alternative rejected: a global modal basis of track + bridge, dense contact coupling
+    n_w = vehicle.n_wheels
+    K = structure.K.toarray() if structure.n_dof < 4000 else None
+    if K is not None:
+        M = structure.M.toarray()
+        t0 = time.perf_counter()
+        w2 = sla.eigh(K, M, eigvals_only=True, subset_by_value=(-np.inf, (2 * np.pi * 400) ** 2))
+        t_eig = time.perf_counter() - t0
+        n_modes = len(w2)
+        phi_c = np.random.default_rng(0).standard_normal((n_w, n_modes))
+        d = np.random.default_rng(1).random(n_modes) + 1.0
+        t0 = time.perf_counter()
+        reps = 200
+        for _ in range(reps):
+            (phi_c / d) @ phi_c.T
+        t_g = (time.perf_counter() - t0) / reps
+        print(
+            f"rejected alternative: {n_modes} modes of the whole track ≤ 400 Hz "
+            f"(eigen-analysis {t_eig:.1f} s); the dense {n_w}×{n_w} contact compliance "
+            f"alone costs {t_g * 1e6:.0f} µs per step = {t_g * res.t.size:.2f} s per passage"
+        )
+
+    if not args.no_reference:
+        t0 = time.perf_counter()
+        ref = reference_simulate(structure, vehicle, SPEED, profile)
+        t_ref = time.perf_counter() - t0
+        print(
+            f"full-FE reference passage: {t_ref:.1f} s -> ratio reference/product "
+            f"{t_ref / t_prod:.1f}"
+        )
+        for name, a, b in [
+            ("peak wheel-rail force", res.wheel_forces, ref.wheel_forces),
+            ("peak deck displacement", res.deck_displacement, ref.deck_displacement),
+            ("peak deck acceleration", res.deck_acceleration, ref.deck_acceleration),
+            ("peak car-body acceleration", res.body_acceleration, ref.body_acceleration),
+        ]:
+            print(
+                f"  {name}: product {np.max(np.abs(a)):.5g}, reference "
+                f"{np.max(np.abs(b)):.5g}, deviation {100 * _peak_dev(a, b):+.3f} %"
+            )
+
+    n = args.study_speeds
+    speeds = tuple(np.linspace(148.0, 400.0, 51)[:: max(1, 51 // n)][:n] / 3.6)
+    st = InteractionStudy(
+        bridge, train=1, speeds=speeds, n_realisations=24, references=False, workers=2
+    )
+    t0 = time.perf_counter()
+    out = run_interaction_study(st)
+    t_study = time.perf_counter() - t0
+    n_pass = len(out.passages)
+    print(
+        f"study slice: {n_pass} passages ({n} speeds × 24 profiles, 2 processes) in "
+        f"{t_study:.0f} s = {t_study / n_pass:.2f} s per passage -> 51 speeds ≈ "
+        f"{t_study / n * 51 / 60:.1f} min (without the reference cases)"
+    )
+
+
+if __name__ == "__main__":
+    main()

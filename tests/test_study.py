@@ -1,0 +1,277 @@
+"""Interaction study, its indices and its command-line entry (issue 3, items 6, 7, 9)."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from solver import vehicle as V  # noqa: N812
+from solver.bridge import Bridge
+from solver.indices import lowpass
+from solver.interaction import InteractionSettings, reduce_structure, simulate
+from solver.irregularity import HIGHER_QUALITY, LOWER_QUALITY
+from solver.study import (
+    InteractionStudy,
+    critical_hslm_train,
+    passage_indices,
+    profile_target,
+    run_interaction_study,
+)
+from solver.track import SlabTrack, build_structure
+from ttbi_excel.casefile import parse_case
+from ttbi_excel.errors import InputError
+
+BRIDGE = Bridge.uniform([20.0], EI=2.4317e10, mass=15000.0, damping=0.01)
+
+
+@pytest.fixture(scope="module")
+def small_study():  # type: ignore[no-untyped-def]
+    """One car, two speeds, three profiles of each quality, serial."""
+    st = InteractionStudy(
+        BRIDGE,
+        train=V.carriage_10dof(),
+        speeds=(200 / 3.6, 300 / 3.6),
+        qualities=(LOWER_QUALITY, HIGHER_QUALITY),
+        n_realisations=3,
+        seed=11,
+        track_length=320.0,
+        settings=InteractionSettings(step_length=0.075),
+        workers=1,
+    )
+    return run_interaction_study(st)
+
+
+def test_study_table_envelope_and_references(small_study) -> None:  # type: ignore[no-untyped-def]
+    """Every passage is one row; the envelope is the maximum over the realisations (a
+    second computation with pandas on the raw rows); the three cases are present; the
+    rougher track unloads the wheels more on average (report 3.1.3: higher quality →
+    smaller ΔQ/Q0), and a smooth rail less than either."""
+    df = small_study.passages
+    assert len(df) == 2 * (3 * 2 * 2 + 1)
+    assert set(df["case"]) == {"bridge", "plain track", "smooth"}
+    env = small_study.envelope()
+    bridge = df[df["case"] == "bridge"]
+    for r in env.to_dict("records"):
+        sel = bridge[(bridge["quality"] == r["quality"]) & (bridge["speed_kmh"] == r["speed_kmh"])]
+        assert r["delta_q_filtered"] == pytest.approx(sel["delta_q_filtered"].max())
+    mean = bridge.groupby("quality")["delta_q_filtered"].mean()
+    assert mean["lower"] > mean["higher"]
+    smooth = df[df["case"] == "smooth"]["delta_q_filtered"].max()
+    assert smooth < bridge["delta_q_filtered"].min()
+    assert all(len(s) == 3 for s in small_study.seeds.values())
+    assert bridge["seed"].str.len().min() > 0
+    names = [c.name for c in small_study.checks()]
+    assert "filtered wheel unloading ΔQ/Q0" in names
+
+
+def test_same_seed_same_numbers(small_study) -> None:  # type: ignore[no-untyped-def]
+    """Reference: the study itself — the same seed reproduces every profile and index."""
+    st = small_study.study
+    one = InteractionStudy(
+        st.bridge,
+        train=st.train,
+        speeds=st.speeds[:1],
+        qualities=st.qualities[:1],
+        n_realisations=1,
+        seed=st.seed,
+        track_length=st.track_length,
+        settings=st.settings,
+        references=False,
+        workers=1,
+    )
+    again = run_interaction_study(one).passages.iloc[0]
+    first = small_study.passages
+    row = first[
+        (first["case"] == "bridge")
+        & (first["quality"] == "lower")
+        & (first["realisation"] == 0)
+        & (first["speed_kmh"] == again["speed_kmh"])
+    ]
+    assert row["delta_q_filtered"].iloc[0] == again["delta_q_filtered"]
+    assert row["seed"].iloc[0] == again["seed"]
+
+
+def test_passage_indices_match_hand_evaluation() -> None:
+    """Reference: ΔQ/Q0 evaluated by hand from the force history over the extraction
+    window of each carriage (report 3.1.4) and the 20 Hz filter."""
+    s = build_structure(BRIDGE, SlabTrack(), track_length=120.0)
+    red = reduce_structure(s, 200.0)
+    veh = V.carriage_10dof()
+    res = simulate(red, veh, 70.0, None, InteractionSettings(step_length=0.075), x_front_end=110.0)
+    xb0, xb1 = s.x_bridge, s.x_bridge + 20.0
+    ind = passage_indices(res, xb0, xb1)
+    car = veh.carriages[0]
+    lo = (xb0 + veh.wheel_offsets[0]) / res.speed
+    hi = (xb1 + car.length + veh.wheel_offsets[-1]) / res.speed
+    m = (res.t >= lo) & (res.t <= hi)
+    Qf = lowpass(res.wheel_forces, res.dt, 20.0)
+    hand = np.max(1 - Qf[:, m].min(axis=1) / res.static_wheel_loads)
+    assert ind.delta_q_filtered == pytest.approx(hand, rel=1e-6)
+    assert math.isfinite(ind.deck_acceleration)
+
+
+def test_profile_target_positions() -> None:
+    """Report 3.1.3: mid-span of one span, of the first of two, of the middle of three."""
+    assert profile_target(Bridge.uniform([20.0], 1e10, 1e4, 0.01), 190.0) == 200.0
+    assert profile_target(Bridge.uniform([20.0, 30.0], 1e10, 1e4, 0.01), 100.0) == 110.0
+    three = Bridge.uniform([20.0, 30.0, 20.0], 1e10, 1e4, 0.01)
+    assert profile_target(three, 100.0) == 135.0
+
+
+def test_bad_study_inputs_are_named() -> None:
+    with pytest.raises(ValueError, match="track_length"):
+        InteractionStudy(BRIDGE, track_length=200.0)
+    with pytest.raises(ValueError, match="HSLM-A number"):
+        InteractionStudy(BRIDGE, train=11)
+    with pytest.raises(ValueError, match=r"speeds\[0\]"):
+        InteractionStudy(BRIDGE, speeds=(-1.0,))
+
+
+def _case(extra: str = "") -> dict[str, object]:
+    import tomllib
+
+    return tomllib.loads(
+        """
+[bridge]
+spans = [20.0]
+EI = 2.4317e10
+mass = 15000
+damping = 0.01
+[analysis]
+trains = ["HSLM-A1", "HSLM-A4"]
+speed_kmh = { min = 200, max = 360, step = 10 }
+line_speed_kmh = 300
+"""
+        + extra
+    )
+
+
+def test_case_file_interaction_section_and_errors() -> None:
+    """The [interaction] section builds the study; bad values are all listed."""
+    case = parse_case(_case('[interaction]\ntrain = "HSLM-A3"\nrealisations = 5\n'), "c.toml")
+    assert case.interaction is not None
+    st = case.interaction.study(case.check.bridge, 3)
+    assert st.n_realisations == 5 and len(st.speeds) == 51
+    assert abs(st.speeds[0] * 3.6 - 148.0) < 1e-9 and abs(st.speeds[-1] * 3.6 - 400.0) < 1e-6
+    with pytest.raises(InputError) as e:
+        parse_case(
+            _case(
+                '[interaction]\ntrain = "TGV"\nqualities = ["medium"]\nrealisations = 0\n'
+                "speed_kmh = { min = 300, max = 200 }\nwhatever = 1\n"
+            ),
+            "c.toml",
+        )
+    text = str(e.value)
+    for field in ("[interaction] train", "qualities[0]", "realisations", "speed_kmh", "whatever"):
+        assert field in text
+
+
+def test_critical_train_is_the_one_with_the_largest_acceleration() -> None:
+    """Reference: the moving-force sweep's own envelope (argmax over trains)."""
+    from solver.analysis import run_eurocode_check
+
+    case = parse_case(_case(), "c.toml")
+    res = run_eurocode_check(case.check)
+    best = int(np.nanargmax(np.nanmax(res.sweep.max_acceleration, axis=(1, 2))))
+    assert critical_hslm_train(res) == int(res.sweep.train_names[best][6:])
+
+
+def test_cli_check_with_interaction_json(tmp_path: Path) -> None:
+    """``ttbi check CASE --json`` with [interaction]: indices per speed in the output."""
+    text = Path(tmp_path / "c.toml")
+    text.write_text(
+        """
+[bridge]
+spans = [20.0]
+EI = 2.4317e10
+mass = 15000
+damping = 0.01
+[analysis]
+trains = ["HSLM-A1"]
+speed_kmh = { min = 250, max = 300, step = 25 }
+line_speed_kmh = 250
+[interaction]
+train = "critical"
+speed_kmh = [280.0]
+realisations = 1
+references = false
+step_length = 0.075
+workers = 1
+""",
+        encoding="utf-8",
+    )
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "ttbi_excel.cli",
+            "check",
+            str(text),
+            "--json",
+            "-q",
+            "-o",
+            str(tmp_path / "out"),
+        ],
+        capture_output=True,
+        text=True,
+        check=False,
+        timeout=600,
+    )
+    assert out.returncode == 0, out.stderr
+    data = json.loads(out.stdout)
+    inter = data["interaction"]
+    assert inter["train"].startswith("HSLM-A1")
+    rec = inter["indices"][0]
+    assert rec["speed_kmh"] == pytest.approx(280.0)
+    for key in (
+        "delta_q_filtered",
+        "delta_q_unfiltered",
+        "contact_loss_duration",
+        "car_body_acceleration",
+        "deck_acceleration",
+    ):
+        assert isinstance(rec[key], float)
+    assert {c["name"] for c in inter["checks"]} >= {"duration of contact loss"}
+    assert (tmp_path / "out" / "interaction_envelope.csv").is_file()
+
+
+def test_plain_track_behaves_as_the_report_describes() -> None:
+    """Reference: the KTH report 3.1.3 (plain track, no bridge): with the lower track
+    quality the unfiltered wheel unloading grows with speed towards contact loss while
+    the filtered unloading stays far below 0.6 and any contact loss far below 15 ms; the
+    car body sees about 1 m/s² on the lower and about 0.5 m/s² on the higher quality."""
+    from solver.irregularity import GERMAN_LOW, realisations
+
+    s = build_structure(None, SlabTrack(), track_length=300.0)
+    red = reduce_structure(s)
+    veh = V.carriage_10dof()
+    out: dict[str, list[tuple[float, float, float, float]]] = {}
+    for q in (LOWER_QUALITY, HIGHER_QUALITY):
+        profs = realisations(GERMAN_LOW, q, 3, 5, x_target=150.0, cut_length=300.0)
+        rows = []
+        for v in (200.0, 300.0, 400.0):
+            per = [
+                passage_indices(simulate(red, veh, v / 3.6, p, x_front_end=250.0), 140.0, 160.0)
+                for p in profs
+            ]
+            rows.append(
+                (
+                    max(i.delta_q_filtered for i in per),
+                    max(i.delta_q_unfiltered for i in per),
+                    max(i.contact_loss_duration for i in per),
+                    max(i.car_body_acceleration for i in per),
+                )
+            )
+        out[q.name] = rows
+    low, high = np.array(out["lower"]), np.array(out["higher"])
+    assert low[0, 1] < low[1, 1] < low[2, 1]  # unfiltered unloading grows with speed
+    assert low[2, 1] > 0.8  # close to (or at) loss of contact at the top speed
+    assert np.all(low[:, 0] < 0.4) and np.all(low[:, 2] < 0.015)
+    assert np.all(high[:, 1] < 0.6 * low[:, 1])
+    assert 0.7 < low[1, 3] < 2.0 and 0.3 < high[1, 3] < 0.8
