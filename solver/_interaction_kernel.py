@@ -212,6 +212,9 @@ def run_kernel(  # type: ignore[no-untyped-def]
     wlo = np.zeros(nw, dtype=np.int64)
     whi = np.zeros(nw, dtype=np.int64)
     gmin = np.zeros(nw, dtype=np.int64)
+    cur_el = -np.ones(nw, dtype=np.int64)
+    Acoef = np.zeros((nw, m, 4))
+    Vbuf = np.zeros((nw, 4, n))
     mw = np.zeros(nw, dtype=np.int64)
     gmax = np.zeros(nw, dtype=np.int64)
     wbuf = np.zeros((nw, n))  # the column K̂s⁻¹ g_j of each wheel (window only is valid)
@@ -275,55 +278,76 @@ def run_kernel(  # type: ignore[no-untyped-def]
                 Nw[i, 2] = 3.0 * s * s - 2.0 * s * s * s
                 Nw[i, 3] = h * (-s * s + s * s * s)
                 on[i] = True
-                lo = n
-                hi = 0
-                mk = 0
-                while mk < m and el_gen[e, mk] >= 0:
-                    mk += 1
-                mw[i] = mk
-                for k in range(mk):
-                    g = el_gen[e, k]
-                    gen[i, k] = g
-                    c = 0.0
-                    if g >= 0:
-                        for d in range(4):
-                            c += Nw[i, d] * el_map[e, d, k]
+                if e != cur_el[i]:
+                    # entering element e: its coupling is cubic in s, c_k(s) = Σ_p A[k,p] s^p,
+                    # so the column K̂⁻¹ g(s) = Σ_p s^p V_p with V_p built once per element
+                    cur_el[i] = e
+                    mk = 0
+                    while mk < m and el_gen[e, mk] >= 0:
+                        mk += 1
+                    mw[i] = mk
+                    lo = n
+                    hi = 0
+                    gmin[i] = n
+                    gmax[i] = -1
+                    for k in range(mk):
+                        g = el_gen[e, k]
+                        gen[i, k] = g
+                        t0_ = el_map[e, 0, k]
+                        t1_ = el_map[e, 1, k]
+                        t2_ = el_map[e, 2, k]
+                        t3_ = el_map[e, 3, k]
+                        Acoef[i, k, 0] = t0_
+                        Acoef[i, k, 1] = h * t1_
+                        Acoef[i, k, 2] = -3.0 * t0_ - 2.0 * h * t1_ + 3.0 * t2_ - h * t3_
+                        Acoef[i, k, 3] = 2.0 * t0_ + h * t1_ - 2.0 * t2_ + h * t3_
                         if col_lo[g] < lo:
                             lo = col_lo[g]
                         if col_lo[g] + col_len[g] > hi:
                             hi = col_lo[g] + col_len[g]
-                    coef[i, k] = c
-                for d in range(4):
-                    res_i[i, d] = el_res[e, d]
-                wlo[i] = lo
-                whi[i] = hi
-                gmin[i] = n
-                gmax[i] = -1
-                for k in range(mw[i]):
-                    g = gen[i, k]
-                    if g >= 0:
                         if g < gmin[i]:
                             gmin[i] = g
                         if g > gmax[i]:
                             gmax[i] = g
-                for j in range(lo, hi):
-                    wbuf[i, j] = 0.0
-                for k in range(mw[i]):
-                    g = gen[i, k]
-                    if g < 0 or coef[i, k] == 0.0:
-                        continue
-                    c = coef[i, k]
-                    p0 = col_ptr[g]
-                    l0 = col_lo[g]
-                    for j in range(col_len[g]):
-                        wbuf[i, l0 + j] += c * col_val[p0 + j]
+                    for d in range(4):
+                        res_i[i, d] = el_res[e, d]
+                    wlo[i] = lo
+                    whi[i] = hi
+                    for pp in range(4):
+                        for j in range(lo, hi):
+                            Vbuf[i, pp, j] = 0.0
+                    for k in range(mk):
+                        g = gen[i, k]
+                        p0 = col_ptr[g]
+                        l0 = col_lo[g]
+                        for pp in range(4):
+                            c = Acoef[i, k, pp]
+                            if c == 0.0:
+                                continue
+                            for j in range(col_len[g]):
+                                Vbuf[i, pp, l0 + j] += c * col_val[p0 + j]
+                s2 = s * s
+                s3 = s2 * s
                 u = 0.0
                 for k in range(mw[i]):
-                    g = gen[i, k]
-                    if g >= 0:
-                        u += coef[i, k] * y[g]
+                    c = (
+                        Acoef[i, k, 0]
+                        + Acoef[i, k, 1] * s
+                        + Acoef[i, k, 2] * s2
+                        + (Acoef[i, k, 3] * s3)
+                    )
+                    coef[i, k] = c
+                    u += c * y[gen[i, k]]
                 ur0[i] = u
+                for j in range(wlo[i], whi[i]):
+                    wbuf[i, j] = (
+                        Vbuf[i, 0, j]
+                        + s * Vbuf[i, 1, j]
+                        + s2 * Vbuf[i, 2, j]
+                        + (s3 * Vbuf[i, 3, j])
+                    )
             else:
+                cur_el[i] = -1
                 ur0[i] = 0.0
         # ---- compliance matrix G = Gv + Gs + R
         for i in range(nw):
