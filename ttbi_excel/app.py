@@ -81,7 +81,7 @@ class RunOutcome:
 def versions() -> dict[str, str]:
     """Versions of ttbi, Python and the numerical and workbook libraries."""
     out = {}
-    for pkg in ("ttbi", "numpy", "scipy", "pandas", "numba", "openpyxl"):
+    for pkg in ("ttbi", "numpy", "scipy", "pandas", "numba", "openpyxl", "xlwings"):
         try:
             out[pkg] = version(pkg)
         except PackageNotFoundError:
@@ -172,9 +172,9 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
                                 "shown in the workbook"))
     port.set_page_header(
         sc.SHEET_REPORT,
-        f"ttbi — {case.name}",
-        conv.report.get("reference", ""),
-        f"{info.stamp} · ttbi {info.ttbi}",
+        wr.header_text(f"ttbi — {case.name}"),
+        wr.header_text(conv.report.get("reference", "")),
+        wr.header_text(f"{info.stamp} · ttbi {info.ttbi}"),
     )
     verdict = "PASS" if result.passed else "FAIL"
     n_fail = sum(not c.passed for c in result.checks)
@@ -229,6 +229,8 @@ def run_file(
             )
     port = OpenpyxlPort.open(src)
     outcome = run_workbook(port, progress)
+    if outcome.ok and outcome.conversion.case is not None:
+        port.wb.properties.title = f"ttbi results — {outcome.conversion.case.name}"
     if outcome.ok or in_place:
         return outcome, port.save(target)
     return outcome, None

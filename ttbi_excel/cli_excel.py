@@ -7,6 +7,8 @@
                                                      run a workbook headless
     ttbi report OUT.xlsx [--pdf [PDF]] [--sheets S,…] [--csv DIR] [--md FILE]
                                                      PDF (LibreOffice), CSV and Markdown
+    ttbi excel build-addin [OUT] [--interpreter PY]  the ribbon add-in ttbi_excel.addin.xlam
+    ttbi excel install [--interpreter PY]            build and install it (Windows + Excel)
 
 Exit codes as for the other commands (docs/cli.md): 0 done, 1 a check fails with
 ``--strict``, 2 input problems (every problem listed with its ``Sheet!Cell``) or usage,
@@ -142,8 +144,45 @@ def cmd_report(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def cmd_build_addin(args: argparse.Namespace) -> int:
+    """``ttbi excel build-addin [OUT]``: the ribbon add-in from the installed xlwings."""
+    from ttbi_excel.addin import AddinError, build_addin
+
+    try:
+        built = build_addin(args.out, args.interpreter)
+    except AddinError as exc:
+        print(f"ttbi excel build-addin: {exc}", file=sys.stderr)
+        return EXIT_INPUT
+    print(f"ttbi add-in written to {built.path}")
+    print(f"  built from : {built.source} (xlwings {built.xlwings_version}; VBA unchanged)")
+    print("  ribbon     : tab 'ttbi' ▸ button 'Run check' → RibbonMyAddin.RunMain")
+    print(f"  runs       : RunPython \"{built.command}\" on the active workbook")
+    if built.interpreter:
+        print(f"  interpreter: {built.interpreter} (add-in sheet myaddin.conf; UDF Modules = "
+              "ttbi_excel.udfs)")
+    else:
+        print("  interpreter: from xlwings' configuration (%USERPROFILE%\\.myaddin\\"
+              "myaddin.conf), or give --interpreter")
+    print(f"Install on Windows: ttbi excel install, or xlwings addin install -f {built.path.name}")
+    return EXIT_OK
+
+
+def cmd_install(args: argparse.Namespace) -> int:
+    """``ttbi excel install``: build the add-in and install it into Excel (Windows)."""
+    from ttbi_excel.addin import AddinError, install_addin
+
+    try:
+        path = install_addin(args.interpreter)
+    except AddinError as exc:
+        print(f"ttbi excel install: {exc}", file=sys.stderr)
+        return EXIT_INPUT
+    print(f"ttbi add-in installed into Excel (from {path}); restart Excel and use the "
+          "'ttbi' ribbon tab")
+    return EXIT_OK
+
+
 def register(sub: Any) -> None:
-    """Add ``template``, ``run`` and ``report`` to the ``ttbi`` subparsers."""
+    """Add ``template``, ``run``, ``report`` and ``excel`` to the ``ttbi`` subparsers."""
     p = sub.add_parser("template", help="write a fresh ttbi workbook template (.xlsx)")
     p.add_argument("out", help="file to write, e.g. my_bridge.xlsx")
     p.add_argument("--force", action="store_true", help="overwrite an existing file")
@@ -167,3 +206,18 @@ def register(sub: Any) -> None:
     p.add_argument("--csv", metavar="DIR", help="write the report tables as CSV files")
     p.add_argument("--md", metavar="FILE", help="write the report tables as Markdown")
     p.set_defaults(func=cmd_report)
+
+    p = sub.add_parser("excel", help="the Excel add-in: build-addin, install")
+    xsub = p.add_subparsers(dest="excel_command", required=True, metavar="ACTION")
+    q = xsub.add_parser("build-addin", help="build the ttbi ribbon add-in from the installed "
+                        "xlwings' ribbon add-in")
+    q.add_argument("out", nargs="?", default=None,
+                   help="directory, or a path ending in ttbi_excel.addin.xlam (default: here)")
+    q.add_argument("--interpreter", metavar="PY", help="Python for the button, written into "
+                   "the add-in's configuration sheet (e.g. a venv's pythonw.exe)")
+    q.set_defaults(func=cmd_build_addin)
+    q = xsub.add_parser("install", help="build the add-in and install it into Excel "
+                        "(Windows only)")
+    q.add_argument("--interpreter", metavar="PY",
+                   help="Python for the button (default: this one, pythonw.exe)")
+    q.set_defaults(func=cmd_install)

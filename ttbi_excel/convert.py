@@ -180,6 +180,11 @@ def show(v: sc.CellValue) -> str:
     return repr(v)
 
 
+def _g(x: float) -> str:
+    """A bound as text: integers in full (2147483647), others as ``:g``."""
+    return str(int(x)) if float(x).is_integer() else f"{x:g}"
+
+
 def _blank(v: sc.CellValue) -> bool:
     return v is None or (isinstance(v, str) and not v.strip())
 
@@ -294,9 +299,9 @@ class _Builder:
         if not ok:
             rng = []
             if s.minimum is not None:
-                rng.append(f"{'>' if s.min_open else '>='} {s.minimum:g}")
+                rng.append(f"{'>' if s.min_open else '>='} {_g(s.minimum)}")
             if s.maximum is not None:
-                rng.append(f"<= {s.maximum:g}")
+                rng.append(f"<= {_g(s.maximum)}")
             what = "an integer" if kind == "integer" else "a number"
             self.err(f.where, v, f"{what} {' and '.join(rng)} [{s.unit}] ({s.label})".replace(
                 "  ", " "))
@@ -575,9 +580,25 @@ class _Builder:
         for key, name in (("min", "in_speed_min"), ("max", "in_speed_max"),
                           ("step", "in_speed_step")):
             self.put(sp, key, name, f"[analysis] speed_kmh {key}")
+        # checked here too: the case-file parser skips the speed range when the line speed
+        # is wrong, and an engineer should see every problem at once
+        for name in ("in_line_speed", "in_speed_min", "in_speed_max", "in_speed_step"):
+            f = self.fv(name)
+            v = None if f is None else _text_value(f.value)
+            if f is not None and v is not None and not (isinstance(v, int | float)
+                                                        and _is_num(v) and v > 0):
+                self.msgs.append(Message("ERROR", f.where, show(v), "a number > 0 [km/h]",
+                                         f.spec.case_key or ""))
         lo, hi = self.fv("in_speed_min"), self.fv("in_speed_max")
         if lo is not None and hi is not None:
-            self.locs["[analysis] speed_kmh"] = Loc(f"{lo.where}:{hi.ref.local}")
+            where = f"{lo.where}:{hi.ref.local}"
+            self.locs["[analysis] speed_kmh"] = Loc(where)
+            v_lo, v_hi = _text_value(lo.value), _text_value(hi.value)
+            if (isinstance(v_lo, int | float) and isinstance(v_hi, int | float)
+                    and _is_num(v_lo) and _is_num(v_hi) and v_hi < v_lo):
+                shown = f"(min = {float(v_lo):g}, max = {float(v_hi):g})"
+                self.msgs.append(Message("ERROR", where, shown, "max >= min (the speed range "
+                                         "is upside down or empty)", "[analysis] speed_kmh"))
         a["speed_kmh"] = sp
         self.put(a, "refine", "in_refine", "[analysis] refine")
         self.put(a, "f_max", "in_f_max", "[analysis] f_max")
@@ -773,6 +794,7 @@ def convert_inputs(inp: WorkbookInput) -> Conversion:
     structural = [Message("ERROR", p.where, p.value, p.expected) for p in inp.problems]
     own = [m for m in bld.msgs if m.level == "ERROR"]
     reported = [r for m in own if (r := parse_ref(m.where)) is not None]
+    own_cells = {m.where for m in own}
     unreadable = [r for w in inp.unreadable if (r := parse_ref(w)) is not None]
     case: Case | None = None
     parsed: list[Message] = []
@@ -781,7 +803,8 @@ def convert_inputs(inp: WorkbookInput) -> Conversion:
     except InputError as exc:
         for p in exc.problems:
             msg = translate(p, bld.locs, inp.label)
-            if _inside(msg.where, unreadable) or _contains_reported(msg.where, reported):
+            if (_inside(msg.where, unreadable) or _contains_reported(msg.where, reported)
+                    or msg.where in own_cells):
                 continue
             parsed.append(msg)
     seen: set[tuple[str, str, str]] = set()

@@ -7,8 +7,9 @@ parsing, validation, unit conversion and formatting decisions live in shared cod
 adapters cannot drift apart:
 
 - :class:`OpenpyxlPort` — files (CLI, CI, batch), this module;
-- ``XlwingsPort`` — a live Excel session (``ttbi_excel.xlwings_port``), a thin adapter with
-  the same methods over ``book.names``, ``sheet.range(ref).value`` and ``clear_contents``.
+- :class:`~ttbi_excel.addin.XlwingsPort` — a live Excel session (the ribbon button), a thin
+  adapter with the same methods over ``book.names``, ``sheet.range(ref).value`` and
+  ``clear_contents``.
 
 Cell values are ``str | int | float | bool | datetime | None`` (``None`` = empty cell).
 """

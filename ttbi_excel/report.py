@@ -33,10 +33,11 @@ class LibreOfficeError(RuntimeError):
 
 
 def find_soffice() -> str | None:
-    """Path of the LibreOffice executable, or None when it is not installed."""
+    """Path of the LibreOffice executable (``$TTBI_SOFFICE``, else ``soffice`` or
+    ``libreoffice`` on PATH), or None when it is not installed."""
     env = os.environ.get("TTBI_SOFFICE")
     if env:
-        return env
+        return shutil.which(env)
     for name in SOFFICE_NAMES:
         path = shutil.which(name)
         if path:
@@ -138,7 +139,12 @@ def export_pdf(
     if unknown:
         raise ValueError(f"sheets {unknown!r}: expected sheets of the workbook {wb.sheetnames}")
     for ws in wb.worksheets:
-        ws.sheet_state = "visible" if ws.title in sheets else "hidden"
+        if ws.title in sheets:
+            ws.sheet_state = "visible"
+        else:
+            # LibreOffice prints a hidden sheet that has a print area: drop it too
+            ws.sheet_state = "hidden"
+            ws.print_area = None
     wb.active = wb.sheetnames.index(sheets[0])
     with tempfile.TemporaryDirectory(prefix="ttbi-pdf-") as tmp:
         copy = Path(tmp) / src.name

@@ -835,9 +835,12 @@ PREVIEWS: tuple[Preview, ...] = (
             "Preview: the highest speed the run will use.", "0.0"),
     Preview(SHEET_ANALYSIS, input_field("in_speed_step").row, "Number of speeds", "-",
             '=IF(AND(ISNUMBER({in_speed_min}),ISNUMBER({in_speed_step}),'
-            'ISNUMBER(H{max_row})),IF({in_speed_step}>0,'
-            'FLOOR(((H{max_row})-{in_speed_min})/{in_speed_step}+1E-9,1)+1,""),"")',
-            "Preview: speeds of the grid before the refinement.", "0"),
+            'ISNUMBER(H{max_row})),IF(AND({in_speed_step}>0,H{max_row}>={in_speed_min}),'
+            'FLOOR((H{max_row}-{in_speed_min})/{in_speed_step}+1E-9,1)+1'
+            '+IF(H{max_row}-({in_speed_min}+FLOOR((H{max_row}-{in_speed_min})/{in_speed_step}'
+            '+1E-9,1)*{in_speed_step})>1E-9*MAX(H{max_row},1),1,0),""),"")',
+            "Preview: speeds of the grid before the refinement (the highest speed is "
+            "added when the step does not reach it).", "0"),
     Preview(SHEET_LIMITS, input_field("in_acc_limit").row, "Limit used", "m/s²",
             '=IF(ISNUMBER({in_acc_limit}),{in_acc_limit},'
             'IF({in_track_type}="ballasted",3.5,5))',
@@ -1016,6 +1019,8 @@ REPORT_CHECKS = ResultBlock(
     (36, 5, 8, 8, 6, 6, 9, 11, 8, 7),
 )
 REPORT_CHARTS_ROW = 35
+REPORT_PAGE_BREAK = REPORT_CHARTS_ROW + 18
+"""Last row of the Report's first printed page (the second chart starts page 2)."""
 REPORT_NOTES = ResultBlock(
     "out_report_notes", SHEET_REPORT, 74, 2, 20, ("Notes and warnings",),
 )
@@ -1128,12 +1133,17 @@ CHARTS: tuple[ChartSpec, ...] = (
               (("car body", INTERACTION.name, 0, INTERACTION.name, 7, TRAIN_COLOURS[0]),
                ("limit", INTERACTION.name, 0, INTERACTION.name, 8, LIMIT_COLOUR)),
               width=12.0),
+    ChartSpec(SHEET_INTERACTION, "T5", "Deck acceleration (20 Hz) against speed",
+              "Speed [km/h]", "Acceleration [m/s²]",
+              (("deck, 20 Hz", INTERACTION.name, 0, INTERACTION.name, 9, TRAIN_COLOURS[0]),
+               ("limit", INTERACTION.name, 0, INTERACTION.name, 10, LIMIT_COLOUR)),
+              width=12.0),
     ChartSpec(SHEET_REPORT, f"B{REPORT_CHARTS_ROW}", "Deck acceleration against speed",
               "Speed [km/h]", "Max deck acceleration [m/s²]",
               (*_train_series(1),
                ("limit", ACC_LIMIT_LINE.name, 0, ACC_LIMIT_LINE.name, 1, LIMIT_COLOUR)),
               width=17.5, height=9.0),
-    ChartSpec(SHEET_REPORT, f"B{REPORT_CHARTS_ROW + 19}", "Deck displacement against speed",
+    ChartSpec(SHEET_REPORT, f"B{REPORT_PAGE_BREAK + 1}", "Deck displacement against speed",
               "Speed [km/h]", "Max deck displacement [mm]",
               (*_train_series(2),
                ("comfort limit", DISP_LIMIT_LINE.name, 0, DISP_LIMIT_LINE.name, 1,

@@ -22,11 +22,13 @@ from openpyxl import Workbook
 from openpyxl.chart import Reference, ScatterChart, Series
 from openpyxl.chart.data_source import StrRef
 from openpyxl.chart.series import SeriesLabel
+from openpyxl.comments import Comment
 from openpyxl.formatting.rule import CellIsRule
 from openpyxl.styles import Alignment, Border, Font, PatternFill, Protection, Side
 from openpyxl.workbook.defined_name import DefinedName
 from openpyxl.worksheet.datavalidation import DataValidation
 from openpyxl.worksheet.header_footer import HeaderFooterItem
+from openpyxl.worksheet.pagebreak import Break
 from openpyxl.worksheet.properties import PageSetupProperties
 from openpyxl.worksheet.worksheet import Worksheet
 
@@ -69,10 +71,12 @@ WORKFLOW = (
      "interaction settings (realisations, track quality, seed)."),
     ("6.", "Limits", "deck acceleration limit, running-safety limits and the EN 1990 "
      "Figure A2.3 comfort table (editable; curves above 220 km/h are provisional)."),
-    ("7.", "Run", "in Excel: the ttbi add-in's Run button. Without Excel: "
-     "ttbi run THIS.xlsx (writes THIS_results.xlsx; this file is not changed)."),
+    ("7.", "Run", "in Excel: ribbon tab ttbi ▸ Run check (the add-in: ttbi excel install); "
+     "progress shows in the status bar. Without Excel: ttbi run THIS.xlsx (writes "
+     "THIS_results.xlsx; this file is not changed)."),
     ("8.", "Read", "Messages (problems, warnings) → Summary (PASS/FAIL of every check) → "
-     "Envelopes, Modes, Interaction (charts against speed) → Report (printable) → Log."),
+     "Envelopes, Modes, Interaction (charts against speed) → Report (printable; PDF: ttbi "
+     "report THIS_results.xlsx --pdf) → Log."),
 )
 
 
@@ -152,6 +156,13 @@ def _validation(
     return DataValidation(**kw)
 
 
+def _comment(text: str) -> Comment:
+    c = Comment(text, "ttbi")
+    c.width = 260
+    c.height = 90
+    return c
+
+
 def _field_prompt(unit: str, default_text: str, description: str) -> str:
     u = f" [{unit}]" if unit else ""
     return f"{description}{u} Default: {default_text}."
@@ -173,7 +184,7 @@ def _input_sheet(ws: Worksheet, fields: Sequence[sc.InputField], heads: Sequence
         c.border = BOX
         c.protection = UNLOCKED
         c.number_format = "@" if f.kind == "text" else f.number_format
-        ws.cell(f.row, 4, f.unit or None).font = F_NOTE
+        ws.cell(f.row, 4, f.unit or "–").font = F_NOTE
         ws.cell(f.row, 5, f.default_text).font = F_NOTE
         ws.cell(f.row, 6, f.description).font = F_NOTE
         dv = _validation(f.kind, f.choices, f.minimum, f.maximum, f.min_open, f.label,
@@ -197,6 +208,7 @@ def _table(ws: Worksheet, t: sc.InputTable, names: dict[str, str]) -> None:
         h.font = F_BOLD
         h.fill = FILL_HEAD
         h.alignment = Alignment(wrap_text=True, vertical="top")
+        h.comment = _comment(f"{col.header}: {col.description}")
         ws.cell(t.top + 3, cc, col.unit or "–").font = F_NOTE
         d = ws.cell(t.top + 4, cc, col.default_text)
         d.font = F_NOTE
@@ -428,6 +440,7 @@ def _results(wb: Workbook, names: dict[str, str]) -> None:
               "Deck envelope: largest values over trains and speeds at each deck point", F_HEAD)
     ws.column_dimensions["A"].width = 2
     ws.column_dimensions["B"].width = 2
+    _print_setup(ws, f"A1:{cell(sc.ENV_TOP - 2, 22)}")  # the two charts
     # Modes
     ws = wb[sc.SHEET_MODES]
     _title(ws, "Modes", "Natural frequencies and damping; mode shapes scaled to a unit "
@@ -435,6 +448,7 @@ def _results(wb: Workbook, names: dict[str, str]) -> None:
     _block(ws, sc.MODES, names)
     _block(ws, sc.MODE_SHAPES, names)
     ws.column_dimensions["A"].width = 2
+    _print_setup(ws, f"A1:{cell(sc.MODES.ref.row + 30, sc.MODE_SHAPES.ref.last_col + 2)}")
     # Interaction
     ws = wb[sc.SHEET_INTERACTION]
     _title(ws, "Interaction: running safety and comfort against speed",
@@ -443,6 +457,9 @@ def _results(wb: Workbook, names: dict[str, str]) -> None:
     names[sc.INTERACTION_STATUS_NAME] = _abs(sc.INTERACTION_STATUS)
     _block(ws, sc.INTERACTION, names)
     ws.column_dimensions["A"].width = 2
+    for col in range(sc.INTERACTION.ref.last_col + 1, 27):  # room for the charts
+        ws.column_dimensions[cell(1, col)[:-1]].width = 12
+    _print_setup(ws, f"A1:{cell(sc.INTERACTION.ref.row + 40, 26)}")
     # Report
     ws = wb[sc.SHEET_REPORT]
     for b in (sc.REPORT_TITLE, sc.REPORT_INFO, sc.REPORT_CHECKS, sc.REPORT_NOTES):
@@ -462,6 +479,7 @@ def _results(wb: Workbook, names: dict[str, str]) -> None:
     ws.page_setup.fitToHeight = 0
     _fit_page(ws)
     ws.print_title_rows = "1:3"
+    ws.row_breaks.append(Break(id=sc.REPORT_PAGE_BREAK))
     ws.print_area = f"A1:{cell(sc.REPORT_NOTES.ref.last_row, 12)}"
     ws.page_margins.top = 0.8
     ws.page_margins.bottom = 0.7
@@ -478,6 +496,7 @@ def _results(wb: Workbook, names: dict[str, str]) -> None:
     _block(ws, sc.LOG, names)
     _block(ws, sc.CASE_TEXT, names)
     ws.column_dimensions["A"].width = 2
+    _print_setup(ws, f"A1:{cell(sc.LOG.ref.last_row, sc.LOG.ref.last_col)}")
 
 
 def _series_ref(wb: Workbook, block: str, j: int) -> Reference:
@@ -629,11 +648,26 @@ def fingerprint(wb: Workbook) -> dict[str, Any]:
             ),
             "conditional": sorted(cfs),
             "charts": charts,
+            "comments": sorted((cc.coordinate, cc.comment.text) for cc in ws._cells.values()
+                               if cc.comment is not None),
             "print_area": ws.print_area,
+            "print_titles": ws.print_title_rows,
+            "row_breaks": [b.id for b in ws.row_breaks.brk],
+            "header": _hf_text(ws),
             "orientation": ws.page_setup.orientation,
             "widths": {k: d.width for k, d in sorted(ws.column_dimensions.items()) if d.width},
         }
     return out
+
+
+def _hf_text(ws: Worksheet) -> tuple[str | None, ...]:
+    parts: list[str | None] = []
+    for item in (ws.oddHeader, ws.oddFooter):
+        if item is None:
+            parts += [None, None, None]
+            continue
+        parts += [item.left.text, item.center.text, item.right.text]
+    return tuple(parts)
 
 
 def write_template(path: str | Path = DEFAULT_PATH) -> Path:

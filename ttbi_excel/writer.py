@@ -93,6 +93,11 @@ def cell_value(v: Any) -> sc.CellValue:
     return " " + s if s.startswith(("=", "+", "@")) else s
 
 
+def header_text(text: str) -> str:
+    """Text for a printed page header: ``&`` doubled (Excel reads ``&x`` as a code)."""
+    return text.replace("&", "&&")
+
+
 def _rows(data: Iterable[Sequence[Any]]) -> Rows:
     return [[cell_value(v) for v in r] for r in data]
 
@@ -351,15 +356,37 @@ def mode_rows(result: EurocodeCheckResult) -> tuple[Rows, Rows]:
 
 # ----------------------------------------------------------------------------- interaction
 def interaction_blocks(conv: Conversion, result: object | None = None) -> tuple[str, Rows]:
-    """Status text and rows of the Interaction sheet.
+    """Status text and rows of the Interaction sheet — **the seam of the interaction solver**.
 
-    The interaction solver (issue 3) does not exist yet: the status says so when the method
-    asks for it, and the block stays empty. When it lands, ``result`` carries the indices
-    against speed and this function fills the columns of
-    :data:`ttbi_excel.schema.INTERACTION` (speed, ΔQ/Q0 20 Hz and limit, ΔQ/Q0 unfiltered and
-    limit, contact loss [ms] and limit, car-body acceleration and limit, deck acceleration
-    20 Hz and limit).
+    The interaction solver (issue 3) is not available yet: the status says so when the
+    method asks for it, and the block stays empty (no index is ever made up). When it
+    lands, ``result`` carries the indices against speed and this function — the only place
+    that turns interaction results into workbook rows — fills the columns of
+    :data:`ttbi_excel.schema.INTERACTION`, one row per speed: speed [km/h], ΔQ/Q0 20 Hz and
+    its limit [-], ΔQ/Q0 unfiltered and its limit [-], contact loss and its limit [ms],
+    car-body acceleration and its limit [m/s²], deck acceleration 20 Hz and its limit
+    [m/s²]. The four interaction charts and the running-safety rows of the Summary already
+    point at that block; :func:`result_blocks` passes ``result`` through.
+
+    Parameters
+    ----------
+    conv : Conversion
+        The converted inputs (method, realisations, track quality, seed, limits).
+    result : object, optional
+        The interaction result; None until issue 3 lands.
+
+    Returns
+    -------
+    status : str
+        Text of the Interaction sheet's status cell.
+    rows : list of list
+        Rows of the Interaction block (empty without a result).
     """
+    if result is not None:
+        raise NotImplementedError(
+            "interaction results cannot be written yet: fill writer.interaction_blocks when "
+            "the interaction solver (issue 3) lands"
+        )
     it = conv.interaction
     if it is None or not it.requested:
         return "not requested (Analysis ▸ Method = Eurocode moving force)", []
@@ -501,9 +528,13 @@ def cell_anchor(ref: Ref) -> str:
 
 
 def result_blocks(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
-                  messages: Sequence[Message], notes: Sequence[str]
+                  messages: Sequence[Message], notes: Sequence[str],
+                  interaction: object | None = None,
                   ) -> tuple[dict[str, Rows], dict[str, sc.CellValue], list[str]]:
     """Every result block of a completed run, built in memory before anything is written.
+
+    ``interaction`` is the interaction result, handed to :func:`interaction_blocks` (None
+    until the interaction solver lands).
 
     Returns
     -------
@@ -517,7 +548,7 @@ def result_blocks(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
     env, env_names, warnings = envelope_rows(result)
     acc_line, disp_line = limit_lines(result)
     modes, shapes = mode_rows(result)
-    int_status, int_rows = interaction_blocks(conv)
+    int_status, int_rows = interaction_blocks(conv, interaction)
     blocks: dict[str, Rows] = {
         sc.SUMMARY_INFO.name: summary_info_rows(conv, result, info),
         sc.CHECKS.name: check_rows(conv, result),
