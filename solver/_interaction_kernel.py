@@ -114,6 +114,24 @@ def _chol_solve(A, b, n):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True)
+def _band_solve(ab, b, x):  # type: ignore[no-untyped-def]
+    """Solve ``A x = b`` with ``A = Uᵀ U`` and U upper banded as from
+    ``scipy.linalg.cholesky_banded`` (``U[i, j] = ab[u + i - j, j]``)."""
+    u = ab.shape[0] - 1
+    n = b.shape[0]
+    for j in range(n):
+        acc = b[j]
+        for i in range(max(0, j - u), j):
+            acc -= ab[u + i - j, j] * x[i]
+        x[j] = acc / ab[u, j]
+    for i in range(n - 1, -1, -1):
+        acc = x[i]
+        for j in range(i + 1, min(n, i + u + 1)):
+            acc -= ab[u + i - j, j] * x[j]
+        x[i] = acc / ab[u, i]
+
+
+@njit(cache=True)
 def _csr_matvec_add(p, idx, val, x, alpha, out):  # type: ignore[no-untyped-def]
     n = out.shape[0]
     for i in range(n):
@@ -137,11 +155,9 @@ def run_kernel(  # type: ignore[no-untyped-def]
     el_map,
     el_res,
     # structure
-    Mp,
-    Mi,
+    Sp,
+    Si,
     Mx,
-    Cp,
-    Ci,
     Cx,
     Lp,
     Li,
@@ -165,7 +181,8 @@ def run_kernel(  # type: ignore[no-untyped-def]
     Cvp,
     Cvi,
     Cvx,
-    Kv_inv,
+    Kv_band,
+    Gv,
     wheel_dof,
     grav,
     inv_k,
@@ -246,8 +263,12 @@ def run_kernel(  # type: ignore[no-untyped-def]
             rhs[i] = 0.0
             tmp1[i] = a0 * z[i] + a2 * zv[i] + a3 * za[i]
             tmp2[i] = a1 * z[i] + a4 * zv[i] + a5 * za[i]
-        _csr_matvec_add(Mp, Mi, Mx, tmp1, 1.0, rhs)
-        _csr_matvec_add(Cp, Ci, Cx, tmp2, 1.0, rhs)
+        for i in range(n):
+            acc_ = 0.0
+            for k in range(Sp[i], Sp[i + 1]):
+                j = Si[k]
+                acc_ += Mx[k] * tmp1[j] + Cx[k] * tmp2[j]
+            rhs[i] += acc_
         _lu_solve(rhs, Lp, Li, Lx, Ld, Up, Ui, Ux, Ud, perm_r, perm_c, work, y)
         # ---- predictors: vehicle
         for i in range(nv):
@@ -256,11 +277,7 @@ def run_kernel(  # type: ignore[no-untyped-def]
             tv2[i] = a1 * uv[i] + a4 * vv[i] + a5 * av[i]
         _csr_matvec_add(Mvp, Mvi, Mvx, tv1, 1.0, rhs_v)
         _csr_matvec_add(Cvp, Cvi, Cvx, tv2, 1.0, rhs_v)
-        for i in range(nv):
-            acc_ = 0.0
-            for k in range(nv):
-                acc_ += Kv_inv[i, k] * rhs_v[k]
-            yv[i] = acc_
+        _band_solve(Kv_band, rhs_v, yv)
         # ---- wheel positions and their coupling vectors
         for i in range(nw):
             x = x_wheel0[i] + speed * t1
@@ -352,7 +369,7 @@ def run_kernel(  # type: ignore[no-untyped-def]
         # ---- compliance matrix G = Gv + Gs + R
         for i in range(nw):
             for j in range(nw):
-                G[i, j] = Kv_inv[wheel_dof[i], wheel_dof[j]]
+                G[i, j] = Gv[i, j]
         for i in range(nw):
             if not on[i]:
                 continue
@@ -433,11 +450,13 @@ def run_kernel(  # type: ignore[no-untyped-def]
             za[i] = acc
             z[i] = y[i]
         # ---- vehicle
+        for k in range(nv):
+            rhs_v[k] = 0.0
         for i in range(nw):
-            if F[i] != 0.0:
-                d = wheel_dof[i]
-                for k in range(nv):
-                    yv[k] -= F[i] * Kv_inv[d, k]
+            rhs_v[wheel_dof[i]] += F[i]
+        _band_solve(Kv_band, rhs_v, tv1)
+        for k in range(nv):
+            yv[k] -= tv1[k]
         for i in range(nv):
             acc = a0 * (yv[i] - uv[i]) - a2 * vv[i] - a3 * av[i]
             vv[i] = vv[i] + dt * ((1.0 - gam) * av[i] + gam * acc)

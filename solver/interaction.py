@@ -441,7 +441,10 @@ def simulate(
     surf = s.surface
     # vehicle
     Mv, Cv, Kv = vehicle.M, vehicle.C, vehicle.K
-    Kv_inv = np.linalg.inv(Kv + a[0] * Mv + a[1] * Cv)
+    Kv_hat = Kv + a[0] * Mv + a[1] * Cv
+    Kv_band = _banded_cholesky(Kv_hat)
+    wd_ = np.asarray(vehicle.wheel_dofs, dtype=np.int64)
+    Gv = np.ascontiguousarray(np.linalg.inv(Kv_hat)[np.ix_(wd_, wd_)])
     wd = np.asarray(vehicle.wheel_dofs, dtype=np.int64)
     x0_w = x_front0 - np.asarray(vehicle.wheel_offsets, dtype=float)
     t: FloatArray = dt * np.arange(1, n_steps + 1, dtype=np.float64)
@@ -490,18 +493,14 @@ def simulate(
         op.el_gen,
         op.el_map,
         op.el_res,
-        Mr.indptr.astype(np.int64),
-        Mr.indices.astype(np.int64),
-        Mr.data,
-        Cr.indptr.astype(np.int64),
-        Cr.indices.astype(np.int64),
-        Cr.data,
+        *_merged_csr(Mr, Cr),
         *op.lu,
         *op.columns,
         np.ascontiguousarray(reduced.residual),
         *_csr_parts(Mv),
         *_csr_parts(Cv),
-        Kv_inv,
+        Kv_band,
+        Gv,
         wd,
         np.ascontiguousarray(vehicle.gravity_load, dtype=float),
         inv_k,
@@ -633,6 +632,27 @@ def _operator(reduced: ReducedStructure, dt: float) -> _Operator:
     contact_dofs = np.unique(el_gen[el_gen >= 0]).astype(np.int64)
     cols = truncated_columns(contact_dofs, COLUMN_TOLERANCE, *parts)
     return _Operator(parts, tuple(cols), el_gen, el_map, el_res.astype(np.int64))
+
+
+def _banded_cholesky(A: FloatArray) -> FloatArray:
+    """Upper banded Cholesky factor of the SPD matrix ``A`` (scipy layout)."""
+    i, j = np.nonzero(A)
+    u = int(np.max(np.abs(i - j))) if len(i) else 0
+    n = A.shape[0]
+    ab = np.zeros((u + 1, n))
+    for k in range(u + 1):
+        ab[u - k, k:] = np.diagonal(A, offset=k)
+    return np.ascontiguousarray(sla.cholesky_banded(ab, lower=False))
+
+
+def _merged_csr(M: sp.csr_matrix, C: sp.csr_matrix) -> tuple[npt.NDArray[np.generic], ...]:
+    """``(indptr, indices, M values, C values)`` on the union pattern of M and C."""
+    S = sp.csr_matrix(abs(M) + abs(C))
+    S.sort_indices()
+    rows = np.repeat(np.arange(S.shape[0]), np.diff(S.indptr))
+    mv = np.asarray(M[rows, S.indices]).ravel()
+    cv = np.asarray(C[rows, S.indices]).ravel()
+    return S.indptr.astype(np.int64), S.indices.astype(np.int64), mv, cv
 
 
 def _csr_parts(A: npt.ArrayLike) -> tuple[npt.NDArray[np.generic], ...]:

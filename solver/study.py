@@ -474,7 +474,8 @@ def run_interaction_study(
     import time
 
     t0 = time.perf_counter()
-    s = build_structure(study.bridge, study.track, track_length=study.track_length)
+    red, _ = _models(study)  # built here once; forked workers inherit it
+    s = red.structure
     target = profile_target(study.bridge, s.x_bridge)
     profiles: dict[str, tuple[Profile, ...]] = {}
     for q in study.qualities:
