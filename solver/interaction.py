@@ -96,7 +96,7 @@ class InteractionSettings:
         span's quarter points and mid-span.
     max_contact_dt_ratio : float
         Warn when ``dt`` exceeds this fraction of the contact period of a wheelset on its
-        contact spring [-].
+        contact spring [-] (0.25: fewer than 4 steps per period; docs/interaction.md).
     """
 
     step_length: float = 0.0375
@@ -104,7 +104,7 @@ class InteractionSettings:
     residual_flexibility: bool = True
     contact: ContactLaw = field(default_factory=ContactLaw)
     deck_points: tuple[float, ...] = ()
-    max_contact_dt_ratio: float = 0.1
+    max_contact_dt_ratio: float = 0.25
     profile_taper: float = 20.0
 
     def __post_init__(self) -> None:

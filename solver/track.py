@@ -270,6 +270,10 @@ class Structure:
         Modelled track length [m].
     description : str
         One line for reports.
+    layer_of_dof : ndarray, shape (n_dof,)
+        Layer of each DOF: 0 rail, 1 slab, 2 bridge, 3 sleeper.
+    rotation : ndarray of bool, shape (n_dof,)
+        True for rotation DOFs, False for vertical displacements.
     """
 
     K: sp.csr_matrix
@@ -286,6 +290,7 @@ class Structure:
     length: float
     description: str = ""
     layer_of_dof: IntArray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    rotation: npt.NDArray[np.bool_] = field(default_factory=lambda: np.zeros(0, dtype=bool))
 
     @property
     def n_dof(self) -> int:
@@ -333,15 +338,18 @@ class _Assembler:
         self.vals: dict[str, list[FloatArray]] = {"K": [], "M": [], "C": []}
         self.fixed: set[int] = set()
         self.layer: list[int] = []
+        self.rotation: list[bool] = []
 
     def new_node(self, layer: int) -> tuple[int, int]:
         self.n += 2
         self.layer.extend([layer, layer])
+        self.rotation.extend([False, True])
         return self.n - 2, self.n - 1
 
     def new_dof(self, layer: int) -> int:
         self.n += 1
         self.layer.append(layer)
+        self.rotation.append(False)
         return self.n - 1
 
     def add(self, which: str, dofs: list[int] | IntArray, mat: FloatArray) -> None:
@@ -755,6 +763,7 @@ def build_structure(
         length=length,
         description=desc,
         layer_of_dof=np.asarray(asm.layer, dtype=np.int64)[free],
+        rotation=np.asarray(asm.rotation, dtype=bool)[free],
     )
 
 
