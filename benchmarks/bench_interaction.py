@@ -129,18 +129,25 @@ def main() -> None:
 
     n = args.study_speeds
     speeds = tuple(np.linspace(148.0, 400.0, 51)[:: max(1, 51 // n)][:n] / 3.6)
-    st = InteractionStudy(
-        bridge, train=1, speeds=speeds, n_realisations=24, references=False, workers=2
-    )
-    t0 = time.perf_counter()
-    out = run_interaction_study(st)
-    t_study = time.perf_counter() - t0
-    n_pass = len(out.passages)
-    print(
-        f"study slice: {n_pass} passages ({n} speeds × 24 profiles, 2 processes) in "
-        f"{t_study:.0f} s = {t_study / n_pass:.2f} s per passage -> 51 speeds ≈ "
-        f"{t_study / n * 51 / 60:.1f} min (without the reference cases)"
-    )
+    for step in (settings.step_length, 2 * settings.step_length):
+        st = InteractionStudy(
+            bridge,
+            train=1,
+            speeds=speeds,
+            n_realisations=24,
+            references=False,
+            workers=2,
+            settings=InteractionSettings(step_length=step),
+        )
+        t0 = time.perf_counter()
+        out = run_interaction_study(st)
+        t_study = time.perf_counter() - t0
+        n_pass = len(out.passages)
+        print(
+            f"study slice, step {step:g} m: {n_pass} passages ({n} speeds × 24 profiles, "
+            f"2 processes) in {t_study:.0f} s = {t_study / n_pass:.2f} s per passage -> "
+            f"51 speeds ≈ {t_study / n * 51 / 60:.1f} min (without the reference cases)"
+        )
 
 
 if __name__ == "__main__":
