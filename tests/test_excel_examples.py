@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -182,36 +181,18 @@ def test_slab_example_is_the_case_file_bridge(runs: dict[str, Run]) -> None:
     assert (a.track, a.comfort_level) == (b.track, b.comfort_level)
 
 
-def test_interaction_seam_is_honest(runs: dict[str, Run]) -> None:
-    """Moving-force method: the Interaction sheet says 'not requested' and holds no index;
-    the writer's seam refuses an interaction result until the solver lands."""
+def test_interaction_not_requested(runs: dict[str, Run]) -> None:
+    """Moving-force method: the Interaction sheet says 'not requested' and holds no index,
+    the Summary lists no interaction check and says so, the Log keeps the (unused) seed.
+    Runs with the interaction analysis: tests/test_excel_interaction.py."""
     run = runs[FILES[0]]
     status = run.port.read(sc.INTERACTION_STATUS.sheet, sc.INTERACTION_STATUS.local)[0][0]
-    assert str(status).startswith("not requested")
+    assert status == wr.INTERACTION_NOT_REQUESTED
     assert _rows(run, sc.INTERACTION) == []
-    with pytest.raises(NotImplementedError, match="issue 3"):
-        wr.interaction_blocks(run.outcome.conversion, object())
-
-
-def test_interaction_requested_is_reported_not_faked(tmp_path: Path) -> None:
-    """Method 'Both': moving-force results plus running-safety rows marked NOT RUN, the
-    Interaction sheet saying 'not available', and no index values anywhere."""
-    from ttbi_excel.examples import build_example, fill_inputs
-
-    port = build_example(EXAMPLES[0])
-    fill_inputs(port, {"in_method": sc.METHOD_BOTH,
-                       "in_speed_step": 20.0}, {"in_trains": [["HSLM-A1"]]})
-    src = port.save(tmp_path / "both.xlsx")
-    outcome, saved = run_file(src, tmp_path / "both_results.xlsx")
-    assert outcome.ok and saved is not None
-    p = OpenpyxlPort.open(saved)
-    rows = [r for r in p.read(sc.CHECKS.sheet, sc.CHECKS.ref.local) if r[0]]
-    not_run = [r for r in rows if r[6] == "NOT RUN"]
-    assert len(not_run) == len(wr.RUNNING_SAFETY)
-    assert all(r[2] is None and r[5] is None for r in not_run)  # no value, no utilisation
-    status = p.read(sc.INTERACTION_STATUS.sheet, sc.INTERACTION_STATUS.local)[0][0]
-    assert "not available" in str(status) and "seed 1" in str(status)
-    body = p.read(sc.INTERACTION.sheet, sc.INTERACTION.ref.local)
-    assert all(v is None for r in body for v in r)
-    assert any(m.level == "WARNING" and m.text == wr.INTERACTION_UNAVAILABLE
-               for m in outcome.messages)
+    assert wr.interaction_blocks(run.outcome.conversion) == (wr.INTERACTION_NOT_REQUESTED, [])
+    assert [r[0] for r in _rows(run, sc.CHECKS)] == [c.name for c in run.direct.checks]
+    info = {r[0]: r[1] for r in _rows(run, sc.SUMMARY_INFO)}
+    assert info["Verdict (interaction)"] == wr.INTERACTION_NOT_REQUESTED
+    assert run.outcome.interaction is None
+    log = {(r[0], r[1]): r[3] for r in _rows(run, sc.LOG)}
+    assert "not used" in log[("Seeds", "interaction profiles")]

@@ -4,7 +4,19 @@
 command (``ttbi run``, an :class:`~ttbi_excel.ports.OpenpyxlPort`) both call. It never
 writes an input cell. With input problems it writes only the Messages area (every problem
 with its ``Sheet!Cell``) and returns them; otherwise it computes every result block in
-memory first and then writes the result sheets, the Messages and the status.
+memory first and then writes the result sheets, the Messages and the status. When anything
+fails while computing, only the Messages and the status are written (the result sheets keep
+the previous run's results, which the Summary then flags as not belonging to the inputs).
+
+Analysis ▸ Method:
+
+- *Eurocode moving force*: the HSLM moving-force check (:func:`run_eurocode_check`);
+- *Both*: the check, then the interaction study (:func:`run_interaction_study`) of its
+  critical HSLM-A train (:func:`critical_hslm_train`: the largest deck acceleration); the
+  Summary holds the checks of both;
+- *Interaction*: the same two runs — the moving-force check is what finds the critical
+  train (it takes seconds, the study minutes), and it gives the Modes and Envelopes sheets —
+  but the Summary's checks and verdict are the interaction checks only.
 
 :func:`run_file` wraps it for files: the results go to a new workbook (``IN_results.xlsx``
 by default), saved through a temporary file and a rename, so the input file stays
@@ -13,6 +25,7 @@ byte-identical and a crash never leaves a half-written workbook.
 
 from __future__ import annotations
 
+import logging
 import platform
 import time
 from dataclasses import dataclass
@@ -21,14 +34,19 @@ from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 from typing import Literal
 
+import numpy as np
+
 from solver.analysis import EurocodeCheckResult, run_eurocode_check
 from solver.moving_force import ProgressCallback
+from solver.study import critical_hslm_train, run_interaction_study
 from ttbi_excel import schema as sc
 from ttbi_excel import writer as wr
-from ttbi_excel.convert import Conversion, Message, convert_inputs
+from ttbi_excel.convert import Conversion, Message, convert_inputs, interaction_study
 from ttbi_excel.errors import InputError, InputProblem
 from ttbi_excel.ports import OpenpyxlPort, WorkbookPort
 from ttbi_excel.reader import read_inputs, resolve_names
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -48,6 +66,9 @@ class RunOutcome:
         Wall time [s].
     status_text : str
         The text written into the status cell.
+    interaction : InteractionRun or None
+        The interaction study and its checks (Limits sheet limits); None when the method
+        does not ask for it, or on input errors.
     """
 
     status: Literal["ok", "input_error"]
@@ -56,6 +77,7 @@ class RunOutcome:
     result: EurocodeCheckResult | None
     run_time: float
     status_text: str
+    interaction: wr.InteractionRun | None = None
 
     @property
     def ok(self) -> bool:
@@ -69,13 +91,28 @@ class RunOutcome:
 
     @property
     def passed(self) -> bool | None:
-        """Verdict of the moving-force checks (None without results)."""
-        return None if self.result is None else self.result.passed
+        """Verdict of the run's checks (None without results): the moving-force checks, the
+        interaction checks (comparisons aside) or both, as Analysis ▸ Method asks."""
+        if self.result is None:
+            return None
+        return run_passed(self.conversion, self.result, self.interaction)
 
     def raise_for_problems(self, source: str = "workbook") -> None:
         """Raise :class:`InputError` with every input problem, if any."""
         if self.problems:
             raise InputError(source, self.problems)
+
+
+def run_passed(conv: Conversion, result: EurocodeCheckResult,
+               interaction: wr.InteractionRun | None) -> bool:
+    """The verdict Analysis ▸ Method asks for: the moving-force checks, the interaction
+    checks (comparisons aside; False when a requested study has no result), or both."""
+    ok_inter = interaction is not None and interaction.passed
+    if conv.method == sc.METHOD_INTERACTION:
+        return ok_inter
+    if conv.method == sc.METHOD_BOTH:
+        return result.passed and ok_inter
+    return result.passed
 
 
 def versions() -> dict[str, str]:
@@ -109,6 +146,42 @@ def _write_messages(port: WorkbookPort, messages: list[Message], status: str,
     wr.write_blocks(port, blocks, cells)
 
 
+def _labelled(progress: ProgressCallback | None, port: WorkbookPort,
+              label: str) -> ProgressCallback | None:
+    """The progress callback of one stage of the run, labelled.
+
+    ``progress`` is called as it is; a port with a status bar (a ``status(text)`` method:
+    the live Excel port) also shows ``ttbi: <label> — passages n of N (p %)`` there.
+    """
+    status = getattr(port, "status", None)
+    if not callable(status):
+        return progress
+
+    def report(done: int, total: int) -> None:
+        if progress is not None:
+            progress(done, total)
+        pct = int(100 * done / total) if total else 100
+        status(f"ttbi: {label} — passages {done} of {total} ({pct} %)")
+
+    return report
+
+
+def _status_text(conv: Conversion, result: EurocodeCheckResult,
+                 interaction: wr.InteractionRun | None, passed: bool) -> str:
+    """``OK — PASS`` / ``OK — FAIL (what fails)`` of a completed run."""
+    fails = []
+    n_mf = sum(not c.passed for c in result.checks)
+    if conv.method != sc.METHOD_INTERACTION and n_mf:
+        fails.append(f"{n_mf} of {len(result.checks)} moving-force checks fail")
+    if interaction is not None:
+        main = [c for c in interaction.checks if not wr.is_comparison(c)]
+        n_int = sum(not c.passed for c in main)
+        if n_int:
+            fails.append(f"{n_int} of {len(main)} interaction checks fail")
+    verdict = "PASS" if passed else "FAIL"
+    return f"OK — {verdict}" + (f" ({'; '.join(fails)})" if fails else "")
+
+
 def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -> RunOutcome:
     """Read, check, solve and write one workbook.
 
@@ -117,7 +190,9 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
     port : WorkbookPort
         The workbook (file or live Excel).
     progress : callable, optional
-        ``progress(done, total)`` in train passages.
+        ``progress(done, total)`` in train passages: first the moving-force passages, then
+        (when the method asks for it) the interaction passages, counted from 0 again. A port
+        with a status bar (``port.status(text)``) shows the interaction stage labelled.
 
     Returns
     -------
@@ -150,22 +225,38 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
     case = conv.case
     assert case is not None
     messages = list(conv.messages)
-    if conv.interaction is not None and conv.interaction.requested:
-        messages.insert(0, Message("WARNING", f"{sc.SHEET_ANALYSIS}!"
-                                   f"{sc.input_field('in_method').ref.local}",
-                                   repr(conv.method), wr.INTERACTION_UNAVAILABLE))
+    requested = conv.interaction is not None and conv.interaction.requested
+    interaction: wr.InteractionRun | None = None
     try:
+        # everything is computed in memory first: a failure writes only the Messages
         result = run_eurocode_check(case.check, progress=progress)
+        messages += [Message("WARNING", "", "", w) for w in result.warnings]
+        if requested:
+            train = critical_hslm_train(result)
+            name = f"HSLM-A{train}"
+            acc = max(float(np.nanmax(result.sweep.max_acceleration[i]))
+                      for i, t in enumerate(result.sweep.train_names)
+                      if str(t).upper().replace(" ", "") == name)
+            messages.append(Message(
+                "NOTE", "", "", f"interaction train {name}: the HSLM-A train with the largest "
+                f"deck acceleration of the moving-force check ({acc:.3f} m/s²)"))
+            study = interaction_study(conv, train)
+            log.info("interaction study: %s, %d speeds, %d realisations", name,
+                     len(study.speeds), study.n_realisations)
+            done = run_interaction_study(
+                study, progress=_labelled(progress, port, f"interaction {name}"))
+            interaction = wr.interaction_run(conv, done)
+            messages += [Message("WARNING", sc.SHEET_INTERACTION, "", w)
+                         for w in wr.interaction_warnings(interaction)]
+        info = wr.RunInfo(started, time.perf_counter() - t0, port.label, versions())
+        env_warnings = wr.envelope_rows(result)[2]
+        messages += [Message("WARNING", str(sc.ENVELOPE.ref.sheet), "", w) for w in env_warnings]
+        notes = [m.text for m in messages if m.level in ("WARNING", "NOTE")]
+        blocks, cells, _ = wr.result_blocks(conv, result, info, messages, notes, interaction)
     except Exception as exc:
         status = f"FAILED — internal error: {type(exc).__name__}: {exc}"
         _write_messages(port, [*messages, Message("ERROR", "", "", status)], status, available)
         raise
-    messages += [Message("WARNING", "", "", w) for w in result.warnings]
-    info = wr.RunInfo(started, time.perf_counter() - t0, port.label, versions())
-    env_warnings = wr.envelope_rows(result)[2]
-    messages += [Message("WARNING", str(sc.ENVELOPE.ref.sheet), "", w) for w in env_warnings]
-    notes = [m.text for m in messages if m.level in ("WARNING", "NOTE")]
-    blocks, cells, _ = wr.result_blocks(conv, result, info, messages, notes)
     cut = wr.write_blocks(port, blocks, cells)
     for name in cut:
         messages.append(Message("WARNING", name, "", "the block is full: further rows are not "
@@ -176,15 +267,14 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
         wr.header_text(conv.report.get("reference", "")),
         wr.header_text(f"{info.stamp} · ttbi {info.ttbi}"),
     )
-    verdict = "PASS" if result.passed else "FAIL"
-    n_fail = sum(not c.passed for c in result.checks)
+    passed = run_passed(conv, result, interaction)
     status = (
-        f"OK — {verdict}"
-        + ("" if result.passed else f" ({n_fail} of {len(result.checks)} checks fail)")
+        _status_text(conv, result, interaction, passed)
         + f"; run {info.stamp}, {info.run_time:.1f} s; results on the Summary sheet"
     )
     _write_messages(port, messages, status, available)
-    return RunOutcome("ok", tuple(messages), conv, result, time.perf_counter() - t0, status)
+    return RunOutcome("ok", tuple(messages), conv, result, time.perf_counter() - t0, status,
+                      interaction)
 
 
 def results_path(src: str | Path) -> Path:

@@ -24,6 +24,7 @@ from typing import Any
 
 from tqdm import tqdm
 
+from solver.units import ms_to_kmh
 from ttbi_excel import report_tables as rt
 from ttbi_excel import schema as sc
 from ttbi_excel.errors import InputError, InputProblem
@@ -41,6 +42,9 @@ class _Bar:
             return
         if self.bar is None:
             self.bar = tqdm(total=total, unit="passage", desc="HSLM passages", file=sys.stderr)
+        elif done < self.bar.n:  # a second stage (the interaction study) starts from 0
+            self.bar.close()
+            self.bar = tqdm(total=total, unit="passage", desc="interaction", file=sys.stderr)
         self.bar.total = total
         self.bar.n = done
         self.bar.refresh()
@@ -88,8 +92,10 @@ def cmd_run(args: argparse.Namespace) -> int:
         outcome.raise_for_problems(src.name)
     result = outcome.result
     assert result is not None
-    print(f"ttbi — {outcome.conversion.case.name if outcome.conversion.case else src.name}"
-          f" ({src.name})")
+    print(
+        f"ttbi — {outcome.conversion.case.name if outcome.conversion.case else src.name}"
+        f" ({src.name})"
+    )
     for m in outcome.messages:
         if m.level in ("WARNING", "NOTE"):
             print(f"{m.level.capitalize():8} : {m.text}" + (f" [{m.where}]" if m.where else ""))
@@ -101,11 +107,26 @@ def cmd_run(args: argparse.Namespace) -> int:
         if r["speed_kmh"] is not None and r["speed_kmh"] == r["speed_kmh"]:
             gov += f" at {r['speed_kmh']:.1f} km/h"
         prov = " (provisional)" if r["provisional"] else ""
-        print(f"{r['result'] + prov:18} {r['check']}{span}: {r['value']:.4g} / {r['limit']:.4g} "
-              f"{r['unit']} = {r['utilisation']:.3f} — {gov}")
+        print(
+            f"{r['result'] + prov:18} {r['check']}{span}: {r['value']:.4g} / {r['limit']:.4g} "
+            f"{r['unit']} = {r['utilisation']:.3f} — {gov}"
+        )
+    if outcome.interaction is not None:
+        st = outcome.interaction.study
+        print(
+            f"\nInteraction: {st.study.vehicle().name}, {st.study.n_realisations} profiles, "
+            f"seed {st.study.seed}, {len(st.study.speeds)} speeds, {st.elapsed:.0f} s"
+        )
+        for c in outcome.interaction.checks:
+            verdict = "PASS" if c.passed else "FAIL"
+            speed = "" if c.speed is None else f" at {ms_to_kmh(c.speed):.1f} km/h"
+            print(
+                f"{verdict:18} {c.name}: {c.value:.4g} / {c.limit:.4g} {c.unit} = "
+                f"{c.utilisation:.3f} — {c.train}{speed}"
+            )
     print(f"\n{outcome.status_text}")
     print(f"Results  : {saved}")
-    return EXIT_FAIL if args.strict and not result.passed else EXIT_OK
+    return EXIT_FAIL if args.strict and not outcome.passed else EXIT_OK
 
 
 def cmd_report(args: argparse.Namespace) -> int:
@@ -156,13 +177,17 @@ def cmd_build_addin(args: argparse.Namespace) -> int:
     print(f"ttbi add-in written to {built.path}")
     print(f"  built from : {built.source} (xlwings {built.xlwings_version}; VBA unchanged)")
     print("  ribbon     : tab 'ttbi' ▸ button 'Run check' → RibbonMyAddin.RunMain")
-    print(f"  runs       : RunPython \"{built.command}\" on the active workbook")
+    print(f'  runs       : RunPython "{built.command}" on the active workbook')
     if built.interpreter:
-        print(f"  interpreter: {built.interpreter} (add-in sheet myaddin.conf; UDF Modules = "
-              "ttbi_excel.udfs)")
+        print(
+            f"  interpreter: {built.interpreter} (add-in sheet myaddin.conf; UDF Modules = "
+            "ttbi_excel.udfs)"
+        )
     else:
-        print("  interpreter: from xlwings' configuration (%USERPROFILE%\\.myaddin\\"
-              "myaddin.conf), or give --interpreter")
+        print(
+            "  interpreter: from xlwings' configuration (%USERPROFILE%\\.myaddin\\"
+            "myaddin.conf), or give --interpreter"
+        )
     print(f"Install on Windows: ttbi excel install, or xlwings addin install -f {built.path.name}")
     return EXIT_OK
 
@@ -176,8 +201,10 @@ def cmd_install(args: argparse.Namespace) -> int:
     except AddinError as exc:
         print(f"ttbi excel install: {exc}", file=sys.stderr)
         return EXIT_INPUT
-    print(f"ttbi add-in installed into Excel (from {path}); restart Excel and use the "
-          "'ttbi' ribbon tab")
+    print(
+        f"ttbi add-in installed into Excel (from {path}); restart Excel and use the "
+        "'ttbi' ribbon tab"
+    )
     return EXIT_OK
 
 
@@ -191,33 +218,54 @@ def register(sub: Any) -> None:
     p = sub.add_parser("run", help="run a ttbi workbook headless (results in IN_results.xlsx)")
     p.add_argument("workbook", help="the filled-in workbook (.xlsx or .xlsm)")
     p.add_argument("-o", "--out", help="results workbook (default IN_results.xlsx)")
-    p.add_argument("--in-place", action="store_true",
-                   help="write the results (or the Messages) into the input workbook")
+    p.add_argument(
+        "--in-place",
+        action="store_true",
+        help="write the results (or the Messages) into the input workbook",
+    )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     p.add_argument("--strict", action="store_true", help="exit with code 1 when a check fails")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("report", help="PDF (LibreOffice), CSV and Markdown of a results workbook")
     p.add_argument("workbook", help="a results workbook written by ttbi run")
-    p.add_argument("--pdf", nargs="?", const="", default=None, metavar="PDF",
-                   help="render the Report sheet to PDF (default name: WORKBOOK.pdf)")
-    p.add_argument("--sheets", default=sc.SHEET_REPORT,
-                   help=f"comma-separated sheets for the PDF (default {sc.SHEET_REPORT})")
+    p.add_argument(
+        "--pdf",
+        nargs="?",
+        const="",
+        default=None,
+        metavar="PDF",
+        help="render the Report sheet to PDF (default name: WORKBOOK.pdf)",
+    )
+    p.add_argument(
+        "--sheets",
+        default=sc.SHEET_REPORT,
+        help=f"comma-separated sheets for the PDF (default {sc.SHEET_REPORT})",
+    )
     p.add_argument("--csv", metavar="DIR", help="write the report tables as CSV files")
     p.add_argument("--md", metavar="FILE", help="write the report tables as Markdown")
     p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("excel", help="the Excel add-in: build-addin, install")
     xsub = p.add_subparsers(dest="excel_command", required=True, metavar="ACTION")
-    q = xsub.add_parser("build-addin", help="build the ttbi ribbon add-in from the installed "
-                        "xlwings' ribbon add-in")
-    q.add_argument("out", nargs="?", default=None,
-                   help="directory, or a path ending in ttbi_excel.addin.xlam (default: here)")
-    q.add_argument("--interpreter", metavar="PY", help="Python for the button, written into "
-                   "the add-in's configuration sheet (e.g. a venv's pythonw.exe)")
+    q = xsub.add_parser(
+        "build-addin", help="build the ttbi ribbon add-in from the installed xlwings' ribbon add-in"
+    )
+    q.add_argument(
+        "out",
+        nargs="?",
+        default=None,
+        help="directory, or a path ending in ttbi_excel.addin.xlam (default: here)",
+    )
+    q.add_argument(
+        "--interpreter",
+        metavar="PY",
+        help="Python for the button, written into "
+        "the add-in's configuration sheet (e.g. a venv's pythonw.exe)",
+    )
     q.set_defaults(func=cmd_build_addin)
-    q = xsub.add_parser("install", help="build the add-in and install it into Excel "
-                        "(Windows only)")
-    q.add_argument("--interpreter", metavar="PY",
-                   help="Python for the button (default: this one, pythonw.exe)")
+    q = xsub.add_parser("install", help="build the add-in and install it into Excel (Windows only)")
+    q.add_argument(
+        "--interpreter", metavar="PY", help="Python for the button (default: this one, pythonw.exe)"
+    )
     q.set_defaults(func=cmd_install)

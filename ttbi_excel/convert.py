@@ -6,8 +6,15 @@ case-file location (``"[bridge] spans[1]"``, ``"[analysis] speed_kmh min"``) to 
 workbook cell it came from. :func:`~ttbi_excel.casefile.parse_case` then validates it, and
 each problem it reports is moved to its ``Sheet!Cell`` (the case-file key stays in the
 message). Only what a case file cannot express is checked here: rows of the tables, yes/no
-cells, and the workbook-only inputs (interaction settings, running-safety limits, the track
-model of the interaction analysis).
+cells, and the workbook-only inputs (running-safety limits, the track model of the
+interaction analysis).
+
+The interaction analysis (Analysis ▸ Method = Interaction or Both) becomes the case file's
+``[interaction]`` table (train ``"critical"``, the interaction speed range, the track
+quality, realisations, seed and the pad stiffness), parsed like a case file into
+:class:`~ttbi_excel.casefile.InteractionCase`; :func:`interaction_study` then builds the
+solver's :class:`~solver.study.InteractionStudy` for the critical train, with the whole
+slab-track model of the Track sheet.
 
 Units: cell value × the field's ``scale`` = case-file value (t/m → kg/m, GN·m² → N m²,
 GPa → Pa, MN/m → N/m, % → ratio). km/h and kN are the case file's own units.
@@ -17,11 +24,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, is_dataclass, replace
 from datetime import date, datetime, time
 from typing import Any, Literal
 
 from solver.eurocode.en1990_a2 import COMFORT_LEVELS
+from solver.study import InteractionStudy
+from solver.track import BeamLayer, SlabTrack
+from solver.units import ms_to_kmh
 from ttbi_excel import schema as sc
 from ttbi_excel._refs import Ref, parse_ref
 from ttbi_excel.casefile import Case, parse_case
@@ -85,9 +95,20 @@ class Loc:
     scale: float = 1.0
 
 
+APPROACH_LENGTH = 150.0
+"""Plain track modelled on each side of the bridge at least [m] (docs/case-file.md)."""
+
+DEFAULT_TRACK_LENGTH = 400.0
+"""Modelled track length of the interaction study unless the bridge needs more [m]."""
+
+
 @dataclass(frozen=True)
 class InteractionSettings:
-    """Inputs of the train–track–bridge interaction analysis (issue 3; not run yet).
+    """Workbook inputs of the train–track–bridge interaction analysis.
+
+    The speeds, realisations, quality and seed also reach the case mapping's
+    ``[interaction]`` table (and so :attr:`Case.interaction <ttbi_excel.casefile.Case>`)
+    when the analysis is requested; :func:`interaction_study` combines both.
 
     Attributes
     ----------
@@ -98,7 +119,7 @@ class InteractionSettings:
     track_quality : str
         ``"lower"`` or ``"higher"``.
     seed : int
-        Seed of the profile generator.
+        Master seed of the profile generator.
     limits : dict
         Running-safety and comfort limits: ``unloading`` [-], ``unloading_unfiltered`` [-],
         ``contact_loss_s`` [s], ``carbody_acceleration`` [m/s²].
@@ -115,6 +136,22 @@ class InteractionSettings:
     seed: int
     limits: dict[str, float]
     track: dict[str, float]
+
+    def slab_track(self) -> SlabTrack:
+        """The slab track of the Track sheet (solver units)."""
+        t = self.track
+        return SlabTrack(
+            rail=BeamLayer(E=t["rail_E"], area=t["rail_A"], inertia=t["rail_I"],
+                           density=t["rail_density"]),
+            slab=BeamLayer(E=t["slab_E"], area=t["slab_A"], inertia=t["slab_I"],
+                           density=t["slab_density"]),
+            pad_stiffness=t["pad_k"],
+            pad_damping=t["pad_c"],
+            pad_spacing=t["pad_spacing"],
+            bed_modulus=t["bed_modulus"],
+            bed_width_embankment=t["bed_width_embankment"],
+            bed_width_bridge=t["bed_width_bridge"],
+        )
 
 
 @dataclass(frozen=True)
@@ -274,19 +311,18 @@ class _Builder:
         self.err(where, v, f"yes or no ({label})")
         return None
 
-    def local_number(
-        self, name: str, kind: sc.Kind = "number", required: bool = True
-    ) -> float | None:
-        """A workbook-only number (no case-file key): checked here against the schema."""
+    def local_number(self, name: str, kind: sc.Kind = "number") -> float | None:
+        """A number checked here against the schema (workbook-only inputs, and the inputs of
+        the interaction analysis); a blank cell means the field's default (None if it has
+        none). Errors name the cell, and the case-file key where there is one."""
         f = self.fv(name)
         if f is None:
             return None
         s = f.spec
         v = _text_value(f.value)
         if v is None:
-            if required and s.default is not None:
-                self.err(f.where, v, f"a number [{s.unit}] ({s.label}; default {s.default_text})")
-            return None
+            d = s.default
+            return float(d) if isinstance(d, int | float) and _is_num(d) else None
         ok = _is_num(v)
         if ok:
             x = float(v)  # type: ignore[arg-type]
@@ -303,8 +339,8 @@ class _Builder:
             if s.maximum is not None:
                 rng.append(f"<= {_g(s.maximum)}")
             what = "an integer" if kind == "integer" else "a number"
-            self.err(f.where, v, f"{what} {' and '.join(rng)} [{s.unit}] ({s.label})".replace(
-                "  ", " "))
+            text = f"{what} {' and '.join(rng)} [{s.unit}] ({s.label})".replace("  ", " ")
+            self.msgs.append(Message("ERROR", f.where, show(v), text, s.case_key or ""))
             return None
         return float(v)  # type: ignore[arg-type]
 
@@ -655,16 +691,28 @@ class _Builder:
         self.note(f"Figure A2.3: the workbook's table ({len(curves)} curves) replaces the "
                   "built-in curves", str(t.ref), "INFO")
 
-    def interaction(self, method: str | None) -> InteractionSettings | None:
+    def interaction(self, method: str | None, m: dict[str, Any]) -> InteractionSettings | None:
+        """The interaction inputs (checked whatever the method); when the method asks for the
+        analysis, also the case mapping's ``[interaction]`` table."""
         reps = self.local_number("in_realisations", "integer")
         seed = self.local_number("in_seed", "integer")
         quality = self.local_choice("in_track_quality")
+        speeds = {key: self.local_number(name) for key, name in INTERACTION_SPEEDS}
+        lo, hi = self.fv("in_int_speed_min"), self.fv("in_int_speed_max")
+        v_lo, v_hi = speeds["min"], speeds["max"]
+        if lo is not None and hi is not None and v_lo is not None and v_hi is not None \
+                and v_hi < v_lo:
+            self.msgs.append(Message(
+                "ERROR", f"{lo.where}:{hi.ref.local}", f"(min = {v_lo:g}, max = {v_hi:g})",
+                "max >= min (the interaction speed range is upside down or empty)",
+                "[interaction] speed_kmh"))
+            speeds["max"] = None
         lims = {
             "unloading": self.local_number("in_lim_unloading"),
             "unloading_unfiltered": self.local_number("in_lim_unloading_unfiltered"),
             "contact_loss_s": self.local_number("in_lim_contact_loss"),
         }
-        car = self.local_number("in_lim_carbody", required=False)
+        car = self.local_number("in_lim_carbody")
         comfort = self.raw("in_comfort")
         if car is None and isinstance(comfort, str) and comfort.lower() in COMFORT_LEVELS:
             car = COMFORT_LEVELS[comfort.lower()]
@@ -677,11 +725,11 @@ class _Builder:
                 track[key] = None if x is None else x * _TRACK_SI[key]
         if method is None or reps is None or seed is None or quality is None:
             return None
-        if any(v is None for v in lims.values()) or any(v is None for v in track.values()):
+        if any(v is None for v in (*lims.values(), *track.values(), *speeds.values())):
             return None
         if lims["contact_loss_s"] is not None:
             lims["contact_loss_s"] *= 1e-3
-        return InteractionSettings(
+        settings = InteractionSettings(
             requested=method in (sc.METHOD_INTERACTION, sc.METHOD_BOTH),
             realisations=int(reps),
             track_quality=quality,
@@ -689,7 +737,42 @@ class _Builder:
             limits={k: float(v) for k, v in lims.items() if v is not None},
             track={k: float(v) for k, v in track.items() if v is not None},
         )
+        if settings.requested:
+            self.interaction_table(m, settings, speeds)
+        return settings
 
+    def interaction_table(self, m: dict[str, Any], it: InteractionSettings,
+                          speeds: Mapping[str, float | None]) -> None:
+        """The case file's ``[interaction]`` table of a requested analysis, with the cell
+        of every key (docs/case-file.md)."""
+        w = "[interaction]"
+        method = self.fv("in_method")
+        if method is not None:
+            self.locs[w] = Loc(method.where)
+            self.locs[f"{w} train"] = Loc(method.where)
+        for key, name in INTERACTION_SPEEDS:
+            self.loc_field(f"{w} speed_kmh {key}", name)
+        lo, hi = self.fv("in_int_speed_min"), self.fv("in_int_speed_max")
+        if lo is not None and hi is not None:
+            self.locs[f"{w} speed_kmh"] = Loc(f"{lo.where}:{hi.ref.local}")
+        for key, name in (("realisations", "in_realisations"), ("seed", "in_seed"),
+                          ("qualities", "in_track_quality"),
+                          ("qualities[0]", "in_track_quality"),
+                          ("pad_stiffness_MN_per_m", "in_pad_k")):
+            self.loc_field(f"{w} {key}", name)
+        m["interaction"] = {
+            "train": "critical",
+            "speed_kmh": dict(speeds),
+            "qualities": [it.track_quality],
+            "realisations": it.realisations,
+            "seed": it.seed,
+            "pad_stiffness_MN_per_m": it.track["pad_k"] / 1e6,
+        }
+
+
+INTERACTION_SPEEDS = (("min", "in_int_speed_min"), ("max", "in_int_speed_max"),
+                      ("step", "in_int_speed_step"))
+"""``[interaction] speed_kmh`` key → its input field [km/h]."""
 
 _TRACK_SI = {
     "rail_E": 1e9, "rail_A": 1e-4, "rail_I": 1e-8, "rail_density": 1.0, "slab_E": 1e9,
@@ -698,6 +781,122 @@ _TRACK_SI = {
     "bed_width_bridge": 1.0,
 }
 """Track-sheet cell unit → SI factor (GPa, cm², cm⁴, MN/m, kN·s/m, MN/m³)."""
+
+
+def _where(inp: WorkbookInput, name: str) -> str:
+    """``Sheet!Cell`` of an input field (where the template has it when it was not read)."""
+    f = inp.fields.get(name)
+    if f is not None:
+        return f.where
+    ref = sc.input_field(name).ref
+    return f"{ref.sheet}!{ref.local}"
+
+
+def is_hslm_a(name: str) -> bool:
+    """True for the name of one HSLM-A train (``HSLM-A1`` … ``HSLM-A10``)."""
+    key = name.upper().replace(" ", "")
+    return key.startswith("HSLM-A") and key[6:].isdigit() and 1 <= int(key[6:]) <= 10
+
+
+def study_track_length(bridge_length: float) -> float:
+    """Modelled track of the interaction study: 400 m, or the bridge plus 150 m of plain
+    track on each side when that is longer (rounded up to a metre) [m]."""
+    return max(DEFAULT_TRACK_LENGTH, float(math.ceil(bridge_length + 2 * APPROACH_LENGTH)))
+
+
+def _interaction_messages(case: Case, it: InteractionSettings, inp: WorkbookInput,
+                          method: str) -> list[Message]:
+    """What the parsed case says about a requested interaction analysis: the critical train
+    must come from an HSLM-A train of the check, some speed must be checked, and notes on
+    what the workbook chose for the engineer."""
+    out: list[Message] = []
+    inter = case.interaction
+    if inter is None:  # the [interaction] table was not built: its inputs were reported
+        return out
+    chk = case.check
+    if not any(is_hslm_a(train.name) for train in chk.trains):
+        table = inp.tables.get(sc.TRAINS.name)
+        where = (table.ref if table is not None else sc.TRAINS.ref).column(0)
+        out.append(Message(
+            "ERROR", where, ", ".join(repr(train.name) for train in chk.trains),
+            f"at least one HSLM-A train (HSLM-A, or HSLM-A1 … HSLM-A10) among the trains to "
+            f"run: Method = {method!r} ({_where(inp, 'in_method')}) runs the interaction "
+            "analysis with the critical HSLM-A train of the moving-force check"))
+    top = 1.2 * ms_to_kmh(chk.line_speed)
+    v = [ms_to_kmh(x) for x in inter.speeds]
+    if min(v) > top + 1e-9:
+        out.append(Message(
+            "ERROR", _where(inp, "in_int_speed_min"), f"{min(v):g}",
+            f"a lowest interaction speed <= 1.2 × line speed = {top:.1f} km/h (the checks use "
+            "the speeds up to 1.2 × line speed; none would be checked)",
+            "[interaction] speed_kmh min"))
+    elif max(v) < top - 1e-6:
+        out.append(Message(
+            "WARNING", _where(inp, "in_int_speed_max"), f"{max(v):g}",
+            f"the interaction speeds end below 1.2 × line speed = {top:.1f} km/h: the "
+            "running-safety and comfort checks cover the speeds run only"))
+    elif max(v) > top + 1e-6:
+        out.append(Message(
+            "NOTE", _where(inp, "in_int_speed_max"), "",
+            f"interaction speeds above 1.2 × line speed = {top:.1f} km/h are on the "
+            "Interaction sheet but not checked"))
+    length = study_track_length(chk.bridge.length)
+    if length > inter.track_length:
+        out.append(Message(
+            "NOTE", "", "", f"interaction: {length:g} m of track modelled (the bridge and "
+            f"{APPROACH_LENGTH:g} m of plain track on each side; docs/case-file.md "
+            "[interaction] track_length)"))
+    if chk.track == "ballasted":
+        out.append(Message(
+            "WARNING", _where(inp, "in_track_type"), repr(chk.track),
+            "the interaction analysis models the slab track of the Track sheet (report "
+            "Table 2.2); the workbook has no ballasted-track model for it"))
+    if not _close(it.slab_track(), SlabTrack(pad_stiffness=it.track["pad_k"])):
+        out.append(Message(
+            "NOTE", f"{sc.SHEET_TRACK} (sheet)", "",
+            "the Track sheet's rail, slab, pad damping, spacing or bed differ from ttbi's "
+            "defaults: the equivalent case file in the Log holds only the pad stiffness of "
+            "them, so `ttbi check` on it models the default slab track"))
+    return out
+
+
+def _close(a: object, b: object) -> bool:
+    """Dataclasses (nested) equal up to the rounding of the unit conversion."""
+    if is_dataclass(a) and is_dataclass(b):
+        return type(a) is type(b) and all(
+            _close(getattr(a, f.name), getattr(b, f.name)) for f in fields(a))
+    if isinstance(a, float) and isinstance(b, float):
+        return math.isclose(a, b, rel_tol=1e-12)
+    return a == b
+
+
+def interaction_study(conv: Conversion, train: int) -> InteractionStudy:
+    """The solver's study input of a workbook whose method asks for the interaction analysis.
+
+    The case's ``[interaction]`` table (speeds, quality, realisations, seed, pad stiffness:
+    :meth:`~ttbi_excel.casefile.InteractionCase.study`, as ``ttbi check`` builds it) with
+    the whole slab track of the Track sheet and :func:`study_track_length` of track.
+
+    Parameters
+    ----------
+    conv : Conversion
+        Converted inputs without errors, the analysis requested.
+    train : int
+        HSLM-A number (1..10): the critical train of the moving-force check
+        (:func:`solver.study.critical_hslm_train`).
+
+    Returns
+    -------
+    InteractionStudy
+    """
+    case, it = conv.case, conv.interaction
+    if case is None or case.interaction is None or it is None or not it.requested:
+        raise ValueError("interaction_study: the workbook does not ask for an interaction "
+                         "analysis (Analysis ▸ Method) or its inputs have errors")
+    bridge = case.check.bridge
+    study = case.interaction.study(bridge, train)
+    return replace(study, track=it.slab_track(),
+                   track_length=max(study.track_length, study_track_length(bridge.length)))
 
 
 def _same_table(rows: list[list[Any]], default: list[list[Any]]) -> bool:
@@ -789,7 +988,7 @@ def convert_inputs(inp: WorkbookInput) -> Conversion:
     bld.analysis(mapping)
     bld.figure(mapping)
     method = bld.local_choice("in_method")
-    settings = bld.interaction(method)
+    settings = bld.interaction(method, mapping)
     bld.echo_all()
     structural = [Message("ERROR", p.where, p.value, p.expected) for p in inp.problems]
     own = [m for m in bld.msgs if m.level == "ERROR"]
@@ -817,6 +1016,10 @@ def convert_inputs(inp: WorkbookInput) -> Conversion:
     others = [m for m in bld.msgs if m.level != "ERROR"]
     if case is not None:
         others += [Message("NOTE", "", "", n) for n in case.notes]
+        if settings is not None and settings.requested and not errors:
+            found = _interaction_messages(case, settings, inp, method or "")
+            errors += [m for m in found if m.level == "ERROR"]
+            others += [m for m in found if m.level != "ERROR"]
     if errors:
         case = None
     return Conversion(

@@ -184,7 +184,9 @@ def report_tables(port: WorkbookPort) -> dict[str, pd.DataFrame]:
     dict
         ``summary`` (item, value), ``checks``, ``dynamic_factors``, ``frequency_limits``,
         ``modes``, ``deck_envelope`` and ``envelope`` (long format: train, speed [km/h],
-        deck acceleration [m/s²], deck displacement [mm]).
+        deck acceleration [m/s²], deck displacement [mm]); ``interaction`` (the indices
+        against speed of the Interaction sheet, units in the headers) when the interaction
+        analysis ran.
 
     Raises
     ------
@@ -217,6 +219,9 @@ def report_tables(port: WorkbookPort) -> dict[str, pd.DataFrame]:
                          "max_deck_acceleration_ms2": r[i + 1],
                          "max_deck_displacement_mm": r[i + 2]})
     tables["envelope"] = pd.DataFrame(recs)
+    inter = _block_frame(port, sc.INTERACTION)
+    if not inter.empty:  # the interaction analysis ran
+        tables["interaction"] = inter
     return tables
 
 
@@ -255,6 +260,7 @@ MARKDOWN_SECTIONS = (
     ("dynamic_factors", "Dynamic increment φ'dyn"),
     ("frequency_limits", "First frequency against EN 1991-2 Figure 6.10"),
     ("modes", "Modes"),
+    ("interaction", "Interaction: running safety and comfort against speed"),
 )
 
 

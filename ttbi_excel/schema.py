@@ -30,9 +30,12 @@ from solver.sections import BALLASTED_TRACK_MASS_PER_TRACK, SLAB_TRACK_MASS_PER_
 from solver.units import ms_to_kmh
 from ttbi_excel._refs import Ref
 
-TEMPLATE_VERSION = "1.0.0"
+TEMPLATE_VERSION = "2.0.0"
 """Version of the workbook contract. The major number changes when a defined name, a
-sheet or a table layout changes incompatibly; the reader refuses other major versions."""
+sheet or a table layout changes incompatibly; the reader refuses other major versions.
+2.0.0: the interaction speed inputs (``in_int_speed_*``), the wider Interaction block with
+the reference cases, and the Summary and Report blocks moved to make room for the
+interaction facts."""
 
 CellValue = str | int | float | bool | datetime | None
 """What crosses a workbook port: a scalar cell value (``None`` for an empty cell)."""
@@ -566,7 +569,7 @@ _track_fields, _track_heads, _ = _layout(
                                "section) unless the span row gives its own.",
                                None, min_open=False, number_format="0.0000", scale=1e3,
                                case_unit="kg/m")),
-        "Track model of the interaction analysis (report Table 2.2; not used in this version)",
+        "Slab-track model of the interaction analysis (report Table 2.2)",
         ("in_rail_E", _num("Rail modulus E_r", "GPa", 210.0, "210", "Young's modulus of "
                            "the rails.", None, number_format="0.0")),
         ("in_rail_A", _num("Rail area A_r (two rails)", "cm²", 153.8, "153.8",
@@ -586,7 +589,8 @@ _track_fields, _track_heads, _ = _layout(
         ("in_slab_density", _num("Track slab density", "kg/m³", 2400.0, "2400",
                                  "Concrete density.", None, number_format="0")),
         ("in_pad_k", _num("Rail pad stiffness (both rails)", "MN/m", 45.0, "45 (2 × 22.5)",
-                          "Per rail support, both rails.", None, number_format="0.0")),
+                          "Per rail support, both rails.",
+                          "[interaction] pad_stiffness_MN_per_m", number_format="0.0")),
         ("in_pad_c", _num("Rail pad damping (both rails)", "kN·s/m", 10.94, "10.94 (2 × 5.47)",
                           "Per rail support, both rails.", None, number_format="0.00")),
         ("in_pad_spacing", _num("Rail support spacing", "m", 0.6, "0.6",
@@ -671,8 +675,8 @@ _analysis_fields, _analysis_heads, _analysis_end = _layout(
         "Method",
         ("in_method", _choice("Method", METHODS, METHOD_EUROCODE,
                               "Eurocode moving force (HSLM design check), interaction "
-                              "(train–track–bridge; not available in this version) or both.",
-                              None)),
+                              "(train–track–bridge study of the critical HSLM-A train) or "
+                              "both.", None)),
         "Speeds",
         ("in_speed_min", _num("Lowest speed", "km/h", 144.0, "144 (40 m/s)",
                               "Start of the speed range.", "[analysis] speed_kmh min",
@@ -711,18 +715,34 @@ _analysis_fields, _analysis_heads, _analysis_end = _layout(
                                       "Phi3: standard maintenance; Phi2: carefully maintained "
                                       "track (EN 1991-2 6.4.5.2).",
                                       "[analysis] dynamic_factor")),
-        "Interaction analysis (train–track–bridge; not available in this version)",
+        "Interaction analysis (train–track–bridge, docs/interaction.md)",
         ("in_realisations", _num("Irregularity realisations", "-", 24, "24",
-                                 "Random track profiles per speed (the KTH report uses 24).",
-                                 None, kind="integer", minimum=1, min_open=False,
-                                 maximum=1000, number_format="0")),
+                                 "Track profiles per speed, each the worst of 1000 samples "
+                                 "(the KTH report uses 24).", "[interaction] realisations",
+                                 kind="integer", minimum=1, min_open=False, maximum=1000,
+                                 number_format="0")),
         ("in_track_quality", _choice("Track quality", ("lower", "higher"), "lower",
                                      "Irregularity level: lower (σ 3–25 m = 1.0 mm) or higher "
-                                     "(0.4 mm).", None)),
-        ("in_seed", _num("Random seed", "-", 1, "1",
-                         "Seed of the profile generator; the same seed gives the same "
-                         "profiles.", None, kind="integer", minimum=0, min_open=False,
+                                     "(0.4 mm).", "[interaction] qualities")),
+        ("in_seed", _num("Random seed", "-", 2017, "2017",
+                         "Master seed of the profile generator; the same seed gives the same "
+                         "profiles (each profile's own seed is in the Log).",
+                         "[interaction] seed", kind="integer", minimum=0, min_open=False,
                          maximum=2**31 - 1, number_format="0")),
+        ("in_int_speed_min", _num("Lowest interaction speed", "km/h", 148.0, "148",
+                                  "Start of the interaction speed range.",
+                                  "[interaction] speed_kmh min", maximum=600.0,
+                                  number_format="0.0")),
+        ("in_int_speed_max", _num("Highest interaction speed", "km/h", 400.0, "400",
+                                  "End of the interaction speed range; the checks use the "
+                                  "speeds up to 1.2 × line speed.",
+                                  "[interaction] speed_kmh max", maximum=600.0,
+                                  number_format="0.0")),
+        ("in_int_speed_step", _num("Interaction speed step", "km/h", 5.04, "5.04 (51 speeds)",
+                                   "Step of the interaction speed grid (the highest speed is "
+                                   "added when the step does not reach it).",
+                                   "[interaction] speed_kmh step", maximum=600.0,
+                                   number_format="0.00")),
     ],
 )
 
@@ -736,7 +756,7 @@ _limits_fields, _limits_heads, _limits_end = _layout(
                               "blank = 5.0 (slab) / 3.5 (ballasted)",
                               "Peak deck acceleration permitted.",
                               "[analysis] acceleration_limit", number_format="0.00")),
-        "Running safety and comfort (interaction analysis; not available in this version)",
+        "Running safety and comfort (interaction analysis)",
         ("in_lim_unloading", _num("Wheel unloading ΔQ/Q0 (20 Hz filtered)", "-", 0.6, "0.6",
                                   "EN 14363 running-safety limit.", None, maximum=1.0,
                                   number_format="0.00")),
@@ -841,6 +861,16 @@ PREVIEWS: tuple[Preview, ...] = (
             '+1E-9,1)*{in_speed_step})>1E-9*MAX(H{max_row},1),1,0),""),"")',
             "Preview: speeds of the grid before the refinement (the highest speed is "
             "added when the step does not reach it).", "0"),
+    Preview(SHEET_ANALYSIS, input_field("in_int_speed_step").row, "Interaction passages", "-",
+            '=IF(AND(ISNUMBER({in_int_speed_min}),ISNUMBER({in_int_speed_max}),'
+            'ISNUMBER({in_int_speed_step}),ISNUMBER({in_realisations})),'
+            'IF(AND({in_int_speed_step}>0,{in_int_speed_max}>={in_int_speed_min}),'
+            '(FLOOR(({in_int_speed_max}-{in_int_speed_min})/{in_int_speed_step}+1E-9,1)+1'
+            '+IF({in_int_speed_max}-({in_int_speed_min}+FLOOR(({in_int_speed_max}'
+            '-{in_int_speed_min})/{in_int_speed_step}+1E-9,1)*{in_int_speed_step})>1E-6,1,0))'
+            '*(2*{in_realisations}+1),""),"")',
+            "Preview: passages of the interaction study (speeds × (2 × realisations + 1): "
+            "the bridge and the plain track for each profile, and the smooth rail).", "0"),
     Preview(SHEET_LIMITS, input_field("in_acc_limit").row, "Limit used", "m/s²",
             '=IF(ISNUMBER({in_acc_limit}),{in_acc_limit},'
             'IF({in_track_type}="ballasted",3.5,5))',
@@ -930,27 +960,31 @@ STATUS_NAME = "msg_status"
 STATUS_NOT_RUN = "not run yet"
 
 SUMMARY_INFO = ResultBlock(
-    "out_summary_info", SHEET_SUMMARY, 5, 2, 14, ("Item", "Value"), widths=(34, 60),
+    "out_summary_info", SHEET_SUMMARY, 5, 2, 16, ("Item", "Value"), widths=(34, 60),
     header=False,
 )
 OVERALL_FORMULA = Ref(SHEET_SUMMARY, 3, 3, 3, 3)
 OVERALL_NAME = "out_overall"
 CHECKS = ResultBlock(
-    "out_checks", SHEET_SUMMARY, 22, 2, 40,
+    "out_checks", SHEET_SUMMARY, 24, 2, 40,
     ("Check", "Span", "Value", "Limit", "Unit", "Utilisation", "Result", "Provisional",
      "Governing train", "Speed [km/h]", "Position [m]", "Clause", "Note"),
     ("General", "0", "0.000", "0.000", "General", "0.000", "General", "General", "General",
      "0.0", "0.00", "General", "General"),
     (34, 6, 10, 10, 7, 11, 9, 11, 16, 12, 12, 30, 60),
 )
+CHECK_NAME_COL = 0  # 0-based column "Check" in CHECKS
 CHECK_RESULT_COL = 6  # 0-based column "Result" in CHECKS
+COMPARISON_MARK = "(comparison)"
+"""Text in a check's name marking a comparison only: shown with PASS/FAIL, never part of
+the overall verdict (the unfiltered wheel unloading of the interaction analysis)."""
 DYNAMIC_FACTORS = ResultBlock(
-    "out_dynamic_factors", SHEET_SUMMARY, 65, 2, 16,
+    "out_dynamic_factors", SHEET_SUMMARY, 67, 2, 16,
     ("Train", "φ'dyn", "Speed [km/h]", "Span", "Static deflection [mm]"),
     ("General", "0.000", "0.0", "0", "0.000"),
 )
 FREQUENCY_LIMITS = ResultBlock(
-    "out_frequency_limits", SHEET_SUMMARY, 84, 2, 10,
+    "out_frequency_limits", SHEET_SUMMARY, 86, 2, 10,
     ("Span", "L [m]", "n0 [Hz]", "Lower limit [Hz]", "Upper limit [Hz]", "Within Figure 6.10"),
     ("0", "0.00", "0.000", "0.000", "0.000", "General"),
 )
@@ -996,23 +1030,44 @@ MODE_SHAPES = ResultBlock(
 
 INTERACTION_STATUS = Ref(SHEET_INTERACTION, 3, 2, 3, 2)
 INTERACTION_STATUS_NAME = "out_interaction_status"
+INTERACTION_CASES_ROW = 26
+"""Row of the group labels above the Interaction block (the case, the two references)."""
 INTERACTION = ResultBlock(
     "out_interaction", SHEET_INTERACTION, 28, 2, 200,
-    ("Speed [km/h]", "ΔQ/Q0 20 Hz [-]", "Limit [-]", "ΔQ/Q0 unfiltered [-]", "Limit [-]",
-     "Contact loss [ms]", "Limit [ms]", "Car-body acc. [m/s²]", "Limit [m/s²]",
-     "Deck acc. 20 Hz [m/s²]", "Limit [m/s²]"),
-    ("0.0", "0.000", "0.00", "0.000", "0.00", "0.0", "0.0", "0.000", "0.00", "0.000", "0.00"),
-    tuple(12 for _ in range(11)),
+    ("Speed [km/h]",
+     # the bridge case: worst of the realisations, with the limits of the checks
+     "ΔQ/Q0 20 Hz [-]", "ΔQ/Q0 20 Hz limit [-]", "ΔQ/Q0 unfiltered [-]",
+     "ΔQ/Q0 unfiltered limit [-]", "Contact loss [ms]", "Contact loss limit [ms]",
+     "Car-body acc. [m/s²]", "Car-body acc. limit [m/s²]", "Deck acc. 20 Hz [m/s²]",
+     "Deck acc. limit [m/s²]", "Deck disp. 20 Hz [mm]",
+     # plain track: the same profiles without the bridge
+     "Plain track ΔQ/Q0 20 Hz [-]", "Plain track ΔQ/Q0 unfiltered [-]",
+     "Plain track contact loss [ms]", "Plain track car-body acc. [m/s²]",
+     # the bridge with a smooth rail
+     "Smooth ΔQ/Q0 20 Hz [-]", "Smooth ΔQ/Q0 unfiltered [-]", "Smooth contact loss [ms]",
+     "Smooth car-body acc. [m/s²]", "Smooth deck acc. 20 Hz [m/s²]",
+     "Smooth deck disp. 20 Hz [mm]"),
+    ("0.0", "0.000", "0.00", "0.000", "0.00", "0.0", "0.0", "0.000", "0.00", "0.000", "0.00",
+     "0.000", "0.000", "0.000", "0.0", "0.000", "0.000", "0.000", "0.0", "0.000", "0.000",
+     "0.000"),
+    tuple(12 for _ in range(22)),
 )
+INTERACTION_GROUPS = (
+    (0, "Speed"),
+    (1, "Bridge (the case): worst of the realisations"),
+    (12, "Plain track (reference: the same profiles, no bridge)"),
+    (16, "Smooth rail (reference: the bridge without irregularities)"),
+)
+"""Group labels above the Interaction block: first column (0-based) and text."""
 
 REPORT_TITLE = ResultBlock(
     "out_report_title", SHEET_REPORT, 1, 2, 3, ("title",), header=False,
 )
 REPORT_INFO = ResultBlock(
-    "out_report_info", SHEET_REPORT, 5, 2, 10, ("Item", "Value"), header=False,
+    "out_report_info", SHEET_REPORT, 5, 2, 11, ("Item", "Value"), header=False,
 )
 REPORT_CHECKS = ResultBlock(
-    "out_report_checks", SHEET_REPORT, 17, 2, 16,
+    "out_report_checks", SHEET_REPORT, 18, 2, 16,
     ("Check", "Span", "Value", "Limit", "Unit", "Util.", "Result", "Governing",
      "v [km/h]", "x [m]"),
     ("General", "0", "0.000", "0.000", "General", "0.000", "General", "General", "0.0", "0.00"),
@@ -1072,7 +1127,9 @@ class ChartSpec:
     """A scatter chart of the template (data from result blocks).
 
     ``series``: (title, x block, x column, y block, y column, colour) per series; an empty
-    title takes the name from the envelope train-name cell above the series.
+    title takes the name from the envelope train-name cell above the series. The last series
+    is a limit line (dashed) when ``dashed_last``; ``dashed`` lists further dashed series
+    (0-based), e.g. a second limit.
     """
 
     sheet: str
@@ -1084,6 +1141,7 @@ class ChartSpec:
     width: float = 16.0
     height: float = 8.5
     dashed_last: bool = True
+    dashed: tuple[int, ...] = ()
 
 
 TRAIN_COLOURS = (
@@ -1092,6 +1150,12 @@ TRAIN_COLOURS = (
 )
 """Series colours of the trains (tab10 and light variants); limit lines are red, dashed."""
 LIMIT_COLOUR = "D62728"
+COMPARISON_COLOUR = "FF9896"
+"""Colour of a comparison limit line (the unfiltered wheel unloading)."""
+REFERENCE_COLOUR = "7F7F7F"
+"""Colour of the plain-track reference series on the Interaction charts."""
+SMOOTH_COLOUR = "2CA02C"
+"""Colour of the smooth-rail reference series on the Interaction charts."""
 
 
 def _train_series(y_col: int) -> tuple[tuple[str, str, int, str, int, str], ...]:
@@ -1121,21 +1185,28 @@ CHARTS: tuple[ChartSpec, ...] = (
               (("ΔQ/Q0 20 Hz", INTERACTION.name, 0, INTERACTION.name, 1, TRAIN_COLOURS[0]),
                ("ΔQ/Q0 unfiltered", INTERACTION.name, 0, INTERACTION.name, 3,
                 TRAIN_COLOURS[1]),
-               ("limit", INTERACTION.name, 0, INTERACTION.name, 2, LIMIT_COLOUR)),
-              width=12.0),
+               ("plain track, 20 Hz", INTERACTION.name, 0, INTERACTION.name, 12,
+                REFERENCE_COLOUR),
+               ("limit unfiltered (comparison)", INTERACTION.name, 0, INTERACTION.name, 4,
+                COMPARISON_COLOUR),
+               ("limit 20 Hz", INTERACTION.name, 0, INTERACTION.name, 2, LIMIT_COLOUR)),
+              width=12.0, dashed=(3,)),
     ChartSpec(SHEET_INTERACTION, "H5", "Contact loss against speed", "Speed [km/h]",
               "Duration [ms]",
               (("contact loss", INTERACTION.name, 0, INTERACTION.name, 5, TRAIN_COLOURS[0]),
+               ("plain track", INTERACTION.name, 0, INTERACTION.name, 14, REFERENCE_COLOUR),
                ("limit", INTERACTION.name, 0, INTERACTION.name, 6, LIMIT_COLOUR)),
               width=12.0),
     ChartSpec(SHEET_INTERACTION, "N5", "Car-body acceleration against speed", "Speed [km/h]",
               "Acceleration [m/s²]",
               (("car body", INTERACTION.name, 0, INTERACTION.name, 7, TRAIN_COLOURS[0]),
+               ("plain track", INTERACTION.name, 0, INTERACTION.name, 15, REFERENCE_COLOUR),
                ("limit", INTERACTION.name, 0, INTERACTION.name, 8, LIMIT_COLOUR)),
               width=12.0),
     ChartSpec(SHEET_INTERACTION, "T5", "Deck acceleration (20 Hz) against speed",
               "Speed [km/h]", "Acceleration [m/s²]",
               (("deck, 20 Hz", INTERACTION.name, 0, INTERACTION.name, 9, TRAIN_COLOURS[0]),
+               ("smooth rail", INTERACTION.name, 0, INTERACTION.name, 20, SMOOTH_COLOUR),
                ("limit", INTERACTION.name, 0, INTERACTION.name, 10, LIMIT_COLOUR)),
               width=12.0),
     ChartSpec(SHEET_REPORT, f"B{REPORT_CHARTS_ROW}", "Deck acceleration against speed",

@@ -64,11 +64,12 @@ WORKFLOW = (
     ("2.", "Bridge", "continuity, damping and one row per span: length and a section (slab, "
      "beam, composite box by height, or direct EI and mass); optional support springs."),
     ("3.", "Track", "track mass per track (blank = the default of the track type); the "
-     "interaction track model (used when the interaction analysis lands)."),
+     "slab-track model of the interaction analysis."),
     ("4.", "Trains", "HSLM-A (all ten), single HSLM trains, HSLM-B, or user trains with "
      "their axles."),
-    ("5.", "Analysis", "method, speed range and step, modes and numerics, LM71 factors, "
-     "interaction settings (realisations, track quality, seed)."),
+    ("5.", "Analysis", "method (moving force, interaction or both), speed range and step, "
+     "modes and numerics, LM71 factors, interaction settings (realisations, track quality, "
+     "seed, speeds)."),
     ("6.", "Limits", "deck acceleration limit, running-safety limits and the EN 1990 "
      "Figure A2.3 comfort table (editable; curves above 220 km/h are provisional)."),
     ("7.", "Run", "in Excel: ribbon tab ttbi ▸ Run check (the add-in: ttbi excel install); "
@@ -293,7 +294,7 @@ def _start(wb: Workbook, names: dict[str, str]) -> None:
     ws = wb[sc.SHEET_START]
     _title(ws, "ttbi — dynamic design check of railway bridges",
            "EN 1990 Annex A2 / EN 1991-2: HSLM moving-force check; train–track–bridge "
-           "interaction as it lands")
+           "interaction: running safety and comfort")
     ws.cell(3, 2, "Template version").font = F_BOLD
     ws.cell(sc.VERSION_CELL.row, sc.VERSION_CELL.col, sc.TEMPLATE_VERSION).font = F_BODY
     names[sc.VERSION_NAME] = _abs(sc.VERSION_CELL)
@@ -408,8 +409,11 @@ def _results(wb: Workbook, names: dict[str, str]) -> None:
            "governing train, speed and position. Written by ttbi.")
     ws.cell(3, 2, "Overall (from the checks below)").font = F_BOLD
     res = sc.CHECKS.ref.column(sc.CHECK_RESULT_COL).split("!")[1]
+    chk = sc.CHECKS.ref.column(sc.CHECK_NAME_COL).split("!")[1]
+    # a comparison check (its name says so) shows PASS/FAIL but is not part of the verdict
     of = ws.cell(sc.OVERALL_FORMULA.row, sc.OVERALL_FORMULA.col,
-                 f'=IF(COUNTA({res})=0,"",IF(COUNTIF({res},"FAIL")>0,"FAIL","PASS"))')
+                 f'=IF(COUNTA({res})=0,"",IF(SUMPRODUCT(({res}="FAIL")'
+                 f'*ISERROR(FIND("{sc.COMPARISON_MARK}",{chk})))>0,"FAIL","PASS"))')
     of.font = F_HEAD
     names[sc.OVERALL_NAME] = _abs(sc.OVERALL_FORMULA)
     _pass_fail(ws, sc.OVERALL_FORMULA.local)
@@ -452,10 +456,15 @@ def _results(wb: Workbook, names: dict[str, str]) -> None:
     # Interaction
     ws = wb[sc.SHEET_INTERACTION]
     _title(ws, "Interaction: running safety and comfort against speed",
-           "Train–track–bridge interaction indices (worst of the realisations). Written by ttbi.")
+           "Train–track–bridge interaction indices against speed: the worst of the "
+           "realisations per speed, with the plain-track and smooth-rail references. "
+           "Written by ttbi.")
     ws.cell(sc.INTERACTION_STATUS.row, sc.INTERACTION_STATUS.col, "not run").font = F_BOLD
     names[sc.INTERACTION_STATUS_NAME] = _abs(sc.INTERACTION_STATUS)
     _block(ws, sc.INTERACTION, names)
+    for j, text in sc.INTERACTION_GROUPS:
+        _font_all(ws, sc.INTERACTION_CASES_ROW, sc.INTERACTION.col + j, text, F_HEAD)
+    ws.row_dimensions[sc.INTERACTION.row - 1].height = 42  # three lines of wrapped headers
     ws.column_dimensions["A"].width = 2
     for col in range(sc.INTERACTION.ref.last_col + 1, 27):  # room for the charts
         ws.column_dimensions[cell(1, col)[:-1]].width = 12
@@ -534,7 +543,7 @@ def _charts(wb: Workbook) -> None:
             s.smooth = False
             s.graphicalProperties.line.solidFill = colour
             s.graphicalProperties.line.width = 15875  # 1.25 pt [EMU]
-            if spec.dashed_last and k == n - 1:
+            if (spec.dashed_last and k == n - 1) or k in spec.dashed:
                 s.graphicalProperties.line.dashStyle = "dash"
                 s.graphicalProperties.line.width = 22225
             ch.series.append(s)

@@ -8,7 +8,11 @@ flags only. The charts of the template point at these blocks, so no port ever to
 chart.
 
 Units (from :mod:`ttbi_excel.report_tables`): speeds km/h, displacements mm, accelerations
-m/s², frequencies Hz, damping %.
+m/s², frequencies Hz, damping %; interaction indices: ΔQ/Q0 [-], contact loss ms.
+
+The interaction study enters through :func:`interaction_blocks` (the Interaction sheet) and
+:func:`interaction_checks` (its checks with the Limits sheet's limits, on the Summary and
+the Report).
 """
 
 from __future__ import annotations
@@ -20,9 +24,18 @@ from datetime import datetime
 from typing import Any
 
 import numpy as np
+import pandas as pd
 
 from solver.analysis import EurocodeCheckResult
+from solver.eurocode.checks import CheckResult
 from solver.eurocode.en1990_a2 import b_v, delta_limit_comfort
+from solver.indices import (
+    CLAUSE_COMFORT_ACCELERATION,
+    CLAUSE_CONTACT_LOSS,
+    CLAUSE_DELTA_Q_FILTERED,
+    CLAUSE_DELTA_Q_UNFILTERED,
+)
+from solver.study import InteractionStudyResult
 from solver.units import ms_to_kmh
 from ttbi_excel import report_tables as rt
 from ttbi_excel import schema as sc
@@ -33,10 +46,11 @@ from ttbi_excel.ports import WorkbookPort
 
 Rows = list[list[sc.CellValue]]
 
-INTERACTION_UNAVAILABLE = (
-    "interaction analysis not available in this version — moving-force results only"
-)
-"""The message of a run whose method asks for the interaction analysis."""
+INTERACTION_NOT_REQUESTED = "not requested (Analysis ▸ Method = Eurocode moving force)"
+"""Interaction status of a moving-force run."""
+
+INTERACTION_NOT_RUN = "the interaction analysis did not run"
+"""Note of the running-safety rows when a requested study has no result."""
 
 
 @dataclass(frozen=True)
@@ -108,6 +122,103 @@ def message_rows(messages: Sequence[Message]) -> Rows:
     return _rows([(m.level, m.where, m.value, m.text, m.case_key) for m in messages])
 
 
+# ----------------------------------------------------------------------------- interaction checks
+COMPARISON_NOTE = "comparison only: not part of the verdict"
+"""Added to the note of a comparison check (the unfiltered wheel unloading)."""
+
+_LIMIT_KEYS = {
+    CLAUSE_DELTA_Q_FILTERED: "unloading",
+    CLAUSE_DELTA_Q_UNFILTERED: "unloading_unfiltered",
+    CLAUSE_CONTACT_LOSS: "contact_loss_s",
+    CLAUSE_COMFORT_ACCELERATION: "carbody_acceleration",
+}
+"""Clause of an interaction check → its limit in ``InteractionSettings.limits``."""
+
+
+def is_comparison(check: CheckResult) -> bool:
+    """True for a check shown for comparison only (never part of a verdict)."""
+    return sc.COMPARISON_MARK in check.name
+
+
+@dataclass(frozen=True)
+class InteractionRun:
+    """The interaction study of a run, with its checks, as the writer needs it.
+
+    Attributes
+    ----------
+    study : InteractionStudyResult
+        Every passage (:func:`solver.study.run_interaction_study`).
+    checks : tuple of CheckResult
+        :func:`interaction_checks` of the study (SI units).
+    """
+
+    study: InteractionStudyResult
+    checks: tuple[CheckResult, ...]
+
+    @property
+    def passed(self) -> bool:
+        """Every check that is not a comparison passes."""
+        return all(c.passed for c in self.checks if not is_comparison(c))
+
+
+def interaction_checks(conv: Conversion, study: InteractionStudyResult) -> list[CheckResult]:
+    """The running-safety and comfort checks of a study, against the Limits sheet.
+
+    :meth:`~solver.study.InteractionStudyResult.checks` (the bridge case, maximum over the
+    realisations and the speeds up to 1.2 × the line speed, as ``ttbi check`` does) with
+    each limit replaced by the workbook's (Limits sheet; blank car-body limit = b_v of the
+    comfort level): filtered ΔQ/Q0, contact loss, car-body acceleration, and the unfiltered
+    ΔQ/Q0 as a comparison.
+    """
+    case = conv.case
+    assert case is not None
+    inp = case.check
+    limits = {} if conv.interaction is None else conv.interaction.limits
+    out = []
+    for c in study.checks(inp.comfort_level, max_speed=1.2 * inp.line_speed):
+        key = _LIMIT_KEYS.get(c.clause)
+        limit = limits.get(key, c.limit) if key is not None else c.limit
+        out.append(CheckResult.make(c.name, c.clause, c.value, limit, c.unit, train=c.train,
+                                    speed=c.speed, position=c.position, span=c.span,
+                                    provisional=c.provisional, note=c.note))
+    return out
+
+
+MAX_PASSAGE_WARNINGS = 5
+"""Distinct passage warnings of a study listed as messages (the rest counted)."""
+
+
+def interaction_warnings(run: InteractionRun) -> list[str]:
+    """Warnings of a study for the Messages: the passages' own (distinct texts, counted),
+    and an Interaction block too small for its speeds."""
+    out: list[str] = []
+    n = len(run.study.study.speeds)
+    if n > sc.INTERACTION.n_rows:
+        out.append(f"{n} interaction speeds: the Interaction sheet holds the first "
+                   f"{sc.INTERACTION.n_rows} (the Summary checks cover all)")
+    found: dict[str, int] = {}
+    for text in run.study.passages["warnings"]:
+        for w in str(text).split("; "):
+            if w.strip():
+                found[w] = found.get(w, 0) + 1
+    for w, k in list(found.items())[:MAX_PASSAGE_WARNINGS]:
+        out.append(f"interaction passage: {w}" + (f" ({k} passages)" if k > 1 else ""))
+    if len(found) > MAX_PASSAGE_WARNINGS:
+        out.append(f"interaction: {len(found) - MAX_PASSAGE_WARNINGS} more distinct passage "
+                   "warnings (the interaction_passages table of `ttbi check` on the Log's "
+                   "case file has them all)")
+    return out
+
+
+def interaction_run(conv: Conversion, study: InteractionStudyResult) -> InteractionRun:
+    """A study and its :func:`interaction_checks`."""
+    return InteractionRun(study, tuple(interaction_checks(conv, study)))
+
+
+def _requested(conv: Conversion) -> bool:
+    return conv.interaction is not None and conv.interaction.requested
+
+
 # ----------------------------------------------------------------------------- summary
 def _verdict(result: EurocodeCheckResult) -> str:
     n_fail = sum(not c.passed for c in result.checks)
@@ -115,6 +226,47 @@ def _verdict(result: EurocodeCheckResult) -> str:
     if n_fail == 0:
         return f"PASS — all {n} moving-force checks pass"
     return f"FAIL — {n_fail} of {n} moving-force checks fail"
+
+
+def _interaction_verdict(run: InteractionRun) -> str:
+    main = [c for c in run.checks if not is_comparison(c)]
+    comp = [c for c in run.checks if is_comparison(c)]
+    n_fail = sum(not c.passed for c in main)
+    text = (f"PASS — all {len(main)} interaction checks pass" if n_fail == 0
+            else f"FAIL — {n_fail} of {len(main)} interaction checks fail")
+    for c in comp:
+        name = c.name.replace(sc.COMPARISON_MARK, "").strip()
+        text += f"; comparison only: {name} {'PASS' if c.passed else 'FAIL'}"
+    return text
+
+
+def _mf_verdict_text(conv: Conversion, result: EurocodeCheckResult) -> str:
+    if conv.method == sc.METHOD_INTERACTION:
+        return (f"information only (Method = {sc.METHOD_INTERACTION}: the check ran to find "
+                f"the critical train): {_verdict(result)}")
+    return _verdict(result)
+
+
+def _interaction_verdict_text(conv: Conversion, run: InteractionRun | None) -> str:
+    if not _requested(conv):
+        return INTERACTION_NOT_REQUESTED
+    if run is None:
+        return f"NOT RUN — {INTERACTION_NOT_RUN}"
+    return _interaction_verdict(run)
+
+
+def _study_text(res: InteractionStudyResult | None, conv: Conversion) -> str:
+    if res is None:
+        return "—" if not _requested(conv) else INTERACTION_NOT_RUN
+    st = res.study
+    v = [ms_to_kmh(x) for x in st.speeds]
+    qual = ", ".join(q.name for q in st.qualities)
+    return (
+        f"{st.vehicle().name} (critical train), {st.n_realisations} realisation"
+        f"{'s' if st.n_realisations != 1 else ''} of the {qual} track quality (seed "
+        f"{st.seed}), {len(v)} speed{'s' if len(v) != 1 else ''} {min(v):.1f}–{max(v):.1f} "
+        f"km/h, {len(res.passages)} passages in {res.elapsed:.1f} s"
+    )
 
 
 def _bridge_text(result: EurocodeCheckResult) -> str:
@@ -189,7 +341,8 @@ def _phi_text(result: EurocodeCheckResult) -> str:
     )
 
 
-def summary_info_rows(conv: Conversion, result: EurocodeCheckResult, info: RunInfo) -> Rows:
+def summary_info_rows(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
+                      interaction: InteractionRun | None = None) -> Rows:
     """Key facts of the run (Summary sheet, top)."""
     case = conv.case
     assert case is not None
@@ -200,7 +353,8 @@ def summary_info_rows(conv: Conversion, result: EurocodeCheckResult, info: RunIn
         ("Engineer", conv.report.get("engineer", "")),
         ("Run", f"{info.stamp} ({info.run_time:.1f} s) — {info.source}"),
         ("ttbi / template", f"{info.ttbi} / {sc.TEMPLATE_VERSION}"),
-        ("Verdict (moving force)", _verdict(result)),
+        ("Verdict (moving force)", _mf_verdict_text(conv, result)),
+        ("Verdict (interaction)", _interaction_verdict_text(conv, interaction)),
         ("Bridge", _bridge_text(result)),
         ("Damping", f"{result.input.bridge.damping * 100:.3f} % — {case.damping_note}"),
         ("Modes", _modes_text(result)),
@@ -210,37 +364,73 @@ def summary_info_rows(conv: Conversion, result: EurocodeCheckResult, info: RunIn
         ("Dynamic analysis required (Figure 6.9)",
          f"{'yes' if d.required else 'no'} — {d.reason}"),
         ("Largest φ'dyn", _phi_text(result)),
+        ("Interaction", _study_text(None if interaction is None else interaction.study, conv)),
     ])
 
 
 RUNNING_SAFETY = (
-    ("wheel unloading ΔQ/Q0, 20 Hz (interaction)", "unloading", "-", "EN 14363"),
-    ("wheel unloading ΔQ/Q0, unfiltered (interaction)", "unloading_unfiltered", "-",
-     "Japanese practice"),
-    ("duration of contact loss (interaction)", "contact_loss_s", "ms", "KTH report 2.6"),
-    ("car-body acceleration (interaction)", "carbody_acceleration", "m/s²",
-     "EN 1990 A2.4.4.3.1, Table A2.9"),
+    ("filtered wheel unloading ΔQ/Q0", "unloading", "-", CLAUSE_DELTA_Q_FILTERED),
+    ("duration of contact loss", "contact_loss_s", "ms", CLAUSE_CONTACT_LOSS),
+    ("car-body acceleration", "carbody_acceleration", "m/s²", CLAUSE_COMFORT_ACCELERATION),
+    (f"unfiltered wheel unloading ΔQ/Q0 {sc.COMPARISON_MARK}", "unloading_unfiltered", "-",
+     CLAUSE_DELTA_Q_UNFILTERED),
 )
+"""The interaction checks (name, limit key, workbook unit, clause), for the NOT RUN rows of
+a requested study without a result."""
 
 
-def check_rows(conv: Conversion, result: EurocodeCheckResult) -> Rows:
-    """One row per check (Summary ▸ Checks); running-safety rows NOT RUN when requested."""
-    t = rt.checks_table(result)
+def _interaction_records(conv: Conversion, run: InteractionRun | None) -> list[dict[str, Any]]:
+    it = conv.interaction
+    if it is None or not it.requested:
+        return []
+    recs: list[dict[str, Any]] = []
+    if run is None:
+        for name, key, unit, clause in RUNNING_SAFETY:
+            lim = it.limits.get(key)
+            if lim is not None and unit == "ms":
+                lim *= 1e3
+            recs.append({"check": name, "span": None, "value": None, "limit": lim,
+                         "unit": unit, "utilisation": None, "result": "NOT RUN",
+                         "provisional": False, "train": None, "speed_kmh": None,
+                         "position_m": None, "clause": clause, "note": INTERACTION_NOT_RUN})
+        return recs
+    for c in run.checks:
+        scale, unit = (1e3, "ms") if c.unit == "s" else (1.0, c.unit)
+        note = c.note + (f"; {COMPARISON_NOTE}" if is_comparison(c) else "")
+        recs.append({
+            "check": c.name, "span": c.span, "value": c.value * scale,
+            "limit": c.limit * scale, "unit": unit, "utilisation": c.utilisation,
+            "result": "PASS" if c.passed else "FAIL", "provisional": c.provisional,
+            "train": c.train, "speed_kmh": None if c.speed is None else
+            round(ms_to_kmh(c.speed), 6), "position_m": c.position, "clause": c.clause,
+            "note": note,
+        })
+    return recs
+
+
+def check_records(conv: Conversion, result: EurocodeCheckResult,
+                  interaction: InteractionRun | None = None) -> list[dict[str, Any]]:
+    """Every check of the run's verdict, in workbook units (the keys of
+    :func:`ttbi_excel.report_tables.checks_table`): the moving-force checks (left out when
+    Method = Interaction: the check then only finds the critical train), then the
+    interaction checks when requested (NOT RUN without a result)."""
+    recs: list[dict[str, Any]] = []
+    if conv.method != sc.METHOD_INTERACTION:
+        recs += [{str(k): v for k, v in r.items()}
+                 for r in rt.checks_table(result).to_dict("records")]
+    return recs + _interaction_records(conv, interaction)
+
+
+def check_rows(conv: Conversion, result: EurocodeCheckResult,
+               interaction: InteractionRun | None = None) -> Rows:
+    """One row per check (Summary ▸ Checks), :func:`check_records`."""
     rows: list[list[Any]] = []
-    for r in t.to_dict("records"):
+    for r in check_records(conv, result, interaction):
         rows.append([
             r["check"], r["span"], r["value"], r["limit"], r["unit"], r["utilisation"],
             r["result"], "yes" if r["provisional"] else "", r["train"], r["speed_kmh"],
             r["position_m"], r["clause"], r["note"],
         ])
-    it = conv.interaction
-    if it is not None and it.requested:
-        for name, key, unit, clause in RUNNING_SAFETY:
-            lim = it.limits.get(key)
-            if lim is not None and key == "contact_loss_s":
-                lim *= 1e3
-            rows.append([name, None, None, lim, unit, None, "NOT RUN", "", None, None, None,
-                         clause, INTERACTION_UNAVAILABLE])
     return _rows(rows)
 
 
@@ -355,25 +545,48 @@ def mode_rows(result: EurocodeCheckResult) -> tuple[Rows, Rows]:
 
 
 # ----------------------------------------------------------------------------- interaction
-def interaction_blocks(conv: Conversion, result: object | None = None) -> tuple[str, Rows]:
+_INDEX_SCALE = {"contact_loss_duration": 1e3, "deck_displacement": 1e3}
+"""Interaction index → factor from SI to the workbook unit (s → ms, m → mm)."""
+
+_BRIDGE_COLUMNS = ("delta_q_filtered", "delta_q_unfiltered", "contact_loss_duration",
+                   "car_body_acceleration", "deck_acceleration")
+_PLAIN_COLUMNS = ("delta_q_filtered", "delta_q_unfiltered", "contact_loss_duration",
+                  "car_body_acceleration")
+_SMOOTH_COLUMNS = (*_BRIDGE_COLUMNS, "deck_displacement")
+
+
+def interaction_envelope(study: InteractionStudyResult, case: str) -> pd.DataFrame:
+    """Worst over the realisations (and the qualities) per speed of one case, indexed by
+    the speed [km/h]; SI units (:meth:`~solver.study.InteractionStudyResult.envelope`)."""
+    if case not in set(study.passages["case"]):
+        return pd.DataFrame(columns=list(study.INDICES))
+    env = study.envelope(case).drop(columns=["quality"])
+    return env.groupby("speed_kmh").max()
+
+
+def interaction_blocks(conv: Conversion, result: InteractionStudyResult | None = None,
+                       deck_limit: float | None = None) -> tuple[str, Rows]:
     """Status text and rows of the Interaction sheet — **the seam of the interaction solver**.
 
-    The interaction solver (issue 3) is not available yet: the status says so when the
-    method asks for it, and the block stays empty (no index is ever made up). When it
-    lands, ``result`` carries the indices against speed and this function — the only place
-    that turns interaction results into workbook rows — fills the columns of
-    :data:`ttbi_excel.schema.INTERACTION`, one row per speed: speed [km/h], ΔQ/Q0 20 Hz and
-    its limit [-], ΔQ/Q0 unfiltered and its limit [-], contact loss and its limit [ms],
+    One row per speed of the study, the columns of :data:`ttbi_excel.schema.INTERACTION`:
+    speed [km/h]; for the bridge (the case, worst of the realisations): ΔQ/Q0 20 Hz and its
+    limit [-], ΔQ/Q0 unfiltered and its limit [-], contact loss and its limit [ms],
     car-body acceleration and its limit [m/s²], deck acceleration 20 Hz and its limit
-    [m/s²]. The four interaction charts and the running-safety rows of the Summary already
-    point at that block; :func:`result_blocks` passes ``result`` through.
+    [m/s²], deck displacement 20 Hz [mm]; for plain track (the same profiles without the
+    bridge): ΔQ/Q0 20 Hz and unfiltered [-], contact loss [ms], car-body acceleration
+    [m/s²]; for the smooth rail: the bridge's six indices. The limits (Limits sheet; the
+    deck's from the moving-force check) repeat on every row: they draw the charts' limit
+    lines. No index is ever made up: without a result the block stays empty and the status
+    says why.
 
     Parameters
     ----------
     conv : Conversion
-        The converted inputs (method, realisations, track quality, seed, limits).
-    result : object, optional
-        The interaction result; None until issue 3 lands.
+        The converted inputs (method, limits).
+    result : InteractionStudyResult, optional
+        The study; None when the method does not ask for it.
+    deck_limit : float, optional
+        Deck acceleration limit of the moving-force check [m/s²].
 
     Returns
     -------
@@ -382,24 +595,81 @@ def interaction_blocks(conv: Conversion, result: object | None = None) -> tuple[
     rows : list of list
         Rows of the Interaction block (empty without a result).
     """
-    if result is not None:
-        raise NotImplementedError(
-            "interaction results cannot be written yet: fill writer.interaction_blocks when "
-            "the interaction solver (issue 3) lands"
-        )
     it = conv.interaction
     if it is None or not it.requested:
-        return "not requested (Analysis ▸ Method = Eurocode moving force)", []
-    return (
-        f"{INTERACTION_UNAVAILABLE} (requested: {it.realisations} realisations, "
-        f"{it.track_quality} track quality, seed {it.seed})",
-        [],
-    )
+        return INTERACTION_NOT_REQUESTED, []
+    if result is None:
+        return (f"NOT RUN — {INTERACTION_NOT_RUN} (requested: {it.realisations} "
+                f"realisations, {it.track_quality} track quality, seed {it.seed})"), []
+    lim = it.limits
+    env = {case: interaction_envelope(result, case) for case in ("bridge", "plain track",
+                                                                 "smooth")}
+
+    def value(case: str, speed: float, col: str) -> Any:
+        e = env[case]
+        if speed not in e.index:
+            return None
+        return float(e[col].loc[speed]) * _INDEX_SCALE.get(col, 1.0)
+
+    rows: list[list[Any]] = []
+    for v in sorted(float(x) for x in env["bridge"].index):
+        b = [value("bridge", v, col) for col in (*_BRIDGE_COLUMNS, "deck_displacement")]
+        rows.append([
+            v,
+            b[0], lim.get("unloading"), b[1], lim.get("unloading_unfiltered"),
+            b[2], None if "contact_loss_s" not in lim else lim["contact_loss_s"] * 1e3,
+            b[3], lim.get("carbody_acceleration"), b[4], deck_limit, b[5],
+            *(value("plain track", v, col) for col in _PLAIN_COLUMNS),
+            *(value("smooth", v, col) for col in _SMOOTH_COLUMNS),
+        ])
+    inp = conv.case.check if conv.case is not None else None
+    top = "" if inp is None else (
+        f"; checks up to {1.2 * ms_to_kmh(inp.line_speed):.1f} km/h (1.2 × line speed) on the "
+        "Summary")
+    return f"{_study_text(result, conv)} — worst of the realisations per speed{top}", \
+        _rows(rows)
 
 
 # ----------------------------------------------------------------------------- report
+def _overall_text(conv: Conversion, result: EurocodeCheckResult,
+                  interaction: InteractionRun | None) -> str:
+    """The Report's verdict line (short: it prints on one line of a portrait page)."""
+    if not _requested(conv):
+        return _verdict(result)
+    if interaction is None:
+        return f"NOT RUN — {INTERACTION_NOT_RUN}"
+    main = [c for c in interaction.checks if not is_comparison(c)]
+    n_int = sum(c.passed for c in main)
+    inter = f"interaction {n_int}/{len(main)} pass"
+    if conv.method == sc.METHOD_INTERACTION:
+        ok = interaction.passed
+        return f"{'PASS' if ok else 'FAIL'} — {inter} (moving force: information only)"
+    n_mf = sum(c.passed for c in result.checks)
+    ok = result.passed and interaction.passed
+    return (f"{'PASS' if ok else 'FAIL'} — moving force {n_mf}/{len(result.checks)} pass, "
+            f"{inter}")
+
+
+def _study_short(run: InteractionRun | None, conv: Conversion) -> str:
+    """The Report's line on the study."""
+    if run is None:
+        return _study_text(None, conv)
+    st = run.study.study
+    v = [ms_to_kmh(x) for x in st.speeds]
+    qual = ", ".join(q.name for q in st.qualities)
+    return (f"{_train_name(run)}, {st.n_realisations} × {qual} quality (seed {st.seed}), "
+            f"{len(v)} speeds {min(v):.0f}–{max(v):.0f} km/h, {len(run.study.passages)} "
+            "passages")
+
+
+def _train_name(run: InteractionRun) -> str:
+    train = run.study.study.train
+    return f"HSLM-A{train}" if isinstance(train, int) else train.name
+
+
 def report_blocks(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
-                  notes: Sequence[str]) -> dict[str, Rows]:
+                  notes: Sequence[str],
+                  interaction: InteractionRun | None = None) -> dict[str, Rows]:
     """Title, key facts, checks and notes of the printable Report sheet."""
     case = conv.case
     assert case is not None
@@ -410,7 +680,7 @@ def report_blocks(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
              [f"Run {info.stamp} · ttbi {info.ttbi} · template {sc.TEMPLATE_VERSION} · "
               f"{info.source}"]]
     facts = [
-        ("Verdict", _verdict(result)),
+        ("Verdict", _overall_text(conv, result, interaction)),
         ("Line", f"V = {ms_to_kmh(inp.line_speed):.0f} km/h, {inp.track} track, "
                  f"{inp.comfort_level} comfort"),
         ("Bridge", _bridge_text(result)),
@@ -421,21 +691,27 @@ def report_blocks(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
         ("Speeds", _speeds_text(result)),
         ("LM71", _lm71_text(result)),
         ("Largest φ'dyn", _phi_text(result)),
+        ("Interaction", _study_short(interaction, conv)),
     ]
-    t = rt.checks_table(result)
+    recs = check_records(conv, result, interaction)
+    short = {} if interaction is None else {c.train: _train_name(interaction)
+                                             for c in interaction.checks}
     checks: list[list[Any]] = [
         [r["check"], r["span"], r["value"], r["limit"], r["unit"], r["utilisation"],
-         r["result"] + (" *" if r["provisional"] else ""), r["train"], r["speed_kmh"],
-         r["position_m"]]
-        for r in t.to_dict("records")
+         r["result"] + (" *" if r["provisional"] else ""), short.get(r["train"], r["train"]),
+         r["speed_kmh"], r["position_m"]]
+        for r in recs
     ]
     cap = sc.REPORT_CHECKS.n_rows
     if len(checks) > cap:
         more = len(checks) - (cap - 1)
         checks = [*checks[: cap - 1], [f"… {more} more checks on the Summary sheet"]]
     n = list(notes)
-    if any(bool(p) for p in t["provisional"]):
+    if any(bool(r["provisional"]) for r in recs):
         n.insert(0, "* provisional: the limit rests on a PROVISIONAL Figure A2.3 curve.")
+    if interaction is not None:
+        n.insert(0, "Interaction: indices against speed and their charts on the Interaction "
+                 f"sheet; the {sc.COMPARISON_MARK} check is not part of the verdict.")
     return {
         sc.REPORT_TITLE.name: _rows(title),
         sc.REPORT_INFO.name: _rows(facts),
@@ -445,8 +721,44 @@ def report_blocks(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
 
 
 # ----------------------------------------------------------------------------- log
+def _interaction_log(conv: Conversion, interaction: InteractionRun | None) -> list[tuple[Any, ...]]:
+    it = conv.interaction
+    if it is None:
+        return []
+    seed_cell = sc.input_field("in_seed")
+    where = f"{seed_cell.sheet}!{seed_cell.ref.local}"
+    if not it.requested:
+        return [("Seeds", "interaction profiles", it.seed,
+                 f"master seed ({where}); not used: Method = {conv.method}")]
+    if interaction is None:
+        return [("Seeds", "interaction profiles", it.seed,
+                 f"master seed ({where}); {INTERACTION_NOT_RUN}")]
+    res, st = interaction.study, interaction.study.study
+    rows: list[tuple[Any, ...]] = [
+        ("Seeds", "interaction profiles", st.seed,
+         f"master seed ({where}); realisation j uses SeedSequence(seed).spawn(n)[j]"),
+    ]
+    for quality, seeds in res.seeds.items():
+        for j, s in enumerate(seeds):
+            rows.append(("Seeds", f"{quality} profile {j + 1}", "" if s is None else str(s),
+                         f"realisation {j + 1} of {len(seeds)} (worst of 1000 samples)"))
+    rows += [
+        ("Run", "interaction run time", round(res.elapsed, 3), "s"),
+        ("Run", "interaction passages", len(res.passages),
+         "bridge and plain track per profile and speed, smooth rail per speed"),
+        ("Derived", "interaction train", st.vehicle().name,
+         "critical: largest deck acceleration of the moving-force check"),
+        ("Derived", "interaction speeds", ", ".join(f"{ms_to_kmh(v):.2f}" for v in st.speeds),
+         "km/h"),
+        ("Derived", "interaction track length", st.track_length, "m"),
+        ("Derived", "interaction time step", st.settings.step_length,
+         "m travelled per step (dt = step / v)"),
+    ]
+    return rows
+
+
 def log_rows(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
-             messages: Sequence[Message]) -> Rows:
+             messages: Sequence[Message], interaction: InteractionRun | None = None) -> Rows:
     """The Log: run, versions, seeds, messages, derived values, and every input."""
     rows: list[tuple[Any, ...]] = [
         ("Run", "started", info.started.isoformat(timespec="seconds"), "local time"),
@@ -457,11 +769,8 @@ def log_rows(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
     ]
     rows += [("Versions", k, v, "") for k, v in info.versions.items()]
     rows.append(("Versions", "template", sc.TEMPLATE_VERSION, ""))
-    it = conv.interaction
     rows.append(("Seeds", "moving force", "none", "deterministic (no random numbers)"))
-    if it is not None:
-        rows.append(("Seeds", "interaction profiles", it.seed,
-                     "used when the interaction analysis runs (not in this version)"))
+    rows += _interaction_log(conv, interaction)
     case = conv.case
     assert case is not None
     rows.append(("Derived", "damping", case.damping_note, ""))
@@ -529,12 +838,13 @@ def cell_anchor(ref: Ref) -> str:
 
 def result_blocks(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
                   messages: Sequence[Message], notes: Sequence[str],
-                  interaction: object | None = None,
+                  interaction: InteractionRun | None = None,
                   ) -> tuple[dict[str, Rows], dict[str, sc.CellValue], list[str]]:
     """Every result block of a completed run, built in memory before anything is written.
 
-    ``interaction`` is the interaction result, handed to :func:`interaction_blocks` (None
-    until the interaction solver lands).
+    ``interaction`` is the run's interaction study with its checks (None when the method
+    does not ask for it): the Interaction sheet (:func:`interaction_blocks`), its checks on
+    the Summary and the Report, its seeds and run time in the Log.
 
     Returns
     -------
@@ -548,10 +858,12 @@ def result_blocks(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
     env, env_names, warnings = envelope_rows(result)
     acc_line, disp_line = limit_lines(result)
     modes, shapes = mode_rows(result)
-    int_status, int_rows = interaction_blocks(conv, interaction)
+    deck = next((c.limit for c in result.checks if c.name == "deck acceleration"), None)
+    int_status, int_rows = interaction_blocks(
+        conv, None if interaction is None else interaction.study, deck)
     blocks: dict[str, Rows] = {
-        sc.SUMMARY_INFO.name: summary_info_rows(conv, result, info),
-        sc.CHECKS.name: check_rows(conv, result),
+        sc.SUMMARY_INFO.name: summary_info_rows(conv, result, info, interaction),
+        sc.CHECKS.name: check_rows(conv, result, interaction),
         sc.DYNAMIC_FACTORS.name: dynamic_factor_rows(result),
         sc.FREQUENCY_LIMITS.name: frequency_rows(result),
         sc.ENV_TRAINS.name: env_names,
@@ -562,8 +874,8 @@ def result_blocks(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
         sc.MODES.name: modes,
         sc.MODE_SHAPES.name: shapes,
         sc.INTERACTION.name: int_rows,
-        sc.LOG.name: log_rows(conv, result, info, messages),
+        sc.LOG.name: log_rows(conv, result, info, messages, interaction),
         sc.CASE_TEXT.name: case_text_rows(conv),
     }
-    blocks.update(report_blocks(conv, result, info, notes))
+    blocks.update(report_blocks(conv, result, info, notes, interaction))
     return blocks, {sc.INTERACTION_STATUS_NAME: int_status}, warnings
