@@ -275,3 +275,29 @@ def test_plain_track_behaves_as_the_report_describes() -> None:
     assert np.all(low[:, 0] < 0.4) and np.all(low[:, 2] < 0.015)
     assert np.all(high[:, 1] < 0.6 * low[:, 1])
     assert 0.7 < low[1, 3] < 2.0 and 0.3 < high[1, 3] < 0.8
+
+
+def test_case_file_track_length_fits_the_bridge() -> None:
+    """The default track grows to bridge + 2 × 150 m (report 3.1.3); a given length that
+    is too short is named with the field, value and minimum."""
+    import tomllib
+
+    long = tomllib.loads(
+        """
+[bridge]
+spans = [40.0, 40.0, 40.0]
+EI = 2.4317e11
+mass = 20000
+damping = 0.01
+[analysis]
+trains = ["HSLM-A1"]
+speed_kmh = { min = 200, max = 300, step = 50 }
+line_speed_kmh = 250
+[interaction]
+"""
+    )
+    case = parse_case(long, "c.toml")
+    assert case.interaction is not None and case.interaction.track_length == 420.0
+    long["interaction"]["track_length"] = 400.0
+    with pytest.raises(InputError, match=r"\[interaction\] track_length.*420"):
+        parse_case(long, "c.toml")

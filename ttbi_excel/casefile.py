@@ -26,6 +26,7 @@ once in one :class:`~ttbi_excel.errors.InputError`.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import tomllib
 from collections.abc import Mapping
@@ -808,6 +809,27 @@ class _Reader:
             track=SlabTrack(pad_stiffness=kp * 1e6),
         )
 
+    def _fit_track(self, inter: InteractionCase, bridge_length: float) -> InteractionCase:
+        """The modelled track must hold the bridge and 150 m of approach on each side
+        (report 3.1.3): the default grows to fit, a given length that is too short is a
+        problem."""
+        need = bridge_length + 300.0
+        given = self.data.get("interaction", {}).get("track_length")
+        if inter.track_length >= need - 1e-9:
+            return inter
+        if given is None:
+            self.notes.append(
+                f"[interaction] track_length: {need:g} m (bridge {bridge_length:g} m + "
+                "2 × 150 m of approach track)"
+            )
+            return dataclasses.replace(inter, track_length=need)
+        self.p.add(
+            "[interaction] track_length",
+            given,
+            f"at least the bridge length + 2 × 150 m of approach track = {need:g} [m]",
+        )
+        return inter
+
     def figure_a23(self) -> FigureA23Table:
         items = self.data.get("figure_a2_3")
         if items is None:
@@ -888,6 +910,8 @@ class _Reader:
         )
         fig = self.figure_a23()
         inter = self.interaction()
+        if inter is not None and bridge is not None:
+            inter = self._fit_track(inter, bridge.length)
         self.p.raise_if_any()
         if bridge is None or sp is None or alpha is None or spp is None or not trains:
             # every path that leaves one of these unset has recorded a problem

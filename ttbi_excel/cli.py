@@ -33,7 +33,7 @@ from solver.study import InteractionStudyResult, critical_hslm_train, run_intera
 from solver.units import ms_to_kmh
 from ttbi_excel import report_tables as rt
 from ttbi_excel.casefile import Case, load_case
-from ttbi_excel.errors import InputError
+from ttbi_excel.errors import InputError, InputProblem
 
 EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
@@ -247,9 +247,15 @@ def cmd_check(args: argparse.Namespace) -> int:
     if case.interaction is not None:
         ic = case.interaction
         train = ic.train if ic.train is not None else critical_hslm_train(result)
+        try:
+            study_input = ic.study(case.check.bridge, train)
+        except ValueError as exc:
+            raise InputError(
+                case.source, [InputProblem("[interaction]", "(study)", str(exc))]
+            ) from None
         bar = _Progress(enabled=not args.quiet, desc=f"interaction HSLM-A{train}")
         try:
-            study = run_interaction_study(ic.study(case.check.bridge, train), progress=bar)
+            study = run_interaction_study(study_input, progress=bar)
         finally:
             bar.close()
         tables["interaction_passages"] = study.passages
