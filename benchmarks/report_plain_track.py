@@ -26,7 +26,7 @@ from solver.vehicle import hslm_a_vehicle
 
 STRUCTURE = reduce_structure(build_structure(None, SlabTrack(), track_length=400.0))
 VEHICLE = hslm_a_vehicle(1)
-X_END = passage_end(VEHICLE, 190.0, 210.0)
+X_END = passage_end(VEHICLE, 210.0)
 
 
 def _run(job: tuple[str, float, Profile]) -> tuple[str, float, float, float, float, float]:

@@ -37,6 +37,7 @@ import scipy.sparse.linalg as spla
 
 from solver._interaction_kernel import run_kernel, truncated_columns
 from solver.contact import ContactLaw
+from solver.indices import car_body_acceleration
 from solver.newmark import AVERAGE_ACCELERATION, NewmarkScheme
 from solver.track import Structure
 from solver.vehicle import VehicleModel
@@ -45,9 +46,12 @@ __all__ = [
     "InteractionResult",
     "InteractionSettings",
     "ReducedStructure",
+    "body_points",
+    "default_front_end",
     "newmark_constants",
     "reduce_structure",
     "simulate",
+    "wheel_irregularity",
     "wheel_profile",
 ]
 
@@ -357,21 +361,46 @@ def wheel_profile(profile: object | None, x: FloatArray) -> FloatArray:
     return np.asarray(np.interp(x, px, pr, left=0.0, right=0.0), dtype=np.float64)
 
 
-def passage_end(vehicle: VehicleModel, window_start: float, window_end: float) -> float:
+def passage_end(vehicle: VehicleModel, window_end: float) -> float:
     """Front-wheel position [m] when every carriage's extraction window has ended.
 
-    A carriage's window runs from its first wheel reaching ``window_start`` (the bridge's
-    left end) until its last wheel is one carriage length past ``window_end`` (report
-    2.6); the passage ends when the last central carriage's window ends (every carriage's
-    for a train without central carriages).
+    A carriage's window ends when its last wheel is one carriage length past
+    ``window_end`` (the bridge's right end; report 2.6); the passage ends when the last
+    central carriage's window ends (every carriage's for a train without central
+    carriages).
     """
-    del window_start
     cars = [c for c in vehicle.carriages if c.kind == "central"] or list(vehicle.carriages)
     if not cars:
         return window_end + float(vehicle.wheel_offsets[-1])
     return window_end + max(
         float(vehicle.wheel_offsets[max(c.wheel_indices)]) + c.length for c in cars
     )
+
+
+def default_front_end(vehicle: VehicleModel, structure: Structure) -> float:
+    """Where a passage ends by default [m]: :func:`passage_end` of the bridge, or, on
+    plain track, when the last wheel has left the modelled track."""
+    if structure.bridge is not None:
+        return passage_end(vehicle, structure.x_bridge + structure.bridge.length)
+    return structure.length + float(vehicle.wheel_offsets[-1])
+
+
+def wheel_irregularity(
+    profile: object | None, x: FloatArray, structure: Structure, taper: float
+) -> FloatArray:
+    """Irregularity under wheels at ``x`` [m]: the profile faded in and out over ``taper``
+    [m] at the ends of the modelled track, 0 off it."""
+    surf = structure.surface
+    return wheel_profile(profile, x) * _taper(x, surf.x_min, surf.x_max, taper)
+
+
+def body_points(vehicle: VehicleModel, bounce: FloatArray, pitch: FloatArray) -> FloatArray:
+    """Car-body acceleration at centre, front and rear end, shape (n_carriages, 3, n_t)
+    [m/s²], from bounce (n_carriages, n_t) [m/s²] and pitch (n_carriages, n_t) [rad/s²]
+    accelerations (:func:`solver.indices.car_body_acceleration`)."""
+    arms = np.array([c.end_lever_arms for c in vehicle.carriages], dtype=float).reshape(-1, 2)
+    b = car_body_acceleration(bounce, pitch, arms)
+    return np.stack([b.centre, b.front, b.rear], axis=1)
 
 
 def simulate(
@@ -416,13 +445,7 @@ def simulate(
                 f"{s.surface.x_min:g}–{s.surface.x_max:g} m"
             )
     dt = st.step_length / speed
-    if x_front_end is None:
-        if s.bridge is not None:
-            x_end = passage_end(vehicle, s.x_bridge, s.x_bridge + s.bridge.length)
-        else:
-            x_end = s.length + float(vehicle.wheel_offsets[-1])
-    else:
-        x_end = x_front_end
+    x_end = default_front_end(vehicle, s) if x_front_end is None else x_front_end
     n_steps = max(1, math.ceil((x_end - x_front0) / st.step_length))
     k = st.contact.wheelset_stiffness(vehicle.static_wheel_loads)
     inv_k = np.where(np.isinf(k), 0.0, 1.0 / k)
@@ -443,20 +466,14 @@ def simulate(
     Mv, Cv, Kv = vehicle.M, vehicle.C, vehicle.K
     Kv_hat = Kv + a[0] * Mv + a[1] * Cv
     Kv_band = _banded_cholesky(Kv_hat)
-    wd_ = np.asarray(vehicle.wheel_dofs, dtype=np.int64)
-    Gv = np.ascontiguousarray(np.linalg.inv(Kv_hat)[np.ix_(wd_, wd_)])
     wd = np.asarray(vehicle.wheel_dofs, dtype=np.int64)
+    Gv = np.ascontiguousarray(np.linalg.inv(Kv_hat)[np.ix_(wd, wd)])
     x0_w = x_front0 - np.asarray(vehicle.wheel_offsets, dtype=float)
     t: FloatArray = dt * np.arange(1, n_steps + 1, dtype=np.float64)
     xw = x0_w[:, None] + speed * t[None, :]
-    r_w = wheel_profile(profile, xw) * _taper(
-        xw, s.surface.x_min, s.surface.x_max, st.profile_taper
-    )
+    r_w = wheel_irregularity(profile, xw, s, st.profile_taper)
     # initial static equilibrium on rigid ground (with the profile under the wheels)
-    r0 = wheel_profile(profile, x0_w) * _taper(
-        x0_w, s.surface.x_min, s.surface.x_max, st.profile_taper
-    )
-    uv = _static_vehicle(vehicle, k, r0)
+    uv = _static_vehicle(vehicle, k, wheel_irregularity(profile, x0_w, s, st.profile_taper))
     F0 = np.asarray(vehicle.static_wheel_loads, dtype=float)
     # outputs
     xp = np.asarray(st.deck_points or _default_deck_points(s), dtype=float)
@@ -477,9 +494,6 @@ def simulate(
     out_va = np.zeros((len(veh_dofs_a), n_steps))
     out_q = np.zeros((len(reduced.modal_index), n_steps))
     out_it = np.zeros(n_steps, dtype=np.int64)
-    n_red = reduced.n_dof
-    Mr = reduced.M.tocsr()
-    Cr = reduced.C.tocsr()
     z = np.zeros(n_red)
     t_kernel = time.perf_counter()
     F_end = run_kernel(  # type: ignore[call-arg]
@@ -493,7 +507,7 @@ def simulate(
         op.el_gen,
         op.el_map,
         op.el_res,
-        *_merged_csr(Mr, Cr),
+        *op.mass_damping,
         *op.lu,
         *op.columns,
         np.ascontiguousarray(reduced.residual),
@@ -533,14 +547,10 @@ def simulate(
             f"the contact state did not settle within {st.contact.max_iterations} iterations "
             f"in {int(np.sum(out_it >= st.contact.max_iterations))} steps"
         )
-    body = np.zeros((len(cars), 3, n_steps))
-    for i, c in enumerate(cars):
-        az = out_va[2 * i]
-        ap = out_va[2 * i + 1] if c.pitch_dof >= 0 else np.zeros(n_steps)
-        lf, lr = c.end_lever_arms
-        body[i, 0] = az
-        body[i, 1] = az + lf * ap
-        body[i, 2] = az - lr * ap
+    pitch = np.array(
+        [out_va[2 * i + 1] if c.pitch_dof >= 0 else np.zeros(n_steps) for i, c in enumerate(cars)]
+    ).reshape(len(cars), n_steps)
+    body = body_points(vehicle, out_va[0::2], pitch)
     return InteractionResult(
         t=t,
         x_front=np.asarray(x_front0 + speed * t, dtype=np.float64),
@@ -568,6 +578,7 @@ class _Operator:
 
     lu: tuple[npt.NDArray[np.generic], ...]
     columns: tuple[npt.NDArray[np.generic], ...]
+    mass_damping: tuple[npt.NDArray[np.generic], ...]
     el_gen: IntArray
     el_map: FloatArray
     el_res: IntArray
@@ -631,7 +642,8 @@ def _operator(reduced: ReducedStructure, dt: float) -> _Operator:
     el_res = np.where(d >= 0, reduced.residual_index[np.maximum(d, 0)], -1)
     contact_dofs = np.unique(el_gen[el_gen >= 0]).astype(np.int64)
     cols = truncated_columns(contact_dofs, COLUMN_TOLERANCE, *parts)
-    return _Operator(parts, tuple(cols), el_gen, el_map, el_res.astype(np.int64))
+    mc = _merged_csr(reduced.M.tocsr(), reduced.C.tocsr())
+    return _Operator(parts, tuple(cols), mc, el_gen, el_map, el_res.astype(np.int64))
 
 
 def _banded_cholesky(A: FloatArray) -> FloatArray:

@@ -24,10 +24,10 @@ from solver.interaction import (
     InteractionResult,
     _default_deck_points,
     _static_vehicle,
-    _taper,
+    body_points,
+    default_front_end,
     newmark_constants,
-    passage_end,
-    wheel_profile,
+    wheel_irregularity,
 )
 from solver.track import Structure
 from solver.vehicle import VehicleModel
@@ -64,13 +64,7 @@ def reference_simulate(
         raise ValueError("contact.kind = 'rigid': the reference supports 'hertz' and 'bilateral'")
     s = structure
     dt = step_length / speed
-    if x_front_end is None:
-        if s.bridge is not None:
-            x_end = passage_end(vehicle, s.x_bridge, s.x_bridge + s.bridge.length)
-        else:
-            x_end = s.length + float(vehicle.wheel_offsets[-1])
-    else:
-        x_end = x_front_end
+    x_end = default_front_end(vehicle, s) if x_front_end is None else x_front_end
     n_steps = max(1, math.ceil((x_end - x_front0) / step_length))
     a = newmark_constants(dt)
     ns, nv = s.n_dof, vehicle.n_dof
@@ -86,11 +80,9 @@ def reference_simulate(
     x0_w = x_front0 - np.asarray(vehicle.wheel_offsets, dtype=float)
     t = dt * np.arange(1, n_steps + 1, dtype=np.float64)
     xw = x0_w[:, None] + speed * t[None, :]
-    x_lo, x_hi = s.surface.x_min, s.surface.x_max
-    r_w = wheel_profile(profile, xw) * _taper(xw, x_lo, x_hi, profile_taper)
-    r0 = wheel_profile(profile, x0_w) * _taper(x0_w, x_lo, x_hi, profile_taper)
+    r_w = wheel_irregularity(profile, xw, s, profile_taper)
     u = np.zeros(n)
-    u[ns:] = _static_vehicle(vehicle, k, r0)
+    u[ns:] = _static_vehicle(vehicle, k, wheel_irregularity(profile, x0_w, s, profile_taper))
     v = np.zeros(n)
     acc = np.zeros(n)
     active = np.ones(nw, dtype=bool)
@@ -100,7 +92,8 @@ def reference_simulate(
     Q = np.zeros((nw, n_steps))
     du = np.zeros((len(xp) if H is not None else 0, n_steps))
     da = np.zeros_like(du)
-    body = np.zeros((len(cars), 3, n_steps))
+    bounce = np.zeros((len(cars), n_steps))
+    pitch = np.zeros((len(cars), n_steps))
     iters = np.zeros(n_steps, dtype=np.int64)
     for step in range(n_steps):
         rhs = grav + M @ (a[0] * u + a[2] * v + a[3] * acc) + C @ (a[1] * u + a[4] * v + a[5] * acc)
@@ -138,13 +131,8 @@ def reference_simulate(
             du[:, step] = H @ u[:ns]
             da[:, step] = H @ acc[:ns]
         for ic, c in enumerate(cars):
-            az = acc[ns + c.bounce_dof]
-            ap = acc[ns + c.pitch_dof] if c.pitch_dof >= 0 else 0.0
-            lf, lr = c.end_lever_arms
-            body[ic] = body[ic]
-            body[ic, 0, step] = az
-            body[ic, 1, step] = az + lf * ap
-            body[ic, 2, step] = az - lr * ap
+            bounce[ic, step] = acc[ns + c.bounce_dof]
+            pitch[ic, step] = acc[ns + c.pitch_dof] if c.pitch_dof >= 0 else 0.0
     return InteractionResult(
         t=np.asarray(t, dtype=np.float64),
         x_front=np.asarray(x_front0 + speed * t, dtype=np.float64),
@@ -152,7 +140,7 @@ def reference_simulate(
         wheel_forces=Q,
         static_wheel_loads=np.asarray(vehicle.static_wheel_loads, dtype=float),
         wheel_x=xw,
-        body_acceleration=body,
+        body_acceleration=body_points(vehicle, bounce, pitch),
         deck_points=xp,
         deck_displacement=du,
         deck_acceleration=da,

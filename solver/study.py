@@ -445,7 +445,7 @@ def _run_speed(
     s = red.structure
     xb0 = s.x_bridge
     xb1 = xb0 + study.bridge.length
-    x_end = passage_end(veh, xb0, xb1)
+    x_end = passage_end(veh, xb1)
     rows: list[dict[str, object]] = []
     for case, quality, j, prof in jobs:
         model = plain if case == "plain track" else red
