@@ -4,6 +4,7 @@
 
     ttbi modes CASE.toml [--json] [-o DIR]     natural frequencies and mode shapes
     ttbi check CASE.toml [--json] [-o DIR]     HSLM moving-force design check, PASS/FAIL
+    ttbi study STUDY.toml [--executor ...]     parametric study over many bridges (resumes)
 
 Exit codes: 0 the run completed (whatever the verdict; with ``--strict``, only when every
 check passes), 1 a check fails and ``--strict`` was given, 2 invalid input or usage, 3 an
@@ -279,9 +280,10 @@ def cmd_check(args: argparse.Namespace) -> int:
         if study is not None:
             _print_interaction(case, study)
         print(f"Tables   : {out}/ ({', '.join(p.name for p in written)})")
-    passed = result.passed and (study is None or all(
-        c.passed for c in _interaction_checks(case, study) if "comparison" not in c.name
-    ))
+    passed = result.passed and (
+        study is None
+        or all(c.passed for c in _interaction_checks(case, study) if "comparison" not in c.name)
+    )
     return EXIT_FAIL if args.strict and not passed else EXIT_OK
 
 
@@ -324,8 +326,10 @@ def _print_interaction(case: Case, study: InteractionStudyResult) -> None:
     for c in _interaction_checks(case, study):
         verdict = "PASS" if c.passed else "FAIL"
         speed = "" if c.speed is None else f" at {ms_to_kmh(c.speed):.1f} km/h"
-        print(f"{verdict:18} {c.name}: {c.value:.4g} / {c.limit:.4g} {c.unit} = "
-              f"{c.utilisation:.3f} — {c.train}{speed}")
+        print(
+            f"{verdict:18} {c.name}: {c.value:.4g} / {c.limit:.4g} {c.unit} = "
+            f"{c.utilisation:.3f} — {c.train}{speed}"
+        )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -354,8 +358,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p_check.set_defaults(func=cmd_check)
     from ttbi_excel.cli_excel import register  # workbook commands: template, run, report
+    from ttbi_excel.cli_study import register as register_study
 
     register(sub)
+    register_study(sub)
     return parser
 
 

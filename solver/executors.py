@@ -1,0 +1,229 @@
+"""Where the cases of a study run: in this process, on local processes, or on a Dask cluster.
+
+An executor maps a function over independent items and yields ``(item, result)`` pairs as
+they complete, in any order. The function given to an executor must not raise (the study
+runner wraps every case so that an error becomes part of its result), and must be a
+module-level function so that it can be sent to another process.
+
+- :class:`SerialExecutor`: one case after the other in this process (debugging, profiling).
+- :class:`LocalExecutor` (the default): a pool of local processes, all cores by default.
+- :class:`DaskExecutor`: the workers of a ``dask.distributed`` scheduler, e.g.
+  ``tcp://host:8786``; every worker needs ttbi installed. ``distributed`` is an optional
+  dependency (``pip install 'ttbi[dask]'``).
+
+Every case is self-contained (its own seed, its own model), so the same study gives the same
+numbers on every executor.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from typing import Any, Protocol, TypeVar
+
+__all__ = [
+    "EXECUTORS",
+    "DaskExecutor",
+    "Executor",
+    "LocalExecutor",
+    "SerialExecutor",
+    "make_executor",
+]
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+EXECUTORS = ("serial", "local", "dask")
+
+
+class Executor(Protocol):
+    """Runs ``fn`` over items, yielding ``(item, fn(item))`` as each completes."""
+
+    name: str
+    workers: int
+
+    def map_unordered(self, fn: Callable[[T], R], items: Sequence[T]) -> Iterator[tuple[T, R]]:
+        """Yield ``(item, fn(item))`` for every item, in completion order."""
+        ...
+
+    def close(self) -> None:
+        """Release the workers."""
+        ...
+
+
+class SerialExecutor:
+    """Every case in this process, in order."""
+
+    name = "serial"
+    workers = 1
+
+    def map_unordered(self, fn: Callable[[T], R], items: Sequence[T]) -> Iterator[tuple[T, R]]:
+        for item in items:
+            yield item, fn(item)
+
+    def close(self) -> None:
+        pass
+
+    def __enter__(self) -> SerialExecutor:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class LocalExecutor:
+    """A pool of local processes.
+
+    Parameters
+    ----------
+    workers : int
+        Number of processes; 0 (default) = all cores.
+
+    Notes
+    -----
+    Items are submitted in order and handed out one at a time, so neighbouring cases (the
+    study sorts them by bridge and speed) run close together and each process reuses its
+    cached bridge model and time-step operator. At most ``2 × workers`` cases are in flight,
+    so an interrupted run loses little work.
+    """
+
+    name = "local"
+
+    def __init__(self, workers: int = 0) -> None:
+        if isinstance(workers, bool) or not isinstance(workers, int) or workers < 0:
+            raise ValueError(f"workers = {workers!r}: expected 0 (all cores) or a positive integer")
+        self.workers = workers or os.cpu_count() or 1
+        self._pool: ProcessPoolExecutor | None = None
+
+    def _get_pool(self) -> ProcessPoolExecutor:
+        if self._pool is None:
+            self._pool = ProcessPoolExecutor(max_workers=self.workers)
+        return self._pool
+
+    def map_unordered(self, fn: Callable[[T], R], items: Sequence[T]) -> Iterator[tuple[T, R]]:
+        pool = self._get_pool()
+        pending: dict[Future[R], T] = {}
+        it = iter(items)
+        window = 2 * self.workers
+        try:
+            for item in it:
+                pending[pool.submit(fn, item)] = item
+                if len(pending) >= window:
+                    break
+            while pending:
+                done, _ = wait(pending, return_when=FIRST_COMPLETED)
+                for f in done:
+                    item = pending.pop(f)
+                    yield item, f.result()
+                    nxt: Any = next(it, _END)
+                    if nxt is not _END:
+                        pending[pool.submit(fn, nxt)] = nxt
+        finally:
+            for f in pending:
+                f.cancel()
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+
+    def __enter__(self) -> LocalExecutor:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+_END = object()
+
+
+class DaskExecutor:
+    """The workers of a Dask distributed scheduler.
+
+    Parameters
+    ----------
+    address : str, optional
+        Scheduler address, e.g. ``"tcp://10.0.0.5:8786"``.
+    client : distributed.Client, optional
+        An existing client (the address is then ignored).
+
+    Notes
+    -----
+    At most ``2 × workers`` cases are in flight (never fewer than 4), so an interrupted
+    run loses little work and the scheduler always has a queue to hand out.
+    """
+
+    name = "dask"
+
+    def __init__(self, address: str | None = None, client: Any = None) -> None:
+        try:
+            import distributed
+        except ImportError as exc:  # pragma: no cover - depends on the installation
+            raise RuntimeError(
+                "the Dask executor needs the 'distributed' package: pip install 'ttbi[dask]'"
+            ) from exc
+        self._own = client is None
+        if client is None:
+            if not address:
+                raise ValueError(
+                    "scheduler = '': expected a Dask scheduler address such as 'tcp://host:8786'"
+                )
+            try:
+                client = distributed.Client(address, timeout="20s")
+            except (OSError, TimeoutError) as exc:
+                raise RuntimeError(
+                    f"scheduler = {address!r}: no Dask scheduler answered there ({exc})"
+                ) from exc
+        self._client = client
+        self._distributed = distributed
+        n = len(client.scheduler_info().get("workers", {}))
+        self.workers = max(1, n)
+
+    def map_unordered(self, fn: Callable[[T], R], items: Sequence[T]) -> Iterator[tuple[T, R]]:
+        as_completed = self._distributed.as_completed
+        it = iter(items)
+        window = max(4, 2 * self.workers)
+        pending: dict[Any, T] = {}
+        for item in it:
+            pending[self._client.submit(fn, item, pure=False)] = item
+            if len(pending) >= window:
+                break
+        queue = as_completed(list(pending))
+        try:
+            for f in queue:
+                item = pending.pop(f)
+                result = f.result()
+                f.release()
+                yield item, result
+                nxt: Any = next(it, _END)
+                if nxt is not _END:
+                    nf = self._client.submit(fn, nxt, pure=False)
+                    pending[nf] = nxt
+                    queue.add(nf)
+        finally:
+            for f in pending:
+                f.cancel()
+
+    def close(self) -> None:
+        if self._own:
+            self._client.close()
+
+    def __enter__(self) -> DaskExecutor:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def make_executor(
+    name: str = "local", workers: int = 0, scheduler: str | None = None
+) -> SerialExecutor | LocalExecutor | DaskExecutor:
+    """The executor called ``name`` ("serial", "local" or "dask")."""
+    if name == "serial":
+        return SerialExecutor()
+    if name == "local":
+        return LocalExecutor(workers)
+    if name == "dask":
+        return DaskExecutor(scheduler)
+    raise ValueError(f"executor = {name!r}: expected one of {', '.join(EXECUTORS)}")
