@@ -17,6 +17,7 @@ numbers on every executor.
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -82,7 +83,9 @@ class LocalExecutor:
 
     Notes
     -----
-    Items are submitted in order and handed out one at a time, so neighbouring cases (the
+    The processes are started by a fork server (a clean process), so the pool works from a
+    process that has already run threaded kernels. Items are submitted in order and handed
+    out one at a time, so neighbouring cases (the
     study sorts them by bridge and speed) run close together and each process reuses its
     cached bridge model and time-step operator. At most ``2 × workers`` cases are in flight,
     so an interrupted run loses little work.
@@ -98,7 +101,11 @@ class LocalExecutor:
 
     def _get_pool(self) -> ProcessPoolExecutor:
         if self._pool is None:
-            self._pool = ProcessPoolExecutor(max_workers=self.workers)
+            # forkserver, not fork: a process that has run an OpenMP-threaded (numba
+            # parallel) kernel cannot be forked safely
+            ctx = multiprocessing.get_context("forkserver")
+            ctx.set_forkserver_preload(["solver.parametric"])
+            self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
         return self._pool
 
     def map_unordered(self, fn: Callable[[T], R], items: Sequence[T]) -> Iterator[tuple[T, R]]:
@@ -147,6 +154,8 @@ class DaskExecutor:
         Scheduler address, e.g. ``"tcp://10.0.0.5:8786"``.
     client : distributed.Client, optional
         An existing client (the address is then ignored).
+    timeout : float
+        How long to wait for the scheduler to answer [s].
 
     Notes
     -----
@@ -156,7 +165,9 @@ class DaskExecutor:
 
     name = "dask"
 
-    def __init__(self, address: str | None = None, client: Any = None) -> None:
+    def __init__(
+        self, address: str | None = None, client: Any = None, timeout: float = 20.0
+    ) -> None:
         try:
             import distributed
         except ImportError as exc:  # pragma: no cover - depends on the installation
@@ -170,7 +181,7 @@ class DaskExecutor:
                     "scheduler = '': expected a Dask scheduler address such as 'tcp://host:8786'"
                 )
             try:
-                client = distributed.Client(address, timeout="20s")
+                client = distributed.Client(address, timeout=f"{timeout}s")
             except (OSError, TimeoutError) as exc:
                 raise RuntimeError(
                     f"scheduler = {address!r}: no Dask scheduler answered there ({exc})"

@@ -37,13 +37,15 @@ import os
 import socket
 import time
 import traceback
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
 
+import numba
 import numpy as np
 import pandas as pd
 
@@ -763,12 +765,27 @@ def case_columns(case: StudyCase) -> dict[str, object]:
     }
 
 
+@contextmanager
+def _one_thread() -> Iterator[None]:
+    """Run compiled kernels on one thread: executors parallelise over cases, and a case
+    gives the same numbers whatever the number of threads."""
+    before = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        yield
+    finally:
+        numba.set_num_threads(before)
+
+
 def execute_case(case: StudyCase) -> dict[str, object]:
-    """Run one case and return its row; an error becomes the row's ``error`` (never raises)."""
+    """Run one case and return its row; an error becomes the row's ``error`` (never raises).
+
+    Every case runs on one thread (the executor runs cases side by side)."""
     t0 = time.perf_counter()
     row = case_columns(case)
     try:
-        row.update(_RUNNERS[case.stage](case))
+        with _one_thread():
+            row.update(_RUNNERS[case.stage](case))
         row["status"], row["error"] = STATUS_DONE, ""
     except Exception as exc:  # a failing case is recorded and does not stop the others
         row["status"] = STATUS_FAILED
