@@ -1147,9 +1147,9 @@ def summarise(cases: pd.DataFrame, study: ParametricStudy) -> pd.DataFrame:
                     if ref != "smooth":
                         sel = sel[sel["quality"] == q]
                     for ind in _INDICES:
-                        if sel.empty or ind not in sel:
-                            continue
-                        row[f"{ind}{suffix}"] = float(np.nanmax(sel[ind].to_numpy(dtype=float)))
+                        vals = sel[ind].to_numpy(dtype=float) if ind in sel else np.empty(0)
+                        if vals.size and not np.isnan(vals).all():
+                            row[f"{ind}{suffix}"] = float(np.nanmax(vals))
                 dq = float(row.get("delta_q_filtered", math.nan))  # type: ignore[arg-type]
                 cl = float(row.get("contact_loss_duration", math.nan))  # type: ignore[arg-type]
                 cb = float(row.get("car_body_acceleration", math.nan))  # type: ignore[arg-type]

@@ -28,7 +28,11 @@ def problems(data: dict) -> list[str]:
     return [str(p) for p in err.value.problems]
 
 
-@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.name)
+CASE_EXAMPLES = sorted(p for p in EXAMPLES.glob("*.toml") if not p.stem.endswith("study"))
+"""The case files among the examples (``*study.toml`` are study files, docs/studies.md)."""
+
+
+@pytest.mark.parametrize("path", CASE_EXAMPLES, ids=lambda p: p.name)
 def test_examples_read(path: Path) -> None:
     case = load_case(path)
     assert case.check.trains
