@@ -76,7 +76,12 @@ from solver.sections import (
 )
 from solver.sizing import SizingOptions, size_section
 from solver.store import STATUS_DONE, STATUS_FAILED, ResultsStore
-from solver.study import default_study_speeds, passage_indices, profile_target
+from solver.study import (
+    InteractionStudyResult,
+    default_study_speeds,
+    passage_indices,
+    profile_target,
+)
 from solver.track import BallastedTrack, SlabTrack, build_structure
 from solver.trains import trains_by_name
 from solver.units import kmh_to_ms, ms_to_kmh
@@ -1063,14 +1068,7 @@ def run_study(
 
 # ============================================================================ summary
 
-_INDICES = (
-    "delta_q_filtered",
-    "delta_q_unfiltered",
-    "contact_loss_duration",
-    "car_body_acceleration",
-    "deck_acceleration",
-    "deck_displacement",
-)
+_INDICES = InteractionStudyResult.INDICES
 _SUFFIX = {"bridge": "", "plain track": "_plain", "smooth": "_smooth"}
 
 

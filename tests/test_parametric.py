@@ -34,20 +34,13 @@ from solver.parametric import (
 )
 from solver.sizing import DEFAULT_CRITERIA, SizingOptions
 from solver.store import ResultsStore
-from solver.study import InteractionStudy, run_interaction_study
+from solver.study import InteractionStudy, InteractionStudyResult, run_interaction_study
 from solver.units import kmh_to_ms
 
 COARSE = tuple(kmh_to_ms(v) for v in range(150, 390, 10))
 """150–380 km/h in 10 km/h steps: coarse, but the sweep refines around resonances."""
 
-INDEX_COLUMNS = (
-    "delta_q_filtered",
-    "delta_q_unfiltered",
-    "contact_loss_duration",
-    "car_body_acceleration",
-    "deck_acceleration",
-    "deck_displacement",
-)
+INDEX_COLUMNS = InteractionStudyResult.INDICES
 
 
 def _eurocode_study(name: str = "t", spans=(20.0, 25.0), trains=("HSLM-A1", "HSLM-A10")):
