@@ -83,9 +83,9 @@ class LocalExecutor:
 
     Notes
     -----
-    The processes are started by a fork server (a clean process), so the pool works from a
-    process that has already run threaded kernels. Items are submitted in order and handed
-    out one at a time, so neighbouring cases (the
+    The processes are started by a fork server (a clean process; fresh interpreters on
+    Windows), so the pool works from a process that has already run threaded kernels.
+    Items are submitted in order and handed out one at a time, so neighbouring cases (the
     study sorts them by bridge and speed) run close together and each process reuses its
     cached bridge model and time-step operator. At most ``2 × workers`` cases are in flight,
     so an interrupted run loses little work.
@@ -101,10 +101,14 @@ class LocalExecutor:
 
     def _get_pool(self) -> ProcessPoolExecutor:
         if self._pool is None:
-            # forkserver, not fork: a process that has run an OpenMP-threaded (numba
-            # parallel) kernel cannot be forked safely
-            ctx = multiprocessing.get_context("forkserver")
-            ctx.set_forkserver_preload(["solver.parametric"])
+            # not fork: a process that has run an OpenMP-threaded (numba parallel) kernel
+            # cannot be forked safely. A fork server where there is one (Linux, macOS),
+            # fresh interpreters elsewhere (Windows)
+            if "forkserver" in multiprocessing.get_all_start_methods():
+                ctx = multiprocessing.get_context("forkserver")
+                ctx.set_forkserver_preload(["solver.parametric"])
+            else:  # pragma: no cover - Windows
+                ctx = multiprocessing.get_context("spawn")
             self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
         return self._pool
 
