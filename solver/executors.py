@@ -104,9 +104,11 @@ class LocalExecutor:
             # not fork: a process that has run an OpenMP-threaded (numba parallel) kernel
             # cannot be forked safely. A fork server where there is one (Linux, macOS),
             # fresh interpreters elsewhere (Windows)
+            ctx: multiprocessing.context.BaseContext
             if "forkserver" in multiprocessing.get_all_start_methods():
-                ctx = multiprocessing.get_context("forkserver")
-                ctx.set_forkserver_preload(["solver.parametric"])
+                server = multiprocessing.get_context("forkserver")
+                server.set_forkserver_preload(["solver.parametric"])
+                ctx = server
             else:  # pragma: no cover - Windows
                 ctx = multiprocessing.get_context("spawn")
             self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
