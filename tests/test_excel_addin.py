@@ -66,8 +66,10 @@ class FakeRange:
     @property
     def value(self) -> Any:
         ws = self.sheet.ws
-        rows = [[_excel_value(ws.cell(r, c)) for c in range(self.c0, self.c1 + 1)]
-                for r in range(self.r0, self.r1 + 1)]
+        rows = [
+            [_excel_value(ws.cell(r, c)) for c in range(self.c0, self.c1 + 1)]
+            for r in range(self.r0, self.r1 + 1)
+        ]
         if self.ndim == 2:
             return rows
         if len(rows) == 1 and len(rows[0]) == 1:
@@ -105,8 +107,9 @@ class FakeSheet:
     def __init__(self, book: FakeBook, name: str) -> None:
         self.book = book
         self.name = name
-        self.api = SimpleNamespace(PageSetup=SimpleNamespace(LeftHeader="", CenterHeader="",
-                                                             RightHeader=""))
+        self.api = SimpleNamespace(
+            PageSetup=SimpleNamespace(LeftHeader="", CenterHeader="", RightHeader="")
+        )
 
     @property
     def ws(self) -> Any:
@@ -150,8 +153,14 @@ class FakeApp:
     def status_bar(self, value: Any) -> None:
         self.status_history.append(value)
 
-    def alert(self, prompt: str, title: str | None = None, buttons: str = "ok",
-              mode: str | None = None, callback: str | None = None) -> str:
+    def alert(
+        self,
+        prompt: str,
+        title: str | None = None,
+        buttons: str = "ok",
+        mode: str | None = None,
+        callback: str | None = None,
+    ) -> str:
         self.alerts.append({"prompt": prompt, "title": title, "mode": mode})
         return "ok"
 
@@ -169,12 +178,15 @@ class FakeBook:
 
     @property
     def names(self) -> list[SimpleNamespace]:
-        out = [SimpleNamespace(name=n, refers_to="=" + str(d.attr_text))
-               for n, d in self.wb.defined_names.items()]
+        out = [
+            SimpleNamespace(name=n, refers_to="=" + str(d.attr_text))
+            for n, d in self.wb.defined_names.items()
+        ]
         for ws in self.wb.worksheets:  # sheet-scope names, as Excel lists them
             if ws.print_area:
-                out.append(SimpleNamespace(name=f"{ws.title}!Print_Area",
-                                           refers_to=f"={ws.print_area}"))
+                out.append(
+                    SimpleNamespace(name=f"{ws.title}!Print_Area", refers_to=f"={ws.print_area}")
+                )
         return out
 
 
@@ -200,9 +212,21 @@ def expected_checks() -> list[list[Any]]:
     conv = convert_inputs(read_inputs(OpenpyxlPort(_example_workbook())))
     assert conv.case is not None
     t = rt.checks_table(run_eurocode_check(conv.case.check))
-    return [[r["check"], r["span"], r["value"], r["limit"], r["unit"], r["utilisation"],
-             r["result"], r["train"], r["speed_kmh"], r["position_m"]]
-            for r in t.to_dict("records")]
+    return [
+        [
+            r["check"],
+            r["span"],
+            r["value"],
+            r["limit"],
+            r["unit"],
+            r["utilisation"],
+            r["result"],
+            r["train"],
+            r["speed_kmh"],
+            r["position_m"],
+        ]
+        for r in t.to_dict("records")
+    ]
 
 
 @pytest.fixture(scope="module")
@@ -212,14 +236,17 @@ def runs() -> dict[str, tuple[WorkbookPort, Any]]:
     calls run_workbook through an XlwingsPort — on the fake."""
     port = OpenpyxlPort(_example_workbook(), EXAMPLE.file)
     book = FakeBook(_example_workbook(), EXAMPLE.file)
-    return {"openpyxl": (port, run_workbook(port)),
-            "xlwings-fake": (XlwingsPort(book), run_active_workbook(book))}
+    return {
+        "openpyxl": (port, run_workbook(port)),
+        "xlwings-fake": (XlwingsPort(book), run_active_workbook(book)),
+    }
 
 
 # ============================================================================ contract
 @pytest.mark.parametrize("kind", ["openpyxl", "xlwings-fake"])
-def test_run_workbook_contract(kind: str, runs: dict[str, Any],
-                               expected_checks: list[list[Any]]) -> None:
+def test_run_workbook_contract(
+    kind: str, runs: dict[str, Any], expected_checks: list[list[Any]]
+) -> None:
     """Both ports: run_workbook on the example writes the Summary the solver gives directly."""
     port, outcome = runs[kind]
     assert isinstance(port, WorkbookPort)
@@ -250,8 +277,11 @@ def test_ports_write_the_same_blocks(runs: dict[str, Any]) -> None:
     """Every result block written through the fake equals the openpyxl one (run-time
     dependent texts aside); ints written by Python come back as Excel's floats."""
     (p1, _), (p2, _) = runs["openpyxl"], runs["xlwings-fake"]
-    stable = [b for b in sc.RESULT_BLOCKS
-              if b not in (sc.SUMMARY_INFO, sc.REPORT_TITLE, sc.LOG, sc.MESSAGES)]
+    stable = [
+        b
+        for b in sc.RESULT_BLOCKS
+        if b not in (sc.SUMMARY_INFO, sc.REPORT_TITLE, sc.LOG, sc.MESSAGES)
+    ]
     for b in stable:
         a, c = _block(p1, b), _block(p2, b)
         assert len(a) == len(c), b.name
@@ -343,9 +373,11 @@ def test_button_on_a_workbook_that_is_not_ttbi() -> None:
 
 
 def test_button_internal_error_is_reported_not_raised(
-        monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
     """An internal error: a message box with the error text (no traceback), the status cell,
     the traceback in the log file; run_active_workbook returns None and never raises."""
+
     def boom(*args: Any, **kwargs: Any) -> Any:
         raise RuntimeError("solver exploded")
 
@@ -370,8 +402,12 @@ def test_text_is_written_as_text() -> None:
     book = FakeBook(wb)
     XlwingsPort(book).write(wb.active.title, "B2", [["1/2", 3, None], ["x"]])
     ws = wb.active
-    assert (ws["B2"].value, ws["C2"].value, ws["D2"].value, ws["B3"].value) == \
-        ("1/2", 3.0, None, "x")
+    assert (ws["B2"].value, ws["C2"].value, ws["D2"].value, ws["B3"].value) == (
+        "1/2",
+        3.0,
+        None,
+        "x",
+    )
     assert book.writes == 1  # one call per block
 
 
@@ -396,9 +432,12 @@ def test_build_addin_is_xlwings_addin_with_a_ttbi_ribbon(tmp_path: Path) -> None
     ns = "{http://schemas.microsoft.com/office/2006/01/customui}"
     (tab,) = ui.iter(f"{ns}tab")
     assert tab.get("label") == "ttbi"
-    (button,) = ui.iter(f"{ns}button")
+    button, study = ui.iter(f"{ns}button")
     assert button.get("onAction") == "RibbonMyAddin.RunMain"
     assert button.get("label") == "Run check"
+    # the Run-study button calls the same macro: main() dispatches on the active sheet
+    assert study.get("onAction") == "RibbonMyAddin.RunMain"
+    assert study.get("label") == "Run study"
     # what the button imports exists and has main()
     module = built.command.split(";")[0].removeprefix("import ")
     assert module == "ttbi_excel.addin" and callable(addin.main)
@@ -414,13 +453,13 @@ def test_build_addin_with_interpreter_enables_its_config_sheet(tmp_path: Path) -
         for n in zin.namelist():
             data = zin.read(n)
             if n == "[Content_Types].xml":
-                data = data.replace(b"addin.macroEnabled.main+xml",
-                                    b"sheet.macroEnabled.main+xml")
+                data = data.replace(b"addin.macroEnabled.main+xml", b"sheet.macroEnabled.main+xml")
             zout.writestr(n, data)
     wb = load_workbook(copy)  # keep_vba would hold the zip open
     assert wb.sheetnames == ["myaddin.conf"]
-    conf = {str(r[0].value).upper(): r[1].value for r in wb.active.iter_rows(max_col=2)
-            if r[0].value}
+    conf = {
+        str(r[0].value).upper(): r[1].value for r in wb.active.iter_rows(max_col=2) if r[0].value
+    }
     assert conf["INTERPRETER_WIN"] == exe
     assert conf["UDF MODULES"] == "ttbi_excel.udfs"
     assert conf["DEBUG UDFS"] is False

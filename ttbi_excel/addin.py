@@ -49,15 +49,20 @@ from dataclasses import dataclass
 from datetime import datetime
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 from xml.etree import ElementTree
 from xml.sax.saxutils import escape
 
 from ttbi_excel import schema as sc
 from ttbi_excel import writer as wr
 from ttbi_excel.app import RunOutcome, run_workbook
+from ttbi_excel.errors import InputError
 from ttbi_excel.ports import Rows
 from ttbi_excel.schema import CellValue
+
+if TYPE_CHECKING:
+    from solver.parametric import StudyProgress
+    from ttbi_excel.study_sheet import StudyRun
 
 log = logging.getLogger(__name__)
 
@@ -195,6 +200,25 @@ class XlwingsPort:
         except Exception as exc:
             log.warning("message box not shown: %s", exc)
 
+    def study_progress(self, p: StudyProgress) -> None:
+        """Progress callback of a study: the study's own text (cases, elapsed, estimate)."""
+        self.status(f"ttbi study — {p.text()}")
+
+    def active_sheet(self) -> str | None:
+        """Name of the active sheet (None when Excel does not say)."""
+        try:
+            return str(self.book.sheets.active.name)
+        except Exception:
+            return None
+
+    def path(self) -> Path | None:
+        """The workbook's file (None for a workbook never saved)."""
+        try:
+            p = Path(str(self.book.fullname))
+        except Exception:
+            return None
+        return p if p.is_absolute() and p.parent.is_dir() else None
+
     def activate(self, sheet: str) -> None:
         """Bring a sheet to the front (ignored when it is missing)."""
         with contextlib.suppress(Exception):
@@ -240,7 +264,114 @@ def main() -> None:
             "calling workbook); without Excel use `ttbi run WORKBOOK.xlsx`, from Python "
             "run_active_workbook(xw.Book(path))"
         ) from exc
-    run_active_workbook(book)
+    if XlwingsPort(book).active_sheet() in STUDY_SHEETS:
+        run_study_active_workbook(book)
+    else:
+        run_active_workbook(book)
+
+
+STUDY_SHEETS = (
+    sc.SHEET_STUDY,
+    sc.SHEET_STUDY_SUMMARY,
+    sc.SHEET_STUDY_CASES,
+    sc.SHEET_STUDY_FAILURES,
+)
+"""With one of these sheets active the ribbon runs the study (both buttons call xlwings'
+``RunMain``, the only macro of the add-in; ttbi chooses by the active sheet)."""
+
+
+def main_study() -> None:
+    """Run the Study sheet of the calling workbook (for a RunPython macro of one's own:
+    ``RunPython "import ttbi_excel.addin;ttbi_excel.addin.main_study()"``)."""
+    import xlwings as xw
+
+    try:
+        book = xw.Book.caller()
+    except Exception as exc:
+        raise AddinError(
+            "ttbi_excel.addin.main_study() runs from Excel (it needs the calling workbook); "
+            "without Excel use `ttbi study WORKBOOK.xlsx`"
+        ) from exc
+    run_study_active_workbook(book)
+
+
+def _problem_box(port: XlwingsPort, problems: Sequence[Any], what: str) -> None:
+    """List input problems in the Messages area and a message box."""
+    from ttbi_excel.convert import Message
+
+    sheets = port.sheet_names()
+    names = port.defined_names()
+    if sc.MESSAGES.name in names and sc.STATUS_NAME in names:
+        rows = [Message("ERROR", p.where, p.value, p.expected) for p in problems]
+        wr.write_blocks(
+            port,
+            {sc.MESSAGES.name: [[m.level, m.where, m.value, m.text, ""] for m in rows]},
+            {sc.STATUS_NAME: f"FAILED — {len(rows)} input problem(s) of the {what}"},
+        )
+    lines = [
+        f"• {p.where}: {p.value} — expected {p.expected}" for p in problems[:MAX_ALERT_PROBLEMS]
+    ]
+    if len(problems) > MAX_ALERT_PROBLEMS:
+        lines.append(f"… and {len(problems) - MAX_ALERT_PROBLEMS} more")
+    where = (
+        "Every problem is listed on the Messages sheet"
+        if sc.SHEET_MESSAGES in sheets
+        else "The Messages sheet is missing, so the problems are listed only here"
+    )
+    port.activate(sc.SHEET_MESSAGES)
+    n = len(problems)
+    port.alert(
+        f"{n} input problem{'s' if n != 1 else ''} of the {what}; nothing was run and no "
+        f"results were written. {where}:\n\n" + "\n".join(lines),
+        "ttbi — input problems",
+        critical=True,
+    )
+
+
+def run_study_active_workbook(book: Any, results: Path | None = None) -> StudyRun | None:
+    """Run the Study sheet of a live workbook; write the study result sheets; never raise.
+
+    Progress (cases done, elapsed time, estimate left) shows in Excel's status bar. Only the
+    result sheets Study summary, Study cases and Study failures are written (and Messages
+    with the problems when the inputs are wrong); no input cell is touched. The results
+    table (which lets a study resume) is ``<workbook>.results.sqlite`` beside a saved
+    workbook, else in the temporary folder.
+
+    Returns
+    -------
+    StudyRun or None
+        None after input problems or an internal error (both reported in Excel).
+    """
+    from ttbi_excel.study_export import write_study_results
+    from ttbi_excel.study_sheet import run_study_workbook
+
+    port = XlwingsPort(book)
+    port.status("ttbi study: reading the Study sheet …")
+    path = port.path()
+    table = results
+    if table is None and path is None:
+        table = Path(tempfile.gettempdir()) / f"{Path(port.label).stem}.results.sqlite"
+    try:
+        try:
+            run = run_study_workbook(port, path, progress=port.study_progress, results=table)
+        except InputError as exc:
+            _problem_box(port, exc.problems, "Study sheet")
+            return None
+        with port.quiet_screen():
+            write_study_results(port, run.result, sc.STUDY_LAYOUT, run.study.source)
+            if sc.STATUS_NAME in port.defined_names():
+                wr.write_blocks(
+                    port,
+                    {sc.MESSAGES.name: []},
+                    {sc.STATUS_NAME: f"OK — study {run.study.study.name}: see Study summary"},
+                )
+    except Exception as exc:
+        _internal_error(port, exc)
+        return None
+    finally:
+        port.status(None)
+    port.activate(sc.SHEET_STUDY_SUMMARY)
+    return run
 
 
 def run_active_workbook(book: Any) -> RunOutcome | None:
@@ -275,21 +406,26 @@ def run_active_workbook(book: Any) -> RunOutcome | None:
                 f"{port.label} is not a ttbi workbook (it has no ttbi template sheets). "
                 "Open a workbook made from the ttbi template (`ttbi template NEW.xlsx`, or "
                 "templates/ttbi_template.xlsx) and press Run check there.",
-                "ttbi — not a ttbi workbook", critical=True,
+                "ttbi — not a ttbi workbook",
+                critical=True,
             )
             return outcome
-        lines = [f"• {p.where}: {p.value} — expected {p.expected}"
-                 for p in problems[:MAX_ALERT_PROBLEMS]]
+        lines = [
+            f"• {p.where}: {p.value} — expected {p.expected}" for p in problems[:MAX_ALERT_PROBLEMS]
+        ]
         if len(problems) > MAX_ALERT_PROBLEMS:
             lines.append(f"… and {len(problems) - MAX_ALERT_PROBLEMS} more")
-        where = ("Every problem is listed on the Messages sheet"
-                 if sc.SHEET_MESSAGES in sheets else
-                 "The Messages sheet is missing, so the problems are listed only here")
+        where = (
+            "Every problem is listed on the Messages sheet"
+            if sc.SHEET_MESSAGES in sheets
+            else "The Messages sheet is missing, so the problems are listed only here"
+        )
         port.activate(sc.SHEET_MESSAGES)
         port.alert(
             f"{n} input problem{'s' if n != 1 else ''}; no results were written. {where}:"
             "\n\n" + "\n".join(lines),
-            "ttbi — input problems", critical=True,
+            "ttbi — input problems",
+            critical=True,
         )
     else:
         port.activate(sc.SHEET_SUMMARY)
@@ -317,7 +453,8 @@ def _internal_error(port: XlwingsPort, exc: BaseException) -> None:
         f"ttbi stopped with an internal error (not a problem of your inputs):\n{text}\n\n"
         "The result sheets may hold the previous run's results; the Messages status says "
         f"which run they belong to.{logged}",
-        "ttbi — internal error", critical=True,
+        "ttbi — internal error",
+        critical=True,
     )
 
 
@@ -383,6 +520,15 @@ def ribbon_xml() -> str:
         'sheet." />\n'
         f'          <labelControl id="ttbiVersion" label="ttbi {ttbi} · xlwings {xlw}" />\n'
         "        </group>\n"
+        '        <group id="ttbiStudy" label="Parametric study">\n'
+        '          <button id="ttbiRunStudy" label="Run study" size="large" '
+        'onAction="RibbonMyAddin.RunMain" imageMso="TableInsert" '
+        'screentip="Run the Study sheet (select the Study sheet first)" '
+        'supertip="With the Study sheet (or a study result sheet) active: reads the Study '
+        "sheet, runs the study with its progress in the status bar and writes Study summary, "
+        "Study cases and Study failures. Both ttbi buttons call the add-in&apos;s one macro; "
+        'ttbi chooses by the active sheet." />\n'
+        "        </group>\n"
         "      </tab>\n"
         "    </tabs>\n"
         "  </ribbon>\n"
@@ -394,8 +540,9 @@ def _conf_rows(sheet_xml: str, strings_xml: str) -> dict[str, int]:
     """Configuration key (upper case) → its row on the add-in's configuration sheet."""
     ns = {"m": "http://schemas.openxmlformats.org/spreadsheetml/2006/main"}
     sst = ElementTree.fromstring(strings_xml)
-    texts = ["".join(t.text or "" for t in si.iter(f"{{{ns['m']}}}t"))
-             for si in sst.findall("m:si", ns)]
+    texts = [
+        "".join(t.text or "" for t in si.iter(f"{{{ns['m']}}}t")) for si in sst.findall("m:si", ns)
+    ]
     rows: dict[str, int] = {}
     for m in re.finditer(r'<c r="A(\d+)"[^>]*t="s"[^>]*><v>(\d+)</v></c>', sheet_xml):
         rows[texts[int(m.group(2))].upper()] = int(m.group(1))
@@ -413,9 +560,10 @@ def _set_conf(sheet_xml: str, rows: dict[str, int], values: dict[str, str]) -> s
             raise AddinError(f"row {r} of the configuration sheet not found")
         body = re.sub(rf'<c r="B{r}"[^>]*?(/>|>.*?</c>)', "", m.group(1))
         cell = f'<c r="B{r}" s="1" t="inlineStr"><is><t>{escape(value)}</t></is></c>'
-        row_open = sheet_xml[m.start():m.start(1)].replace('spans="1:1"', 'spans="1:2"')
-        sheet_xml = sheet_xml[: m.start()] + row_open + body + cell + "</row>" + \
-            sheet_xml[m.end():]
+        row_open = sheet_xml[m.start() : m.start(1)].replace('spans="1:1"', 'spans="1:2"')
+        sheet_xml = (
+            sheet_xml[: m.start()] + row_open + body + cell + "</row>" + sheet_xml[m.end() :]
+        )
     return sheet_xml
 
 
@@ -471,8 +619,9 @@ def build_addin(dst: str | Path | None = None, interpreter: str | None = None) -
         book = parts[WORKBOOK_PART].decode("utf-8")
         if f'name="{CONF_SHEET_OFF}"' not in book:
             raise AddinError(f"{src}: no {CONF_SHEET_OFF} sheet; this add-in layout is unknown")
-        parts[WORKBOOK_PART] = book.replace(f'name="{CONF_SHEET_OFF}"',
-                                            f'name="{CONF_SHEET_ON}"').encode("utf-8")
+        parts[WORKBOOK_PART] = book.replace(
+            f'name="{CONF_SHEET_OFF}"', f'name="{CONF_SHEET_ON}"'
+        ).encode("utf-8")
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=".ttbi-addin-", suffix=".xlam", dir=target.parent)
     os.close(fd)
@@ -488,8 +637,7 @@ def build_addin(dst: str | Path | None = None, interpreter: str | None = None) -
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
-    return AddinBuild(target, src, _version("xlwings"), button_command(target.name),
-                      interpreter)
+    return AddinBuild(target, src, _version("xlwings"), button_command(target.name), interpreter)
 
 
 def default_interpreter() -> str:
@@ -528,6 +676,7 @@ def install_addin(interpreter: str | None = None) -> Path:
     proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
     out = (proc.stdout + proc.stderr).strip()
     if proc.returncode != 0 or "Error" in out or "Successfully" not in out:
-        raise AddinError(f"xlwings addin install failed ({time.perf_counter() - t0:.0f} s): "
-                         f"{out[-500:]}")
+        raise AddinError(
+            f"xlwings addin install failed ({time.perf_counter() - t0:.0f} s): {out[-500:]}"
+        )
     return built.path

@@ -1,15 +1,20 @@
-"""``ttbi study``: run a parametric study file (docs/studies.md).
+"""``ttbi study``: run a parametric study file or a workbook's Study sheet (docs/studies.md,
+docs/excel.md).
 
 ::
 
     ttbi study STUDY.toml [--executor serial|local|dask] [--workers N]
                           [--scheduler tcp://host:8786] [--results FILE] [--retry-failed]
-                          [-o DIR] [--json] [-q] [--strict]
+                          [-o DIR] [--xlsx OUT.xlsx] [--json] [-q] [--strict]
+    ttbi study WORKBOOK.xlsx [same options]
 
 Every finished case is stored at once in the study's results table (SQLite, default
 ``STUDY.results.sqlite`` beside the file); running the same command again runs only the
 cases that are missing. The summary per bridge, every case and the failures are written as
-CSV to ``STUDY_results/``.
+CSV to ``STUDY_results/``; ``--xlsx`` also writes them as a workbook with charts
+(:mod:`ttbi_excel.study_export`). A workbook is read from its Study sheet (every problem at
+its ``Sheet!Cell``) and never changed: the results go to ``WORKBOOK_study_results.xlsx``
+(or ``--xlsx``), with no CSV unless ``-o`` is given.
 """
 
 from __future__ import annotations
@@ -27,7 +32,7 @@ from tqdm import tqdm
 from solver.executors import EXECUTORS, make_executor
 from solver.parametric import StudyProgress, StudyResult, run_study
 from ttbi_excel.errors import InputError, InputProblem
-from ttbi_excel.studyfile import StudyFile, load_study
+from ttbi_excel.studyfile import RunOptions, StudyFile, load_study
 
 EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -95,10 +100,34 @@ def _print_summary(sf: StudyFile, result: StudyResult) -> None:
     print(shown.fillna("").to_string(index=False))
 
 
+def _is_workbook(path: Path) -> bool:
+    return path.suffix.lower() in (".xlsx", ".xlsm")
+
+
+def _load(args: argparse.Namespace) -> StudyFile:
+    src = Path(args.study)
+    if not _is_workbook(src):
+        return load_study(src)
+    from ttbi_excel.ports import OpenpyxlPort
+    from ttbi_excel.study_sheet import read_study
+
+    if not src.is_file():
+        raise InputError(str(src), [InputProblem(str(src), "(no such file)", "a workbook file")])
+    try:
+        port = OpenpyxlPort.open(src)  # read only: the workbook is never saved
+    except Exception as exc:
+        raise InputError(
+            str(src), [InputProblem(str(src), "(unreadable)", f"an .xlsx workbook ({exc})")]
+        ) from None
+    return read_study(port, src)
+
+
 def cmd_study(args: argparse.Namespace) -> int:
-    """``ttbi study``: expand, run (resuming) and summarise a study file."""
-    sf = load_study(args.study)
-    run = sf.run
+    """``ttbi study``: expand, run (resuming) and summarise a study file or workbook."""
+    sf = _load(args)
+    src = Path(args.study)
+    workbook = _is_workbook(src)
+    run: RunOptions = sf.run
     executor_name = args.executor or run.executor
     scheduler = args.scheduler or run.scheduler
     if args.scheduler and not args.executor:
@@ -119,6 +148,25 @@ def cmd_study(args: argparse.Namespace) -> int:
             sf.source,
             [InputProblem("--results", str(results), "a file in an existing folder")],
         )
+    xlsx = (
+        Path(args.xlsx)
+        if args.xlsx
+        else src.with_name(src.stem + "_study_results.xlsx")
+        if workbook
+        else None
+    )
+    if xlsx is not None:
+        if xlsx.suffix.lower() != ".xlsx":
+            raise InputError(sf.source, [InputProblem("--xlsx", str(xlsx), "a .xlsx file")])
+        if xlsx.resolve() == src.resolve():
+            raise InputError(
+                sf.source,
+                [InputProblem("--xlsx", str(xlsx), "another file than the input workbook")],
+            )
+        if not xlsx.parent.exists():
+            raise InputError(
+                sf.source, [InputProblem("--xlsx", str(xlsx), "a file in an existing folder")]
+            )
     quiet = args.quiet or args.json
     if not quiet:
         print(f"ttbi study — {sf.study.name} ({sf.source})")
@@ -153,17 +201,18 @@ def cmd_study(args: argparse.Namespace) -> int:
         bar.close()
         raise InputError(sf.source, [InputProblem("executor", executor_name, str(exc))]) from None
     bar.close()
-    out = (
-        Path(args.out)
-        if args.out
-        else Path(args.study).with_name(Path(args.study).stem + "_results")
-    )
-    out.mkdir(parents=True, exist_ok=True)
     written = []
-    for name, df in study_tables(result).items():
-        path = out / f"{name}.csv"
-        df.to_csv(path, index=False, float_format="%.6g")
-        written.append(path)
+    if args.out or not workbook:
+        out = Path(args.out) if args.out else src.with_name(src.stem + "_results")
+        out.mkdir(parents=True, exist_ok=True)
+        for name, df in study_tables(result).items():
+            path = out / f"{name}.csv"
+            df.to_csv(path, index=False, float_format="%.6g")
+            written.append(path)
+    if xlsx is not None:
+        from ttbi_excel.study_export import export_study
+
+        written.append(export_study(result, xlsx, sf.source))
     failures = result.failures()
     summary = result.summary()
     eurocode_fail = (
@@ -199,10 +248,10 @@ def cmd_study(args: argparse.Namespace) -> int:
         for s in result.skipped:
             print(f"Skipped  : {s}")
         if len(failures):
-            print(f"\n{len(failures)} case(s) failed (recorded in failures.csv; the others ran):")
+            print(f"\n{len(failures)} case(s) failed (in the failures table; the others ran):")
             for r in failures.head(10).itertuples():
                 print(f"  - {r.case_id} {r.stage}: {r.bridge}: {r.error}")
-        print(f"\nTables written to {out}/ ({', '.join(p.name for p in written)})")
+        print(f"\nWritten: {', '.join(str(p) for p in written)}")
     if args.strict and (len(failures) or eurocode_fail):
         return EXIT_FAIL
     return EXIT_OK
@@ -211,7 +260,9 @@ def cmd_study(args: argparse.Namespace) -> int:
 def register(sub: Any) -> None:
     """Add ``study`` to the ``ttbi`` subparsers."""
     p = sub.add_parser("study", help="run a parametric study file over many bridges (resumes)")
-    p.add_argument("study", help="study file (TOML), see docs/studies.md")
+    p.add_argument(
+        "study", help="study file (TOML, docs/studies.md) or workbook with a Study sheet (.xlsx)"
+    )
     p.add_argument(
         "--executor", choices=EXECUTORS, help="where cases run (default: [run] or local)"
     )
@@ -220,6 +271,10 @@ def register(sub: Any) -> None:
     p.add_argument("--results", help="results table (default STUDY.results.sqlite)")
     p.add_argument("--retry-failed", action="store_true", help="run failed cases again")
     p.add_argument("-o", "--out", help="folder for the CSV tables (default STUDY_results/)")
+    p.add_argument(
+        "--xlsx",
+        help="results workbook with charts (default for a workbook: WORKBOOK_study_results.xlsx)",
+    )
     p.add_argument("--json", action="store_true", help="print machine-readable results")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     p.add_argument(

@@ -34,6 +34,7 @@ from openpyxl.worksheet.worksheet import Worksheet
 
 from ttbi_excel import schema as sc
 from ttbi_excel._refs import Ref, cell, cell_range, quote_sheet
+from ttbi_excel.study_export import build_study_sheets
 
 DEFAULT_PATH = Path(__file__).resolve().parents[1] / "templates" / "ttbi_template.xlsx"
 """Where the committed template lives in a source checkout."""
@@ -61,23 +62,59 @@ UNLOCKED = Protection(locked=False)
 
 WORKFLOW = (
     ("1.", "Project", "name, maximum line speed, track type (slab / ballasted), comfort level."),
-    ("2.", "Bridge", "continuity, damping and one row per span: length and a section (slab, "
-     "beam, composite box by height, or direct EI and mass); optional support springs."),
-    ("3.", "Track", "track mass per track (blank = the default of the track type); the "
-     "slab-track model of the interaction analysis."),
-    ("4.", "Trains", "HSLM-A (all ten), single HSLM trains, HSLM-B, or user trains with "
-     "their axles."),
-    ("5.", "Analysis", "method (moving force, interaction or both), speed range and step, "
-     "modes and numerics, LM71 factors, interaction settings (realisations, track quality, "
-     "seed, speeds)."),
-    ("6.", "Limits", "deck acceleration limit, running-safety limits and the EN 1990 "
-     "Figure A2.3 comfort table (editable; curves above 220 km/h are provisional)."),
-    ("7.", "Run", "in Excel: ribbon tab ttbi ▸ Run check (the add-in: ttbi excel install); "
-     "progress shows in the status bar. Without Excel: ttbi run THIS.xlsx (writes "
-     "THIS_results.xlsx; this file is not changed)."),
-    ("8.", "Read", "Messages (problems, warnings) → Summary (PASS/FAIL of every check) → "
-     "Envelopes, Modes, Interaction (charts against speed) → Report (printable; PDF: ttbi "
-     "report THIS_results.xlsx --pdf) → Log."),
+    (
+        "2.",
+        "Bridge",
+        "continuity, damping and one row per span: length and a section (slab, "
+        "beam, composite box by height, or direct EI and mass); optional support springs.",
+    ),
+    (
+        "3.",
+        "Track",
+        "track mass per track (blank = the default of the track type); the "
+        "slab-track model of the interaction analysis.",
+    ),
+    (
+        "4.",
+        "Trains",
+        "HSLM-A (all ten), single HSLM trains, HSLM-B, or user trains with their axles.",
+    ),
+    (
+        "5.",
+        "Analysis",
+        "method (moving force, interaction or both), speed range and step, "
+        "modes and numerics, LM71 factors, interaction settings (realisations, track quality, "
+        "seed, speeds).",
+    ),
+    (
+        "6.",
+        "Limits",
+        "deck acceleration limit, running-safety limits and the EN 1990 "
+        "Figure A2.3 comfort table (editable; curves above 220 km/h are provisional).",
+    ),
+    (
+        "7.",
+        "Run",
+        "in Excel: ribbon tab ttbi ▸ Run check (the add-in: ttbi excel install); "
+        "progress shows in the status bar. Without Excel: ttbi run THIS.xlsx (writes "
+        "THIS_results.xlsx; this file is not changed).",
+    ),
+    (
+        "8.",
+        "Read",
+        "Messages (problems, warnings) → Summary (PASS/FAIL of every check) → "
+        "Envelopes, Modes, Interaction (charts against speed) → Report (printable; PDF: ttbi "
+        "report THIS_results.xlsx --pdf) → Log.",
+    ),
+    (
+        "9.",
+        "Study",
+        "a parametric study over many bridges instead of one: fill in the Study sheet (types, "
+        "spans, numbers of spans, heights or sized, trains, speeds, interaction, qualities) "
+        "and press ttbi ▸ Run study with the Study sheet active, or run ttbi study THIS.xlsx "
+        "(writes THIS_study_results.xlsx). Results: Study summary (with two charts), Study "
+        "cases, Study failures.",
+    ),
 )
 
 
@@ -135,8 +172,11 @@ def _validation(
         error = prompt
     elif kind in ("choice", "yesno"):
         kw.update(type="list", formula1=list_formula or '"' + ",".join(choices) + '"')
-        error = ("Pick a train from the list or type a user train's name." if list_formula
-                 else "Pick one of: " + ", ".join(choices))
+        error = (
+            "Pick a train from the list or type a user train's name."
+            if list_formula
+            else "Pick one of: " + ", ".join(choices)
+        )
     elif kind == "text":
         kw.update(type="textLength", operator="lessThanOrEqual", formula1="255")
         error = "Text of at most 255 characters."
@@ -146,8 +186,10 @@ def _validation(
             kw.update(operator="between", formula1=f"{minimum:g}", formula2=f"{maximum:g}")
             rng = f"from {minimum:g} to {maximum:g}"
         elif minimum is not None:
-            kw.update(operator="greaterThan" if min_open else "greaterThanOrEqual",
-                      formula1=f"{minimum:g}")
+            kw.update(
+                operator="greaterThan" if min_open else "greaterThanOrEqual",
+                formula1=f"{minimum:g}",
+            )
             rng = f"{'>' if min_open else '>='} {minimum:g}"
         else:
             kw.update(operator="between", formula1="-1E+300", formula2="1E+300")
@@ -169,8 +211,12 @@ def _field_prompt(unit: str, default_text: str, description: str) -> str:
     return f"{description}{u} Default: {default_text}."
 
 
-def _input_sheet(ws: Worksheet, fields: Sequence[sc.InputField], heads: Sequence[sc.Heading],
-                 names: dict[str, str]) -> None:
+def _input_sheet(
+    ws: Worksheet,
+    fields: Sequence[sc.InputField],
+    heads: Sequence[sc.Heading],
+    names: dict[str, str],
+) -> None:
     for j, h in enumerate(("Input", "Value", "Unit", "Default", "Description"), start=2):
         c = ws.cell(4, j, h)
         c.font = F_BOLD
@@ -188,8 +234,15 @@ def _input_sheet(ws: Worksheet, fields: Sequence[sc.InputField], heads: Sequence
         ws.cell(f.row, 4, f.unit or "–").font = F_NOTE
         ws.cell(f.row, 5, f.default_text).font = F_NOTE
         ws.cell(f.row, 6, f.description).font = F_NOTE
-        dv = _validation(f.kind, f.choices, f.minimum, f.maximum, f.min_open, f.label,
-                         _field_prompt(f.unit, f.default_text, f.description))
+        dv = _validation(
+            f.kind,
+            f.choices,
+            f.minimum,
+            f.maximum,
+            f.min_open,
+            f.label,
+            _field_prompt(f.unit, f.default_text, f.description),
+        )
         ws.add_data_validation(dv)
         dv.add(f.ref.local)
         names[f.name] = _abs(f.ref)
@@ -215,8 +268,7 @@ def _table(ws: Worksheet, t: sc.InputTable, names: dict[str, str]) -> None:
         d.font = F_NOTE
         d.alignment = Alignment(wrap_text=True, vertical="top")
         letter = cell(1, cc)[:-1]
-        ws.column_dimensions[letter].width = max(ws.column_dimensions[letter].width or 0,
-                                                 col.width)
+        ws.column_dimensions[letter].width = max(ws.column_dimensions[letter].width or 0, col.width)
         for i in range(t.n_rows):
             c = _cell(ws, ref.row + i, cc)
             c.fill = FILL_INPUT
@@ -236,9 +288,17 @@ def _table(ws: Worksheet, t: sc.InputTable, names: dict[str, str]) -> None:
             last = 1 + len(sc.HSLM_CHOICES) + sc.USER_TRAINS.n_rows
             list_formula = f"={quote_sheet(sc.SHEET_LISTS)}!$A$2:$A${last}"
             choices = sc.HSLM_CHOICES
-        dv = _validation(col.kind, choices, col.minimum, col.maximum, col.min_open,
-                         col.header, _field_prompt(col.unit, col.default_text, col.description),
-                         list_formula=list_formula, custom=custom)
+        dv = _validation(
+            col.kind,
+            choices,
+            col.minimum,
+            col.maximum,
+            col.min_open,
+            col.header,
+            _field_prompt(col.unit, col.default_text, col.description),
+            list_formula=list_formula,
+            custom=custom,
+        )
         ws.add_data_validation(dv)
         dv.add(cell_range(ref.row, cc, ref.last_row, cc))
     for i in range(t.n_rows):
@@ -292,9 +352,12 @@ def _name_refs() -> dict[str, str]:
 
 def _start(wb: Workbook, names: dict[str, str]) -> None:
     ws = wb[sc.SHEET_START]
-    _title(ws, "ttbi — dynamic design check of railway bridges",
-           "EN 1990 Annex A2 / EN 1991-2: HSLM moving-force check; train–track–bridge "
-           "interaction: running safety and comfort")
+    _title(
+        ws,
+        "ttbi — dynamic design check of railway bridges",
+        "EN 1990 Annex A2 / EN 1991-2: HSLM moving-force check; train–track–bridge "
+        "interaction: running safety and comfort",
+    )
     ws.cell(3, 2, "Template version").font = F_BOLD
     ws.cell(sc.VERSION_CELL.row, sc.VERSION_CELL.col, sc.TEMPLATE_VERSION).font = F_BODY
     names[sc.VERSION_NAME] = _abs(sc.VERSION_CELL)
@@ -310,18 +373,36 @@ def _start(wb: Workbook, names: dict[str, str]) -> None:
     r = 7 + len(WORKFLOW) + 1
     _font_all(ws, r, 2, "Conventions", F_HEAD)
     notes = (
-        ("Input cell", "yellow cells are inputs; every one has a unit, a default, a "
-         "description (shown when selected) and data validation.", FILL_INPUT),
-        ("Preview", "grey cells are formulas previewing a value from the inputs; the run "
-         "computes everything itself.", FILL_PREVIEW),
-        ("Protection", "labels and formulas are protected (no password: Review ▸ Unprotect "
-         "sheet). Keep the sheet names and the defined names (in_*, out_*, msg_*): ttbi "
-         "finds every cell through them.", None),
-        ("Results", "the run writes only the result sheets and Messages; it never changes "
-         "an input cell.", None),
-        ("Status", "values from EN 1991-2 / EN 1990 carry a status; several are UNVERIFIED "
-         "and the Figure A2.3 curves above 220 km/h are provisional (docs/eurocode-data.md).",
-         None),
+        (
+            "Input cell",
+            "yellow cells are inputs; every one has a unit, a default, a "
+            "description (shown when selected) and data validation.",
+            FILL_INPUT,
+        ),
+        (
+            "Preview",
+            "grey cells are formulas previewing a value from the inputs; the run "
+            "computes everything itself.",
+            FILL_PREVIEW,
+        ),
+        (
+            "Protection",
+            "labels and formulas are protected (no password: Review ▸ Unprotect "
+            "sheet). Keep the sheet names and the defined names (in_*, out_*, msg_*): ttbi "
+            "finds every cell through them.",
+            None,
+        ),
+        (
+            "Results",
+            "the run writes only the result sheets and Messages; it never changes an input cell.",
+            None,
+        ),
+        (
+            "Status",
+            "values from EN 1991-2 / EN 1990 carry a status; several are UNVERIFIED "
+            "and the Figure A2.3 curves above 220 km/h are provisional (docs/eurocode-data.md).",
+            None,
+        ),
     )
     for i, (label, text, fill) in enumerate(notes):
         ws.cell(r + 1 + i, 2, label).font = F_BOLD
@@ -365,13 +446,26 @@ def _block(ws: Worksheet, b: sc.ResultBlock, names: dict[str, str]) -> None:
 
 def _pass_fail(ws: Worksheet, rng: str) -> None:
     ws.conditional_formatting.add(
-        rng, CellIsRule(operator="equal", formula=['"PASS"'], fill=FILL_PASS,
-                        font=Font(name=FONT, color="006100", bold=True)))
+        rng,
+        CellIsRule(
+            operator="equal",
+            formula=['"PASS"'],
+            fill=FILL_PASS,
+            font=Font(name=FONT, color="006100", bold=True),
+        ),
+    )
     ws.conditional_formatting.add(
-        rng, CellIsRule(operator="equal", formula=['"FAIL"'], fill=FILL_FAIL,
-                        font=Font(name=FONT, color="9C0006", bold=True)))
+        rng,
+        CellIsRule(
+            operator="equal",
+            formula=['"FAIL"'],
+            fill=FILL_FAIL,
+            font=Font(name=FONT, color="9C0006", bold=True),
+        ),
+    )
     ws.conditional_formatting.add(
-        rng, CellIsRule(operator="equal", formula=['"NOT RUN"'], fill=FILL_GREY))
+        rng, CellIsRule(operator="equal", formula=['"NOT RUN"'], fill=FILL_GREY)
+    )
 
 
 def _print_setup(ws: Worksheet, area: str, landscape: bool = True) -> None:
@@ -388,8 +482,11 @@ def _print_setup(ws: Worksheet, area: str, landscape: bool = True) -> None:
 def _results(wb: Workbook, names: dict[str, str]) -> None:
     # Messages
     ws = wb[sc.SHEET_MESSAGES]
-    _title(ws, "Messages", "Input problems (each with its cell), warnings and notes of the "
-           "last run. Written by ttbi.")
+    _title(
+        ws,
+        "Messages",
+        "Input problems (each with its cell), warnings and notes of the last run. Written by ttbi.",
+    )
     ws.cell(sc.STATUS.row, 2, "Status").font = F_BOLD
     c = ws.cell(sc.STATUS.row, sc.STATUS.col, sc.STATUS_NOT_RUN)
     c.font = F_BOLD
@@ -397,32 +494,47 @@ def _results(wb: Workbook, names: dict[str, str]) -> None:
     _block(ws, sc.MESSAGES, names)
     lv = sc.MESSAGES.ref.column(0)
     lv_local = lv.split("!")[1]
-    ws.conditional_formatting.add(lv_local, CellIsRule(operator="equal", formula=['"ERROR"'],
-                                                       fill=FILL_FAIL))
-    ws.conditional_formatting.add(lv_local, CellIsRule(operator="equal",
-                                                       formula=['"WARNING"'], fill=FILL_WARN))
+    ws.conditional_formatting.add(
+        lv_local, CellIsRule(operator="equal", formula=['"ERROR"'], fill=FILL_FAIL)
+    )
+    ws.conditional_formatting.add(
+        lv_local, CellIsRule(operator="equal", formula=['"WARNING"'], fill=FILL_WARN)
+    )
     ws.column_dimensions["A"].width = 2
     _print_setup(ws, f"A1:{cell(sc.MESSAGES.ref.last_row, sc.MESSAGES.ref.last_col)}")
     # Summary
     ws = wb[sc.SHEET_SUMMARY]
-    _title(ws, "Summary", "Every check with value, limit, utilisation, verdict and the "
-           "governing train, speed and position. Written by ttbi.")
+    _title(
+        ws,
+        "Summary",
+        "Every check with value, limit, utilisation, verdict and the "
+        "governing train, speed and position. Written by ttbi.",
+    )
     ws.cell(3, 2, "Overall (from the checks below)").font = F_BOLD
     res = sc.CHECKS.ref.column(sc.CHECK_RESULT_COL).split("!")[1]
     chk = sc.CHECKS.ref.column(sc.CHECK_NAME_COL).split("!")[1]
     # a comparison check (its name says so) shows PASS/FAIL but is not part of the verdict
-    of = ws.cell(sc.OVERALL_FORMULA.row, sc.OVERALL_FORMULA.col,
-                 f'=IF(COUNTA({res})=0,"",IF(SUMPRODUCT(({res}="FAIL")'
-                 f'*ISERROR(FIND("{sc.COMPARISON_MARK}",{chk})))>0,"FAIL","PASS"))')
+    of = ws.cell(
+        sc.OVERALL_FORMULA.row,
+        sc.OVERALL_FORMULA.col,
+        f'=IF(COUNTA({res})=0,"",IF(SUMPRODUCT(({res}="FAIL")'
+        f'*ISERROR(FIND("{sc.COMPARISON_MARK}",{chk})))>0,"FAIL","PASS"))',
+    )
     of.font = F_HEAD
     names[sc.OVERALL_NAME] = _abs(sc.OVERALL_FORMULA)
     _pass_fail(ws, sc.OVERALL_FORMULA.local)
-    ws.cell(3, 5, f'=IF(LEFT({sc.STATUS_NAME},2)="OK","","Not the results of the current '
-            f'inputs: "&{sc.STATUS_NAME})').font = Font(name=FONT, bold=True, color="9C0006")
-    for b, title in ((sc.SUMMARY_INFO, None), (sc.CHECKS, "Checks"),
-                     (sc.DYNAMIC_FACTORS, "Dynamic increment φ'dyn per train (EN 1991-2 6.4.6.5)"),
-                     (sc.FREQUENCY_LIMITS, "First frequency against EN 1991-2 Figure 6.10 "
-                      "(information)")):
+    ws.cell(
+        3,
+        5,
+        f'=IF(LEFT({sc.STATUS_NAME},2)="OK","","Not the results of the current '
+        f'inputs: "&{sc.STATUS_NAME})',
+    ).font = Font(name=FONT, bold=True, color="9C0006")
+    for b, title in (
+        (sc.SUMMARY_INFO, None),
+        (sc.CHECKS, "Checks"),
+        (sc.DYNAMIC_FACTORS, "Dynamic increment φ'dyn per train (EN 1991-2 6.4.6.5)"),
+        (sc.FREQUENCY_LIMITS, "First frequency against EN 1991-2 Figure 6.10 (information)"),
+    ):
         if title:
             _font_all(ws, b.row - 2, 2, title, F_HEAD)
         _block(ws, b, names)
@@ -432,33 +544,49 @@ def _results(wb: Workbook, names: dict[str, str]) -> None:
     _print_setup(ws, f"A1:{cell(sc.FREQUENCY_LIMITS.ref.last_row, sc.CHECKS.ref.last_col)}")
     # Envelopes
     ws = wb[sc.SHEET_ENVELOPES]
-    _title(ws, "Envelopes against speed", "Per train and speed run: largest deck "
-           "acceleration and displacement over the deck. Written by ttbi.")
+    _title(
+        ws,
+        "Envelopes against speed",
+        "Per train and speed run: largest deck "
+        "acceleration and displacement over the deck. Written by ttbi.",
+    )
     _block(ws, sc.ENV_TRAINS, names)
     for i in range(sc.MAX_TRAINS):
         ws.cell(sc.ENV_TRAINS.row, sc.ENV_TRAINS.col + 3 * i).font = F_HEAD
     for b in (sc.ENVELOPE, sc.ACC_LIMIT_LINE, sc.DISP_LIMIT_LINE, sc.DECK_ENVELOPE):
         _block(ws, b, names)
     _font_all(ws, sc.ENV_TOP, sc.ACC_LIMIT_LINE.col, "Limit lines", F_HEAD)
-    _font_all(ws, sc.ENV_TOP, sc.DECK_ENVELOPE.col,
-              "Deck envelope: largest values over trains and speeds at each deck point", F_HEAD)
+    _font_all(
+        ws,
+        sc.ENV_TOP,
+        sc.DECK_ENVELOPE.col,
+        "Deck envelope: largest values over trains and speeds at each deck point",
+        F_HEAD,
+    )
     ws.column_dimensions["A"].width = 2
     ws.column_dimensions["B"].width = 2
     _print_setup(ws, f"A1:{cell(sc.ENV_TOP - 2, 22)}")  # the two charts
     # Modes
     ws = wb[sc.SHEET_MODES]
-    _title(ws, "Modes", "Natural frequencies and damping; mode shapes scaled to a unit "
-           "maximum (the solver's shapes are mass-normalised). Written by ttbi.")
+    _title(
+        ws,
+        "Modes",
+        "Natural frequencies and damping; mode shapes scaled to a unit "
+        "maximum (the solver's shapes are mass-normalised). Written by ttbi.",
+    )
     _block(ws, sc.MODES, names)
     _block(ws, sc.MODE_SHAPES, names)
     ws.column_dimensions["A"].width = 2
     _print_setup(ws, f"A1:{cell(sc.MODES.ref.row + 30, sc.MODE_SHAPES.ref.last_col + 2)}")
     # Interaction
     ws = wb[sc.SHEET_INTERACTION]
-    _title(ws, "Interaction: running safety and comfort against speed",
-           "Train–track–bridge interaction indices against speed: the worst of the "
-           "realisations per speed, with the plain-track and smooth-rail references. "
-           "Written by ttbi.")
+    _title(
+        ws,
+        "Interaction: running safety and comfort against speed",
+        "Train–track–bridge interaction indices against speed: the worst of the "
+        "realisations per speed, with the plain-track and smooth-rail references. "
+        "Written by ttbi.",
+    )
     ws.cell(sc.INTERACTION_STATUS.row, sc.INTERACTION_STATUS.col, "not run").font = F_BOLD
     names[sc.INTERACTION_STATUS_NAME] = _abs(sc.INTERACTION_STATUS)
     _block(ws, sc.INTERACTION, names)
@@ -500,8 +628,12 @@ def _results(wb: Workbook, names: dict[str, str]) -> None:
     _header(ws, footer=True).right.text = "Page &P of &N"
     # Log
     ws = wb[sc.SHEET_LOG]
-    _title(ws, "Log", "Echo of the inputs, the equivalent case file, warnings, versions, "
-           "run time and seeds of the last run. Written by ttbi.")
+    _title(
+        ws,
+        "Log",
+        "Echo of the inputs, the equivalent case file, warnings, versions, "
+        "run time and seeds of the last run. Written by ttbi.",
+    )
     _block(ws, sc.LOG, names)
     _block(ws, sc.CASE_TEXT, names)
     ws.column_dimensions["A"].width = 2
@@ -511,8 +643,7 @@ def _results(wb: Workbook, names: dict[str, str]) -> None:
 def _series_ref(wb: Workbook, block: str, j: int) -> Reference:
     b = next(x for x in sc.RESULT_BLOCKS if x.name == block)
     ref = b.ref
-    return Reference(wb[ref.sheet], min_col=ref.col + j, min_row=ref.row,
-                     max_row=ref.last_row)
+    return Reference(wb[ref.sheet], min_col=ref.col + j, min_row=ref.row, max_row=ref.last_row)
 
 
 def _charts(wb: Workbook) -> None:
@@ -536,8 +667,13 @@ def _charts(wb: Workbook) -> None:
             if title:
                 s.tx = SeriesLabel(v=title)
             else:
-                name_cell = Ref(sc.SHEET_ENVELOPES, sc.ENV_TRAINS.row, sc.ENV_TRAINS.col + xj,
-                                sc.ENV_TRAINS.row, sc.ENV_TRAINS.col + xj)
+                name_cell = Ref(
+                    sc.SHEET_ENVELOPES,
+                    sc.ENV_TRAINS.row,
+                    sc.ENV_TRAINS.col + xj,
+                    sc.ENV_TRAINS.row,
+                    sc.ENV_TRAINS.col + xj,
+                )
                 s.tx = SeriesLabel(strRef=StrRef(name_cell.absolute))
             s.marker.symbol = "none"
             s.smooth = False
@@ -573,7 +709,10 @@ def build_template() -> Workbook:
     for name in sc.SHEETS:
         ws = wb.create_sheet(name)
         ws.sheet_properties.tabColor = (
-            "FFC000" if name in sc.INPUT_SHEETS else "5B9BD5" if name in sc.RESULT_SHEETS
+            "FFC000"
+            if name in sc.INPUT_SHEETS
+            else "5B9BD5"
+            if name in sc.RESULT_SHEETS
             else "A5A5A5"
         )
     names: dict[str, str] = {}
@@ -585,24 +724,31 @@ def build_template() -> Workbook:
         sc.SHEET_TRAINS: "Trains to run: HSLM and user trains.",
         sc.SHEET_ANALYSIS: "Method, speeds, modes and numerics, interaction settings.",
         sc.SHEET_LIMITS: "Limits of the checks (editable defaults) and EN 1990 Figure A2.3.",
+        sc.SHEET_STUDY: "A parametric study over many bridges (ttbi study THIS.xlsx, or the "
+        "Run study button with this sheet active); the other input sheets are not used.",
     }
     for sheet in sc.INPUT_SHEETS:
         ws = wb[sheet]
         _title(ws, sheet, subtitles[sheet] + " Yellow cells are inputs.")
-        _input_sheet(ws, [f for f in sc.INPUT_FIELDS if f.sheet == sheet],
-                     [h for h in sc.HEADINGS if h.sheet == sheet], names)
+        _input_sheet(
+            ws,
+            [f for f in (*sc.INPUT_FIELDS, *sc.STUDY_FIELDS) if f.sheet == sheet],
+            [h for h in (*sc.HEADINGS, *sc.STUDY_HEADINGS) if h.sheet == sheet],
+            names,
+        )
         ws.column_dimensions["A"].width = 2
         ws.column_dimensions["B"].width = 38
         ws.column_dimensions["C"].width = max(ws.column_dimensions["C"].width or 0, 20)
         ws.column_dimensions["D"].width = max(ws.column_dimensions["D"].width or 0, 11)
         ws.column_dimensions["E"].width = max(ws.column_dimensions["E"].width or 0, 14)
-        for t in sc.INPUT_TABLES:
+        for t in (*sc.INPUT_TABLES, sc.STUDY_LISTS):
             if t.sheet == sheet:
                 _table(ws, t, names)
     _previews(wb, names)
     _lists(wb)
     _results(wb, names)
     _charts(wb)
+    build_study_sheets(wb, sc.STUDY_LAYOUT, names)
     _protect(wb)
     for name, text in sorted(names.items()):
         wb.defined_names[name] = DefinedName(name, attr_text=text)
@@ -642,11 +788,19 @@ def fingerprint(wb: Workbook) -> dict[str, Any]:
                 cfs.append((str(rng.sqref), rule.type, rule.operator, tuple(rule.formula or ())))
         charts = []
         for ch in getattr(ws, "_charts", []):
-            charts.append(tuple(
-                (s.xVal.numRef.f if s.xVal is not None and s.xVal.numRef is not None else None,
-                 s.yVal.numRef.f if s.yVal is not None and s.yVal.numRef is not None else None)
-                for s in ch.series
-            ))
+            charts.append(
+                tuple(
+                    (
+                        s.xVal.numRef.f
+                        if s.xVal is not None and s.xVal.numRef is not None
+                        else None,
+                        s.yVal.numRef.f
+                        if s.yVal is not None and s.yVal.numRef is not None
+                        else None,
+                    )
+                    for s in ch.series
+                )
+            )
         out[ws.title] = {
             "state": ws.sheet_state,
             "protected": bool(ws.protection.sheet),
@@ -657,8 +811,11 @@ def fingerprint(wb: Workbook) -> dict[str, Any]:
             ),
             "conditional": sorted(cfs),
             "charts": charts,
-            "comments": sorted((cc.coordinate, cc.comment.text) for cc in ws._cells.values()
-                               if cc.comment is not None),
+            "comments": sorted(
+                (cc.coordinate, cc.comment.text)
+                for cc in ws._cells.values()
+                if cc.comment is not None
+            ),
             "print_area": ws.print_area,
             "print_titles": ws.print_title_rows,
             "row_breaks": [b.id for b in ws.row_breaks.brk],
