@@ -17,6 +17,7 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
+import pandas as pd
 import pytest
 from openpyxl import Workbook, load_workbook
 from test_excel_addin import FakeBook, FakeSheets
@@ -494,3 +495,25 @@ def test_check_button_still_runs_the_check_elsewhere(monkeypatch: pytest.MonkeyP
     monkeypatch.setattr(addin, "run_study_active_workbook", lambda b: seen.append("study"))
     addin.main()
     assert seen == ["check"]
+
+
+def test_cli_study_file_with_xlsx_export(tmp_path: Path) -> None:
+    """``ttbi study STUDY.toml --xlsx OUT.xlsx``: the CSV tables and the export workbook,
+    whose summary is the study's."""
+    toml = tmp_path / "mf.toml"
+    toml.write_text(
+        '[study]\nname = "mf"\n[bridges]\ntypes = ["slab"]\nspans = [15.0]\nheights = [0.9]\n'
+        '[analysis]\ntrains = ["HSLM-A1"]\nspeed_kmh = {min = 200, max = 300, step = 20}\n'
+        'line_speed_kmh = 250\n[run]\nexecutor = "serial"\n',
+        encoding="utf-8",
+    )
+    out = tmp_path / "mf.xlsx"
+    assert cli_main(["study", str(toml), "-q", "--xlsx", str(out)]) == 0
+    assert (tmp_path / "mf_results" / "summary.csv").is_file()
+    wb = load_workbook(out)
+    summary = pd.read_csv(tmp_path / "mf_results" / "summary.csv")
+    layout = sc.study_layout(*EXPORT_SHEETS, n_summary=1)
+    col = next(j for j, c in enumerate(sc.STUDY_SUMMARY_COLUMNS) if c.key == "utilisation")
+    got = wb["Summary"].cell(layout.summary.row, layout.summary.col + col).value
+    assert got == pytest.approx(float(summary["utilisation"].iloc[0]), rel=1e-5)
+    assert cli_main(["study", str(toml), "-q", "--xlsx", str(tmp_path / "x.csv")]) == 2
