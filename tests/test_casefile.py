@@ -175,3 +175,12 @@ def test_toml_syntax_error(tmp_path: Path) -> None:
     with pytest.raises(InputError) as err:
         load_case(p)
     assert "TOML" in str(err.value)
+
+
+def test_interaction_that_is_not_a_table_is_an_input_problem() -> None:
+    data = {
+        "bridge": {"spans": [20.0], "EI": 1e10, "mass": 1e4, "damping": 0.01},
+        "analysis": {"line_speed_kmh": 300},
+        "interaction": 5,
+    }
+    assert "[interaction]: 5 — expected a table" in problems(data)

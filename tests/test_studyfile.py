@@ -154,3 +154,8 @@ def test_ttbi_study_bad_file_is_an_input_problem(tmp_path, capsys) -> None:
     assert "[bridges] spans[0]: 'long' — expected a number > 0 [m]" in err
     assert main(["study", str(tmp_path / "missing.toml")]) == 2
     assert main(["study", str(f.with_name("x.toml")), "--executor", "dask"]) == 2
+
+
+def test_a_section_that_is_not_a_table_is_an_input_problem() -> None:
+    got = problems({"bridges": {"spans": [20], "heights": [1.0]}, "interaction": 5})
+    assert "[interaction]: 5 — expected a table" in got

@@ -271,6 +271,11 @@ class _Reader:
             return {}
         return val
 
+    def given(self, table: str, key: str) -> object:
+        """The value the file gives for ``[table] key`` (None if absent or not a table)."""
+        t = self.data.get(table)
+        return t.get(key) if isinstance(t, dict) else None
+
     def number(
         self,
         where: str,
@@ -727,9 +732,11 @@ class _Reader:
         train: int | None = None
         if isinstance(train_raw, str) and train_raw.strip().lower() == "critical":
             train = None
-        elif isinstance(train_raw, str) and train_raw.strip().upper().replace(" ", "")[
-            6:
-        ].isdigit() and train_raw.strip().upper().startswith("HSLM-A"):
+        elif (
+            isinstance(train_raw, str)
+            and train_raw.strip().upper().replace(" ", "")[6:].isdigit()
+            and train_raw.strip().upper().startswith("HSLM-A")
+        ):
             train = int(train_raw.strip().upper()[6:])
             if not 1 <= train <= 10:
                 self.p.add(f"{w} train", train_raw, "'critical' or 'HSLM-A1' … 'HSLM-A10'")
@@ -751,8 +758,11 @@ class _Reader:
             step = self.number(f"{w} speed_kmh step", sp.get("step", 5.04), "km/h")
             if lo is not None and hi is not None and step is not None:
                 if hi < lo:
-                    self.p.add(f"{w} speed_kmh", f"(min = {lo:g}, max = {hi:g})",
-                               "max >= min (the speed range is upside down or empty)")
+                    self.p.add(
+                        f"{w} speed_kmh",
+                        f"(min = {lo:g}, max = {hi:g})",
+                        "max >= min (the speed range is upside down or empty)",
+                    )
                 else:
                     n = math.floor((hi - lo) / step + 1e-9)
                     speeds = [lo + i * step for i in range(n + 1)]
@@ -814,7 +824,7 @@ class _Reader:
         (report 3.1.3): the default grows to fit, a given length that is too short is a
         problem."""
         need = bridge_length + 300.0
-        given = self.data.get("interaction", {}).get("track_length")
+        given = self.given("interaction", "track_length")
         if inter.track_length >= need - 1e-9:
             return inter
         if given is None:
@@ -957,14 +967,8 @@ def parse_case(data: Mapping[str, Any], source: str = "case") -> Case:
     return _Reader(data, source).read()
 
 
-def load_case(path: str | Path) -> Case:
-    """Read and check a TOML case file.
-
-    Raises
-    ------
-    InputError
-        If the file cannot be read or parsed, or holds invalid input (all problems listed).
-    """
+def read_toml(path: str | Path) -> dict[str, Any]:
+    """Read a TOML input file; an unreadable file or bad syntax is an :class:`InputError`."""
     p = Path(path)
     try:
         text = p.read_text(encoding="utf-8")
@@ -973,9 +977,19 @@ def load_case(path: str | Path) -> Case:
             str(p), [InputProblem(str(p), "(file)", f"a readable file ({exc.strerror})")]
         ) from None
     try:
-        data = tomllib.loads(text)
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise InputError(
             str(p), [InputProblem(str(p), "(TOML syntax)", f"valid TOML: {exc}")]
         ) from None
-    return parse_case(data, p.name)
+
+
+def load_case(path: str | Path) -> Case:
+    """Read and check a TOML case file.
+
+    Raises
+    ------
+    InputError
+        If the file cannot be read or parsed, or holds invalid input (all problems listed).
+    """
+    return parse_case(read_toml(path), Path(path).name)

@@ -35,7 +35,6 @@ its key.
 
 from __future__ import annotations
 
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -52,7 +51,7 @@ from solver.parametric import (
 from solver.sizing import CRITERIA, DEFAULT_CRITERIA, SizingOptions
 from solver.trains import train_names, trains_by_name
 from solver.units import kmh_to_ms
-from ttbi_excel.casefile import _Reader
+from ttbi_excel.casefile import _Reader, read_toml
 from ttbi_excel.errors import InputError, InputProblem
 
 __all__ = ["RunOptions", "StudyFile", "load_study", "parse_study"]
@@ -285,7 +284,7 @@ class _StudyReader(_Reader):
         inter = self.interaction()
         if inter is None:
             return None
-        given = self.data.get("interaction", {}).get("track_length")
+        given = self.given("interaction", "track_length")
         return InteractionOptions(
             train=inter.train,
             speeds=inter.speeds,
@@ -382,16 +381,4 @@ def parse_study(
 def load_study(path: str | Path) -> StudyFile:
     """Read and check a TOML study file."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(
-            str(p), [InputProblem(str(p), "(file)", f"a readable file ({exc.strerror})")]
-        ) from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(
-            str(p), [InputProblem(str(p), "(TOML syntax)", f"valid TOML: {exc}")]
-        ) from None
-    return parse_study(data, p.name, p)
+    return parse_study(read_toml(p), p.name, p)
