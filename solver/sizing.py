@@ -8,8 +8,9 @@ governed by the acceleration, longer ones by the deflection.
 
 The search (:func:`size_section`):
 
-1. scan upwards from ``height_min`` in steps of ``scan_ratio`` until a height passes every
-   criterion (every lower scanned height fails);
+1. scan upwards from ``height_min`` in steps of ``scan_ratio`` (``scan_ratio²`` while the
+   utilisation is above 2) until a height passes every criterion (every lower scanned
+   height fails);
 2. bisect between the last failing and the first passing height to a relative
    ``tolerance``;
 3. check the section 5 % shallower than the result; if it passes too (the response is not
@@ -205,7 +206,9 @@ def size_section(
                 f"{' and '.join(opt.criteria)}: the best, {best.height:.3f} m, has "
                 f"{best.governing} at {best.utilisation:.2f} × its limit"
             )
-        h = min(h * opt.scan_ratio, opt.height_max)
+        # far from the limit (utilisation above 2) the scan takes double steps
+        step = opt.scan_ratio**2 if history[-1].utilisation > 2.0 else opt.scan_ratio
+        h = min(h * step, opt.height_max)
     hi = h
     if lo is None:
         warnings.append(
