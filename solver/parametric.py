@@ -101,6 +101,7 @@ __all__ = [
     "critical_train",
     "default_results_path",
     "execute_case",
+    "format_duration",
     "load_results",
     "run_study",
     "summarise",
@@ -832,15 +833,20 @@ class StudyProgress:
 
     def text(self) -> str:
         """``"eurocode: 35 / 120 cases, 1 failed, elapsed 0:01:23, about 0:03:40 left"``."""
-        left = "estimating" if math.isnan(self.remaining) else f"about {_hms(self.remaining)} left"
+        left = (
+            "estimating"
+            if math.isnan(self.remaining)
+            else f"about {format_duration(self.remaining)} left"
+        )
         failed = f", {self.failed} failed" if self.failed else ""
         return (
             f"{self.stage}: {self.done} / {self.total} cases{failed}, "
-            f"elapsed {_hms(self.elapsed)}, {left}"
+            f"elapsed {format_duration(self.elapsed)}, {left}"
         )
 
 
-def _hms(seconds: float) -> str:
+def format_duration(seconds: float) -> str:
+    """``"1:02:03"`` (hours:minutes:seconds)."""
     s = round(seconds)
     return f"{s // 3600}:{s // 60 % 60:02d}:{s % 60:02d}"
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import signal
 import sys
 from pathlib import Path
 from typing import Any
@@ -30,7 +31,7 @@ import pandas as pd
 from tqdm import tqdm
 
 from solver.executors import EXECUTORS, make_executor
-from solver.parametric import StudyProgress, StudyResult, run_study
+from solver.parametric import StudyProgress, StudyResult, format_duration, run_study
 from ttbi_excel.errors import InputError, InputProblem
 from ttbi_excel.studyfile import RunOptions, StudyFile, load_study
 
@@ -67,7 +68,7 @@ class StudyProgressBar:
             self.bar = tqdm(total=p.total, unit="case", desc="ttbi study", file=sys.stderr)
         self.bar.total = p.total
         self.bar.n = p.done
-        left = "?" if math.isnan(p.remaining) else _hms(p.remaining)
+        left = "?" if math.isnan(p.remaining) else format_duration(p.remaining)
         self.bar.set_postfix_str(f"{p.stage}, {p.failed} failed, about {left} left", refresh=False)
         self.bar.refresh()
 
@@ -76,9 +77,8 @@ class StudyProgressBar:
             self.bar.close()
 
 
-def _hms(seconds: float) -> str:
-    s = round(seconds)
-    return f"{s // 3600}:{s // 60 % 60:02d}:{s % 60:02d}"
+def _terminate(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
 
 
 def study_tables(result: StudyResult) -> dict[str, pd.DataFrame]:
@@ -179,9 +179,15 @@ def cmd_study(args: argparse.Namespace) -> int:
         print(f"Results  : {results} (resumes: finished cases are not run again)")
         for note in sf.notes:
             print(f"Note     : {note}")
-    bar = StudyProgressBar(not quiet)
     try:
-        with make_executor(executor_name, workers, scheduler) as ex:
+        executor = make_executor(executor_name, workers, scheduler)
+    except (RuntimeError, ValueError) as exc:
+        raise InputError(sf.source, [InputProblem("executor", executor_name, str(exc))]) from None
+    bar = StudyProgressBar(not quiet)
+    # a terminated run (SIGTERM, e.g. a batch system's time limit) stops like Ctrl+C
+    previous = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        with executor as ex:
             result = run_study(
                 sf.study,
                 results,
@@ -197,9 +203,8 @@ def cmd_study(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return EXIT_INTERRUPTED
-    except RuntimeError as exc:
-        bar.close()
-        raise InputError(sf.source, [InputProblem("executor", executor_name, str(exc))]) from None
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     bar.close()
     written = []
     if args.out or not workbook:
@@ -241,7 +246,7 @@ def cmd_study(args: argparse.Namespace) -> int:
         print(
             f"{len(result.cases)} cases ({result.ran} run now, "
             f"{len(result.cases) - result.ran} from the results table) in "
-            f"{_hms(result.elapsed)} on {result.executor}"
+            f"{format_duration(result.elapsed)} on {result.executor}"
         )
         print()
         _print_summary(sf, result)
