@@ -299,7 +299,6 @@ def _problem_box(port: XlwingsPort, problems: Sequence[Any], what: str) -> None:
     """List input problems in the Messages area and a message box."""
     from ttbi_excel.convert import Message
 
-    sheets = port.sheet_names()
     names = port.defined_names()
     if sc.MESSAGES.name in names and sc.STATUS_NAME in names:
         rows = [Message("ERROR", p.where, p.value, p.expected) for p in problems]
@@ -308,6 +307,17 @@ def _problem_box(port: XlwingsPort, problems: Sequence[Any], what: str) -> None:
             {sc.MESSAGES.name: [[m.level, m.where, m.value, m.text, ""] for m in rows]},
             {sc.STATUS_NAME: f"FAILED — {len(rows)} input problem(s) of the {what}"},
         )
+    n = len(problems)
+    _problem_alert(
+        port,
+        problems,
+        f"{n} input problem{'s' if n != 1 else ''} of the {what}; nothing was run and no "
+        "results were written.",
+    )
+
+
+def _problem_alert(port: XlwingsPort, problems: Sequence[Any], head: str) -> None:
+    """A message box headed ``head`` listing the first problems; shows the Messages sheet."""
     lines = [
         f"• {p.where}: {p.value} — expected {p.expected}" for p in problems[:MAX_ALERT_PROBLEMS]
     ]
@@ -315,17 +325,11 @@ def _problem_box(port: XlwingsPort, problems: Sequence[Any], what: str) -> None:
         lines.append(f"… and {len(problems) - MAX_ALERT_PROBLEMS} more")
     where = (
         "Every problem is listed on the Messages sheet"
-        if sc.SHEET_MESSAGES in sheets
+        if sc.SHEET_MESSAGES in port.sheet_names()
         else "The Messages sheet is missing, so the problems are listed only here"
     )
     port.activate(sc.SHEET_MESSAGES)
-    n = len(problems)
-    port.alert(
-        f"{n} input problem{'s' if n != 1 else ''} of the {what}; nothing was run and no "
-        f"results were written. {where}:\n\n" + "\n".join(lines),
-        "ttbi — input problems",
-        critical=True,
-    )
+    port.alert(f"{head} {where}:\n\n" + "\n".join(lines), "ttbi — input problems", critical=True)
 
 
 def run_study_active_workbook(book: Any, results: Path | None = None) -> StudyRun | None:
@@ -410,22 +414,8 @@ def run_active_workbook(book: Any) -> RunOutcome | None:
                 critical=True,
             )
             return outcome
-        lines = [
-            f"• {p.where}: {p.value} — expected {p.expected}" for p in problems[:MAX_ALERT_PROBLEMS]
-        ]
-        if len(problems) > MAX_ALERT_PROBLEMS:
-            lines.append(f"… and {len(problems) - MAX_ALERT_PROBLEMS} more")
-        where = (
-            "Every problem is listed on the Messages sheet"
-            if sc.SHEET_MESSAGES in sheets
-            else "The Messages sheet is missing, so the problems are listed only here"
-        )
-        port.activate(sc.SHEET_MESSAGES)
-        port.alert(
-            f"{n} input problem{'s' if n != 1 else ''}; no results were written. {where}:"
-            "\n\n" + "\n".join(lines),
-            "ttbi — input problems",
-            critical=True,
+        _problem_alert(
+            port, problems, f"{n} input problem{'s' if n != 1 else ''}; no results were written."
         )
     else:
         port.activate(sc.SHEET_SUMMARY)
