@@ -8,11 +8,15 @@ a 20 m bridge lay at 190–210 m. The report: on the lower quality, contact loss
 stay under their limits, car-body acceleration about 1 m/s²; on the higher quality no
 contact loss and about 0.5 m/s².
 
-Run: ``python -m benchmarks.report_plain_track`` (about a minute on 2 cores).
+Run: ``python -m benchmarks.report_plain_track`` (about a minute on 2 cores). Options
+``--damping-definition modal --zeta-primary Z`` build the train with the modal damping
+definition of docs/vehicles.md (car-body bounce 15 %, bogie bounce Z).
 """
 
 from __future__ import annotations
 
+import argparse
+import dataclasses
 import time
 from concurrent.futures import ProcessPoolExecutor
 
@@ -22,11 +26,26 @@ from solver.interaction import passage_end, reduce_structure, simulate
 from solver.irregularity import GERMAN_LOW, HIGHER_QUALITY, LOWER_QUALITY, Profile, realisations
 from solver.study import passage_indices
 from solver.track import SlabTrack, build_structure
-from solver.vehicle import hslm_a_vehicle
+from solver.vehicle import HSLM_VEHICLE_RULES, hslm_a_vehicle, hslm_vehicle_properties
 
 STRUCTURE = reduce_structure(build_structure(None, SlabTrack(), track_length=400.0))
 VEHICLE = hslm_a_vehicle(1)
 X_END = passage_end(VEHICLE, 210.0)
+
+
+def _set_vehicle(damping_definition: str, zeta_primary: float | None) -> tuple[float, float]:
+    """Rebuild the module's train with other damping rules (before the pool forks);
+    returns its (cp, cs) [N s/m]."""
+    global VEHICLE, X_END
+    rules = dataclasses.replace(
+        HSLM_VEHICLE_RULES,
+        damping_definition=damping_definition,
+        zeta_primary=HSLM_VEHICLE_RULES.zeta_primary if zeta_primary is None else zeta_primary,
+    )
+    props = hslm_vehicle_properties(1, rules=rules)
+    VEHICLE = hslm_a_vehicle(1, properties=props)
+    X_END = passage_end(VEHICLE, 210.0)
+    return props.central.cp, props.central.cs
 
 
 def _run(job: tuple[str, float, Profile]) -> tuple[str, float, float, float, float, float]:
@@ -44,6 +63,12 @@ def _run(job: tuple[str, float, Profile]) -> tuple[str, float, float, float, flo
 
 
 def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--damping-definition", default=HSLM_VEHICLE_RULES.damping_definition)
+    ap.add_argument("--zeta-primary", type=float, default=None)
+    args = ap.parse_args()
+    cp, cs = _set_vehicle(args.damping_definition, args.zeta_primary)
+    print(f"damping: {args.damping_definition}, cp = {cp:.0f} N s/m, cs = {cs:.0f} N s/m")
     jobs: list[tuple[str, float, Profile]] = []
     for q in (LOWER_QUALITY, HIGHER_QUALITY):
         profiles = realisations(GERMAN_LOW, q, 6, 2017, x_target=200.0, cut_length=400.0)

@@ -44,6 +44,7 @@ from typing import NamedTuple
 import numpy as np
 import numpy.typing as npt
 import scipy.linalg
+import scipy.optimize
 
 from solver._validate import in_range, non_negative, positive, readonly_vector
 from solver.trains import HSLM_A_TABLE, HSLMAParameters, Train
@@ -51,6 +52,7 @@ from solver.units import GRAVITY
 
 __all__ = [
     "CARRIAGE_KINDS",
+    "DAMPING_DEFINITIONS",
     "HSLM_VEHICLE_RULES",
     "HSLM_VEHICLE_TABLE",
     "REPORT_TABLE_2_1",
@@ -62,6 +64,7 @@ __all__ = [
     "ReportTable21",
     "VehicleModel",
     "VehicleModes",
+    "bounce_damping_ratios",
     "carriage_10dof",
     "conventional_train",
     "hslm_a_vehicle",
@@ -1257,6 +1260,10 @@ REPORT_TABLE_2_1 = ReportTable21()
 (``dataclasses.replace``) to :func:`hslm_vehicle_properties` to override."""
 
 
+DAMPING_DEFINITIONS: tuple[str, ...] = ("element", "modal")
+"""The allowed values of :attr:`HSLMVehicleRules.damping_definition`."""
+
+
 @dataclass(frozen=True)
 class HSLMVehicleRules:
     """The rules that turn Table 2.1 into properties for every HSLM-A train.
@@ -1272,6 +1279,15 @@ class HSLMVehicleRules:
         Primary damping ratio [-] (report §2.1: 20 %). Default 0.20.
     zeta_secondary : float
         Secondary damping ratio [-] (report §2.1: 15 %). Default 0.15.
+    damping_definition : str
+        How the two ratios become dashpots (docs/vehicles.md, "Damping definition"):
+        ``"element"`` (default): each suspension stage as a single oscillator on its own,
+        ``cp = 2 ζp √(kp·mb/2)``, ``cs = 2 ζs √(ks·m1)``; ``"modal"``: cp and cs tuned so
+        that the damped uniform-bounce modes of the train on clamped wheels have the ratios
+        −Re λ/|λ| = ζs (car-body bounce) and ζp (bogie bounce). The report's pair 20 % /
+        15 % is not reachable as modal ratios with non-negative dashpots (the secondary
+        damper that gives the body 15 % alone gives the bogie 26–42 %), so ``"modal"``
+        with the report's values raises ``ValueError``.
     side_mass_factor : float
         mc_side / mc_central [-] (derived by ttbi from Table 2.1). Default 1.5.
     power_mass_factor : float
@@ -1291,6 +1307,7 @@ class HSLMVehicleRules:
     body_bounce_frequency: float = 0.7
     zeta_primary: float = 0.20
     zeta_secondary: float = 0.15
+    damping_definition: str = "element"
     side_mass_factor: float = 1.5
     power_mass_factor: float = 2.0
     kcc: float = 1e8
@@ -1301,6 +1318,11 @@ class HSLMVehicleRules:
         positive("body_bounce_frequency", self.body_bounce_frequency, "Hz")
         in_range("zeta_primary", self.zeta_primary, 0.0, 1.0, "-")
         in_range("zeta_secondary", self.zeta_secondary, 0.0, 1.0, "-")
+        if self.damping_definition not in DAMPING_DEFINITIONS:
+            raise ValueError(
+                f"damping_definition = {self.damping_definition!r}: expected one of "
+                f"{DAMPING_DEFINITIONS!r}"
+            )
         positive("side_mass_factor", self.side_mass_factor, "-")
         positive("power_mass_factor", self.power_mass_factor, "-")
         positive("kcc", self.kcc, "N/m")
@@ -1377,6 +1399,100 @@ def _secondary_stiffness(f: float, m_body: float, mb: float, kp: float) -> float
     return w2 * m_body * (k2 - w2 * mb) / den
 
 
+def bounce_damping_ratios(
+    m_body: float, mb: float, kp: float, ks: float, cp: float, cs: float
+) -> tuple[float, float]:
+    """Damping ratios (car-body bounce, bogie bounce) of the uniform-bounce subsystem [-].
+
+    The two-mass model "m_body on ks, cs over mb on 2 kp, 2 cp" on clamped wheels; in an
+    HSLM-A train built by the rules every body bounces on this subsystem when the whole
+    train bounces uniformly, so its two damped modes are exact modes of the train. Ratios
+    ``−Re λ / |λ|`` of its state-space eigenvalues ``λ``, ordered by ``|λ|``.
+
+    Parameters
+    ----------
+    m_body : float
+        Car-body mass per bogie [kg].
+    mb : float
+        Bogie mass [kg].
+    kp, cp : float
+        Primary stiffness [N/m] and damping [N s/m] per wheelset.
+    ks, cs : float
+        Secondary stiffness [N/m] and damping [N s/m] per bogie.
+    """
+    M = np.array([m_body, mb])
+    K = np.array([[ks, -ks], [-ks, ks + 2.0 * kp]])
+    C = np.array([[cs, -cs], [-cs, cs + 2.0 * cp]])
+    A = np.zeros((4, 4))
+    A[:2, 2:] = np.eye(2)
+    A[2:, :2] = -K / M[:, None]
+    A[2:, 2:] = -C / M[:, None]
+    lam = np.linalg.eigvals(A)
+    lam = lam[lam.imag > 0.0]
+    if lam.size != 2:
+        # an overdamped pair: no oscillating mode to give a ratio to
+        return (math.inf, math.inf)
+    lam = lam[np.argsort(np.abs(lam))]
+    z = -lam.real / np.abs(lam)
+    return float(z[0]), float(z[1])
+
+
+def _modal_suspension_damping(
+    m_body: float, mb: float, kp: float, ks: float, zeta_body: float, zeta_bogie: float
+) -> tuple[float, float]:
+    """(cp, cs) [N s/m] that give :func:`bounce_damping_ratios` = (zeta_body, zeta_bogie).
+
+    Solved with ``scipy.optimize.least_squares`` on cp, cs ≥ 0 from the element values;
+    raises ``ValueError`` when the pair is not reachable with non-negative dashpots.
+    """
+    scale_p = 2.0 * math.sqrt(kp * mb / 2.0)
+    scale_s = 2.0 * math.sqrt(ks * m_body)
+    target = np.array([zeta_body, zeta_bogie])
+
+    def residual(x: FloatArray) -> FloatArray:
+        z = bounce_damping_ratios(m_body, mb, kp, ks, x[0] * scale_p, x[1] * scale_s)
+        return np.minimum(np.asarray(z), 10.0) - target
+
+    sol = scipy.optimize.least_squares(
+        residual,
+        x0=np.array([max(zeta_bogie, 1e-3), max(zeta_body, 1e-3)]),
+        bounds=(0.0, np.inf),
+        xtol=1e-15,
+        ftol=1e-15,
+        gtol=1e-15,
+    )
+    if np.max(np.abs(sol.fun)) > 1e-9:
+        # with cp = 0 the bogie ratio is the smallest the body target allows
+        z_min = _bogie_ratio_without_primary_damping(m_body, mb, kp, ks, zeta_body)
+        raise ValueError(
+            f"zeta_primary = {zeta_bogie!r}: with damping_definition = 'modal' and "
+            f"zeta_secondary = {zeta_body!r}, the bogie bounce ratio cannot be below "
+            f"{z_min:.3f} with non-negative dampers (the secondary damper that gives the "
+            "car body its ratio already damps the bogie); expected a reachable pair, or "
+            "damping_definition = 'element' [-]"
+        )
+    return float(sol.x[0] * scale_p), float(sol.x[1] * scale_s)
+
+
+def _bogie_ratio_without_primary_damping(
+    m_body: float, mb: float, kp: float, ks: float, zeta_body: float
+) -> float:
+    """Bogie-bounce ratio [-] when cs alone gives the car-body bounce ``zeta_body``."""
+    scale_s = 2.0 * math.sqrt(ks * m_body)
+
+    def body(x: float) -> float:
+        return bounce_damping_ratios(m_body, mb, kp, ks, 0.0, x * scale_s)[0] - zeta_body
+
+    # the body ratio grows with cs from 0 up to a maximum; search its rising branch
+    xs = np.linspace(0.0, 4.0, 401)
+    vals = np.array([body(float(x)) for x in xs])
+    above = np.nonzero(vals >= 0.0)[0]
+    if len(above) == 0 or above[0] == 0:
+        return math.nan
+    x = scipy.optimize.brentq(body, xs[above[0] - 1], xs[above[0]], xtol=1e-14)
+    return bounce_damping_ratios(m_body, mb, kp, ks, 0.0, x * scale_s)[1]
+
+
 def hslm_vehicle_properties(
     number: int,
     table: Mapping[int, HSLMAParameters] = HSLM_A_TABLE,
@@ -1400,7 +1516,9 @@ def hslm_vehicle_properties(
       ks = ω² m1 (2 kp − ω² mb) / (2 kp − ω² (m1 + mb)), with the car-body mass per bogie
       m1 = mc/2 (power), mc/1.5 (side: one full bogie plus half a Jacobs bogie), mc/1
       (central: two halves of Jacobs bogies).
-    * cp = 2 ζp √(kp·mb/2) (bogie mass per wheelset); cs = 2 ζs √(ks·m1).
+    * ``damping_definition = "element"``: cp = 2 ζp √(kp·mb/2) (bogie mass per
+      wheelset); cs = 2 ζs √(ks·m1). ``"modal"``: cp, cs such that
+      :func:`bounce_damping_ratios` (the uniform-bounce modes) gives ζs and ζp.
     * side_cg_fraction = 1/3: the side car puts twice the weight on its outer bogie as on
       its Jacobs bogie, as one full bogie against half a Jacobs bogie.
 
@@ -1442,8 +1560,7 @@ def hslm_vehicle_properties(
     t = (number - anchors[0]) / (anchors[1] - anchors[0])
     kp = report.kp[0] + t * (report.kp[1] - report.kp[0])
     positive("kp (interpolated)", kp, "N/m")
-    w_zeta_p = 2.0 * rules.zeta_primary
-    cp = w_zeta_p * math.sqrt(kp * report.mb / 2.0)
+    cp_element = 2.0 * rules.zeta_primary * math.sqrt(kp * report.mb / 2.0)
     Ib_trailer = report.Ib * (
         (p.d / rules.bogie_reference_wheelbase) ** 2 if rules.scale_bogie_inertia else 1.0
     )
@@ -1457,6 +1574,12 @@ def hslm_vehicle_properties(
         positive(f"equivalent length of the {kind} car body (interpolated)", L, "m")
         m1 = mc / supports[kind]
         ks = _secondary_stiffness(rules.body_bounce_frequency, m1, report.mb, kp)
+        if rules.damping_definition == "modal":
+            cp, cs = _modal_suspension_damping(
+                m1, report.mb, kp, ks, rules.zeta_secondary, rules.zeta_primary
+            )
+        else:
+            cp, cs = cp_element, 2.0 * rules.zeta_secondary * math.sqrt(ks * m1)
         cars[kind] = CarProperties(
             mc=mc,
             Ic=mc * L * L / 12.0,
@@ -1466,7 +1589,7 @@ def hslm_vehicle_properties(
             kp=kp,
             cp=cp,
             ks=ks,
-            cs=2.0 * rules.zeta_secondary * math.sqrt(ks * m1),
+            cs=cs,
         )
     anchor = f"{_FROM_TABLE}, A{number}; reproduced exactly by the rule " if is_anchor else ""
     provenance = {
@@ -1501,8 +1624,18 @@ def hslm_vehicle_properties(
             f"({_FROM_TEXT}) of m1 on ks over mb on 2 kp; m1 = mc/2, mc/1.5, mc (power, "
             "side, central)"
         ),
-        "cp": (f"{_DERIVED}: 2 ζp √(kp mb/2), ζp = {rules.zeta_primary:g} ({_FROM_TEXT})"),
-        "cs": (f"{_DERIVED}: 2 ζs √(ks m1), ζs = {rules.zeta_secondary:g} ({_FROM_TEXT})"),
+        "cp": (
+            f"{_DERIVED}: 2 ζp √(kp mb/2), ζp = {rules.zeta_primary:g} ({_FROM_TEXT})"
+            if rules.damping_definition == "element"
+            else f"{_DERIVED}: bogie-bounce modal ratio ζp = {rules.zeta_primary:g} "
+            f"({_FROM_TEXT}) of the uniform-bounce modes on clamped wheels"
+        ),
+        "cs": (
+            f"{_DERIVED}: 2 ζs √(ks m1), ζs = {rules.zeta_secondary:g} ({_FROM_TEXT})"
+            if rules.damping_definition == "element"
+            else f"{_DERIVED}: car-body-bounce modal ratio ζs = {rules.zeta_secondary:g} "
+            f"({_FROM_TEXT}) of the uniform-bounce modes on clamped wheels"
+        ),
         "kcc": f"{_DERIVED}: kcc ≫ ks (report Figure 2.2), value {rules.kcc:g} N/m",
         "side_cg_fraction": (
             f"{_DERIVED}: outer bogie carries twice the Jacobs share of the side car body, so "

@@ -9,6 +9,7 @@ from collections.abc import Callable
 
 import numpy as np
 import pytest
+import scipy.linalg
 
 from solver.trains import HSLM_A_TABLE, hslm_a
 from solver.units import GRAVITY
@@ -22,6 +23,7 @@ from solver.vehicle import (
     HSLMVehicleProperties,
     HSLMVehicleRules,
     VehicleModel,
+    bounce_damping_ratios,
     carriage_10dof,
     conventional_train,
     hslm_a_vehicle,
@@ -409,6 +411,99 @@ def test_hslm_properties_override_and_provenance() -> None:
     assert HSLM_VEHICLE_TABLE[2].central.Ib == pytest.approx(1240 * (3.5 / 2) ** 2)
     off = hslm_vehicle_properties(2, rules=HSLMVehicleRules(scale_bogie_inertia=False))
     assert off.central.Ib == 1240.0
+
+
+def _clamped_state_space(v: VehicleModel) -> tuple[np.ndarray, np.ndarray]:
+    """State matrix of the train on clamped wheels and the free DOFs."""
+    free = np.setdiff1d(np.arange(v.n_dof), v.wheel_dofs)
+    M, C, K = (A[np.ix_(free, free)] for A in (v.M, v.C, v.K))
+    n = free.size
+    A = np.zeros((2 * n, 2 * n))
+    A[:n, n:] = np.eye(n)
+    A[n:, :n] = -np.linalg.solve(M, K)
+    A[n:, n:] = -np.linalg.solve(M, C)
+    return A, free
+
+
+def test_hslm_element_damping_definition_unchanged() -> None:
+    """The element definition (default) is the single-stage rule cp = 2 ζp √(kp mb/2),
+    cs = 2 ζs √(ks m1) by hand (m1 = mc_central per bogie for every car type)."""
+    assert HSLM_VEHICLE_RULES.damping_definition == "element"
+    for number in NUMBERS:
+        for car in ("central", "side", "power"):
+            c = getattr(HSLM_VEHICLE_TABLE[number], car)
+            m1 = HSLM_VEHICLE_TABLE[number].central.mc
+            assert c.cp == pytest.approx(2 * 0.20 * math.sqrt(c.kp * c.mb / 2), rel=1e-14)
+            assert c.cs == pytest.approx(2 * 0.15 * math.sqrt(c.ks * m1), rel=1e-12)
+    assert HSLM_VEHICLE_TABLE[1].central.cp == pytest.approx(19799.0, abs=1.0)
+    assert HSLM_VEHICLE_TABLE[1].central.cs == pytest.approx(39873.0, abs=1.0)
+
+
+@pytest.mark.parametrize(("number", "zeta_p"), [(1, 0.30), (1, 0.45), (10, 0.45)])
+def test_hslm_modal_damping_definition_reaches_the_modal_ratios(
+    number: int, zeta_p: float
+) -> None:
+    """damping_definition = "modal" tunes cp, cs on the two-mass uniform-bounce model.
+    Independent references, on the whole assembled train (clamped wheels): (1)
+    scipy.linalg.eig of its state matrix — the 0.7 Hz mode has ζs = 0.15 and the in-phase
+    bogie bounce mode ζp; (2) a free-decay simulation by the exact matrix exponential from
+    a uniform body displacement, whose logarithmic decrement δ = 2π ζ / √(1 − ζ²) after the
+    bogie mode has died out gives ζs."""
+    rules = dataclasses.replace(
+        HSLM_VEHICLE_RULES, damping_definition="modal", zeta_primary=zeta_p
+    )
+    props = hslm_vehicle_properties(number, rules=rules)
+    c = props.central
+    assert bounce_damping_ratios(c.mc, c.mb, c.kp, c.ks, c.cp, c.cs) == pytest.approx(
+        (0.15, zeta_p), abs=1e-9
+    )
+    v = hslm_a_vehicle(number, properties=props)
+    A, free = _clamped_state_space(v)
+    lam = scipy.linalg.eig(A, right=False)
+    lam = lam[lam.imag > 0]
+    f, z = np.abs(lam) / TWO_PI, -lam.real / np.abs(lam)
+    lowest = np.argmin(f)
+    assert z[lowest] == pytest.approx(0.15, abs=1e-9)
+    bogie = (f > 3.0) & (f < 7.0)
+    # the in-phase bogie bounce mode is the least damped one; in the others the bodies
+    # move differently and cs is stretched more (up to 4.0 points more found)
+    assert z[bogie].min() == pytest.approx(zeta_p, abs=1e-8)
+    assert z[bogie].max() < zeta_p + 0.05
+    # free decay: every body 1 mm down, bogies and wheels at rest
+    labels = [v.dof_labels[d] for d in free]
+    x0 = np.zeros(A.shape[0])
+    body_bounce = [i for i, s in enumerate(labels) if s.endswith(".body.z")]
+    x0[body_bounce] = 1e-3
+    dt = 2e-3
+    step = scipy.linalg.expm(A * dt)
+    n_t = 6000
+    x = np.empty((n_t, A.shape[0]))
+    x[0] = x0
+    for k in range(1, n_t):
+        x[k] = step @ x[k - 1]
+    y = x[:, body_bounce[len(body_bounce) // 2]]
+    t = dt * np.arange(n_t)
+    peaks = [k for k in range(1, n_t - 1) if y[k] > y[k - 1] and y[k] >= y[k + 1]]
+    peaks = [k for k in peaks if t[k] > 1.5]  # the bogie modes (≥ 20 %, 5 Hz) are gone
+    # parabolic peak values, then the decrement over the following peaks
+    vals = []
+    for k in peaks[:4]:
+        a, b, cc = y[k - 1], y[k], y[k + 1]
+        vals.append(b - 0.125 * (a - cc) ** 2 / (a - 2 * b + cc))
+    delta = np.log(vals[0] / vals[-1]) / (len(vals) - 1)
+    zeta = delta / math.sqrt(TWO_PI**2 + delta**2)
+    assert zeta == pytest.approx(0.15, abs=2e-4)  # parabolic peak: 2e-3 s sampling
+
+
+def test_hslm_modal_damping_with_the_reports_pair_is_unreachable() -> None:
+    """The report's 20 % / 15 % as modal ratios need a negative primary damper: the
+    secondary damper that gives the car-body bounce 15 % alone (cp = 0) already gives the
+    bogie bounce more than 20 % (closed 2 × 2 state-space check, 26.3 % for A1)."""
+    rules = dataclasses.replace(HSLM_VEHICLE_RULES, damping_definition="modal")
+    with pytest.raises(ValueError, match=r"zeta_primary = 0\.2: .*cannot be below 0\.26"):
+        hslm_vehicle_properties(1, rules=rules)
+    with pytest.raises(ValueError, match=r"damping_definition = 'rayleigh'"):
+        HSLMVehicleRules(damping_definition="rayleigh")
 
 
 def test_hslm_with_zero_central_coaches() -> None:
