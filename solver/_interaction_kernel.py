@@ -16,6 +16,13 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+#: Entries per row of the mass/damping product in fixed-width (ELL) storage; longer rows
+#: continue in an overflow CSR (see solver.interaction._structure_rows).
+ELL_WIDTH = 6
+#: Half-bandwidth of the triangular rows kept in registers during the sweeps; rows that
+#: reach further use the envelope storage.
+SWEEP_BAND = 5
+
 
 @njit(cache=True)
 def _lu_solve(b, Lp, Ls, Lx, Ld, Up, Us, Ux, Ud, perm_r, perm_c, work, out):  # type: ignore[no-untyped-def]
@@ -88,29 +95,35 @@ def truncated_columns(dofs, tol, Lp, Li, Lx, Ld, Up, Ui, Ux, Ud, perm_r, perm_c)
 
 
 @njit(cache=True)
-def _chol_solve(A, b, n):  # type: ignore[no-untyped-def]
-    """Solve the leading ``n × n`` SPD block in place (Cholesky; ``b`` becomes x)."""
-    for j in range(n):
-        s = A[j, j]
-        for k in range(j):
-            s -= A[j, k] * A[j, k]
-        d = np.sqrt(s)
-        A[j, j] = d
-        for i in range(j + 1, n):
-            s = A[i, j]
-            for k in range(j):
-                s -= A[i, k] * A[j, k]
-            A[i, j] = s / d
-    for i in range(n):
-        s = b[i]
-        for k in range(i):
-            s -= A[i, k] * b[k]
-        b[i] = s / A[i, i]
-    for i in range(n - 1, -1, -1):
-        s = b[i]
-        for k in range(i + 1, n):
-            s -= A[k, i] * b[k]
-        b[i] = s / A[i, i]
+def _envelope_cholesky_solve(A, env, b, n):  # type: ignore[no-untyped-def]
+    """Solve the leading ``n × n`` SPD block in place, ``b`` becomes x.
+
+    Only the lower triangle within the envelope is read: row ``p`` holds columns
+    ``env[p] .. p`` (``env`` non-decreasing is not required); entries left of the envelope
+    are zero, and so are those of the Cholesky factor, which overwrites the envelope.
+    """
+    for p in range(n):
+        e_p = env[p]
+        for q in range(e_p, p):
+            s = A[p, q]
+            k0 = e_p if e_p > env[q] else env[q]
+            for k in range(k0, q):
+                s -= A[p, k] * A[q, k]
+            A[p, q] = s / A[q, q]
+        s = A[p, p]
+        for k in range(e_p, p):
+            s -= A[p, k] * A[p, k]
+        A[p, p] = np.sqrt(s)
+    for p in range(n):
+        s = b[p]
+        for k in range(env[p], p):
+            s -= A[p, k] * b[k]
+        b[p] = s / A[p, p]
+    for p in range(n - 1, -1, -1):
+        b[p] /= A[p, p]
+        x = b[p]
+        for k in range(env[p], p):
+            b[k] -= A[p, k] * x
 
 
 @njit(cache=True)
@@ -155,10 +168,13 @@ def run_kernel(  # type: ignore[no-untyped-def]
     el_map,
     el_res,
     # structure
-    Sp,
-    Si,
-    Mx,
-    Cx,
+    Ei,
+    Em,
+    Ec,
+    Op,
+    Oi,
+    Om,
+    Oc,
     Lp,
     Li,
     Lx,
@@ -169,6 +185,10 @@ def run_kernel(  # type: ignore[no-untyped-def]
     Ud,
     perm_r,
     perm_c,
+    Lb,
+    Lreg,
+    Ub,
+    Ureg,
     col_lo,
     col_len,
     col_ptr,
@@ -235,7 +255,6 @@ def run_kernel(  # type: ignore[no-untyped-def]
     mw = np.zeros(nw, dtype=np.int64)
     gmax = np.zeros(nw, dtype=np.int64)
     wbuf = np.zeros((nw, n))  # the column K̂s⁻¹ g_j of each wheel (window only is valid)
-    rhs = np.zeros(n)
     tmp1 = np.zeros(n)
     tmp2 = np.zeros(n)
     y = np.zeros(n)
@@ -247,6 +266,18 @@ def run_kernel(  # type: ignore[no-untyped-def]
     bbuf = np.zeros(nw)
     yv = np.zeros(nv)
     G = np.zeros((nw, nw))
+    first = np.zeros(nw, dtype=np.int64)
+    has_res = np.zeros(nw, dtype=np.bool_)
+    idx = np.zeros(nw, dtype=np.int64)
+    env = np.zeros(nw, dtype=np.int64)
+    # first wheel each wheel is coupled to through the vehicle alone
+    gv_first = np.zeros(nw, dtype=np.int64)
+    for i in range(nw):
+        gv_first[i] = i
+        for j in range(i):
+            if Gv[i, j] != 0.0:
+                gv_first[i] = j
+                break
     b = np.zeros(nw)
     ur0 = np.zeros(nw)
     active = np.ones(nw, dtype=np.bool_)
@@ -256,29 +287,12 @@ def run_kernel(  # type: ignore[no-untyped-def]
     n_el = el_x.shape[0]
     x_min = el_x[0]
     x_max = el_x[n_el - 1] + el_h[n_el - 1]
+    for i in range(n):
+        tmp1[i] = a0 * z[i] + a2 * zv[i] + a3 * za[i]
+        tmp2[i] = a1 * z[i] + a4 * zv[i] + a5 * za[i]
     for step in range(n_steps):
         t1 = (step + 1) * dt
-        # ---- predictors: structure
-        for i in range(n):
-            rhs[i] = 0.0
-            tmp1[i] = a0 * z[i] + a2 * zv[i] + a3 * za[i]
-            tmp2[i] = a1 * z[i] + a4 * zv[i] + a5 * za[i]
-        for i in range(n):
-            acc_ = 0.0
-            for k in range(Sp[i], Sp[i + 1]):
-                j = Si[k]
-                acc_ += Mx[k] * tmp1[j] + Cx[k] * tmp2[j]
-            rhs[i] += acc_
-        _lu_solve(rhs, Lp, Li, Lx, Ld, Up, Ui, Ux, Ud, perm_r, perm_c, work, y)
-        # ---- predictors: vehicle
-        for i in range(nv):
-            rhs_v[i] = grav[i]
-            tv1[i] = a0 * uv[i] + a2 * vv[i] + a3 * av[i]
-            tv2[i] = a1 * uv[i] + a4 * vv[i] + a5 * av[i]
-        _csr_matvec_add(Mvp, Mvi, Mvx, tv1, 1.0, rhs_v)
-        _csr_matvec_add(Cvp, Cvi, Cvx, tv2, 1.0, rhs_v)
-        _band_solve(Kv_band, rhs_v, yv)
-        # ---- wheel positions and their coupling vectors
+        # ---- wheel positions and their coupling vectors (independent of the state)
         for i in range(nw):
             x = x_wheel0[i] + speed * t1
             on[i] = False
@@ -345,17 +359,13 @@ def run_kernel(  # type: ignore[no-untyped-def]
                                 Vbuf[i, pp, l0 + j] += c * col_val[p0 + j]
                 s2 = s * s
                 s3 = s2 * s
-                u = 0.0
                 for k in range(mw[i]):
-                    c = (
+                    coef[i, k] = (
                         Acoef[i, k, 0]
                         + Acoef[i, k, 1] * s
                         + Acoef[i, k, 2] * s2
                         + (Acoef[i, k, 3] * s3)
                     )
-                    coef[i, k] = c
-                    u += c * y[gen[i, k]]
-                ur0[i] = u
                 for j in range(wlo[i], whi[i]):
                     wbuf[i, j] = (
                         Vbuf[i, 0, j]
@@ -365,27 +375,109 @@ def run_kernel(  # type: ignore[no-untyped-def]
                     )
             else:
                 cur_el[i] = -1
-                ur0[i] = 0.0
-        # ---- compliance matrix G = Gv + Gs + R
+        # ---- predictors: structure, y = K̂⁻¹ (M tmp1 + C tmp2) (see _structure_rows)
+        w1 = 0.0
+        w2 = 0.0
+        w3 = 0.0
+        w4 = 0.0
+        w5 = 0.0
+        for i in range(n):
+            acc = 0.0
+            for k in range(ELL_WIDTH):
+                j = Ei[i, k]
+                acc += Em[i, k] * tmp1[j] + Ec[i, k] * tmp2[j]
+            for k in range(Op[i], Op[i + 1]):
+                j = Oi[k]
+                acc += Om[k] * tmp1[j] + Oc[k] * tmp2[j]
+            if Lreg[i]:
+                acc -= Lb[i, 4] * w5 + Lb[i, 3] * w4 + Lb[i, 2] * w3 + Lb[i, 1] * w2
+                acc -= Lb[i, 0] * w1
+            else:
+                p0 = Lp[i]
+                c0 = Li[i]
+                for k in range(Lp[i + 1] - p0):
+                    acc -= Lx[p0 + k] * work[c0 + k]
+            x_ = acc * Ld[i]
+            work[i] = x_
+            w5 = w4
+            w4 = w3
+            w3 = w2
+            w2 = w1
+            w1 = x_
+        w1 = 0.0
+        w2 = 0.0
+        w3 = 0.0
+        w4 = 0.0
+        w5 = 0.0
+        for i in range(n - 1, -1, -1):
+            acc = work[i]
+            if Ureg[i]:
+                acc -= Ub[i, 4] * w5 + Ub[i, 3] * w4 + Ub[i, 2] * w3 + Ub[i, 1] * w2
+                acc -= Ub[i, 0] * w1
+            else:
+                p0 = Up[i]
+                c0 = Ui[i]
+                for k in range(Up[i + 1] - p0):
+                    acc -= Ux[p0 + k] * work[c0 + k]
+            x_ = acc * Ud[i]
+            work[i] = x_
+            w5 = w4
+            w4 = w3
+            w3 = w2
+            w2 = w1
+            w1 = x_
+        for i in range(n):
+            y[i] = work[perm_c[i]]
         for i in range(nw):
-            for j in range(nw):
+            ur0[i] = 0.0
+            if on[i]:
+                u = 0.0
+                for k in range(mw[i]):
+                    u += coef[i, k] * y[gen[i, k]]
+                ur0[i] = u
+        # ---- predictors: vehicle
+        for i in range(nv):
+            rhs_v[i] = grav[i]
+            tv1[i] = a0 * uv[i] + a2 * vv[i] + a3 * av[i]
+            tv2[i] = a1 * uv[i] + a4 * vv[i] + a5 * av[i]
+        _csr_matvec_add(Mvp, Mvi, Mvx, tv1, 1.0, rhs_v)
+        _csr_matvec_add(Cvp, Cvi, Cvx, tv2, 1.0, rhs_v)
+        _band_solve(Kv_band, rhs_v, yv)
+        # ---- compliance matrix G = Gv + Gs + R, lower triangle within its envelope:
+        # first[i] is the first wheel j <= i that wheel i is coupled to (through the
+        # vehicle, an overlapping structure column or the residual flexibility)
+        for i in range(nw):
+            has_res[i] = False
+            if on[i] and R.shape[0] > 0:
+                for d in range(4):
+                    if res_i[i, d] >= 0:
+                        has_res[i] = True
+        for i in range(nw):
+            lo_i = gv_first[i]
+            if on[i]:
+                for j in range(lo_i):
+                    if on[j] and (
+                        not (gmax[i] < wlo[j] or gmin[i] >= whi[j]) or (has_res[i] and has_res[j])
+                    ):
+                        lo_i = j
+                        break
+            first[i] = lo_i
+            for j in range(lo_i, i + 1):
                 G[i, j] = Gv[i, j]
-        for i in range(nw):
             if not on[i]:
                 continue
-            for j in range(nw):
+            for j in range(lo_i, i + 1):
                 if not on[j]:
                     continue
-                no_overlap = gmax[i] < wlo[j] or gmin[i] >= whi[j]
-                no_residual = R.shape[0] == 0 or (res_i[i, 0] < 0 and res_i[i, 2] < 0)
-                if no_overlap and no_residual:
+                overlap = not (gmax[i] < wlo[j] or gmin[i] >= whi[j])
+                if not overlap and not (has_res[i] and has_res[j]):
                     continue
                 s = 0.0
                 for k in range(mw[i]):
                     g = gen[i, k]
                     if g >= wlo[j] and g < whi[j]:
                         s += coef[i, k] * wbuf[j, g]
-                if R.shape[0] > 0:
+                if has_res[i] and has_res[j]:
                     for d1 in range(4):
                         p = res_i[i, d1]
                         if p < 0:
@@ -404,22 +496,21 @@ def run_kernel(  # type: ignore[no-untyped-def]
             na = 0
             for i in range(nw):
                 if active[i]:
+                    idx[na] = i
                     na += 1
-            idx = np.empty(na, dtype=np.int64)
-            c_ = 0
-            for i in range(nw):
-                if active[i]:
-                    idx[c_] = i
-                    c_ += 1
             for i in range(nw):
                 F[i] = 0.0
             if na > 0:
+                q0 = 0
                 for p in range(na):
-                    for q in range(na):
+                    while idx[q0] < first[idx[p]]:
+                        q0 += 1
+                    env[p] = q0
+                    for q in range(q0, p + 1):
                         Abuf[p, q] = G[idx[p], idx[q]]
                     Abuf[p, p] += inv_k[idx[p]]
                     bbuf[p] = b[idx[p]]
-                _chol_solve(Abuf, bbuf, na)
+                _envelope_cholesky_solve(Abuf, env, bbuf, na)
                 for p in range(na):
                     F[idx[p]] = bbuf[p]
             if not unilateral or it >= max_iter:
@@ -431,8 +522,11 @@ def run_kernel(  # type: ignore[no-untyped-def]
                     changed = True
                 elif not active[i]:
                     delta = b[i]
-                    for j in range(nw):
+                    for j in range(first[i], i + 1):
                         delta -= G[i, j] * F[j]
+                    for j in range(i + 1, nw):
+                        if first[j] <= i:
+                            delta -= G[j, i] * F[j]
                     if delta > 0.0:
                         active[i] = True
                         changed = True
@@ -449,6 +543,9 @@ def run_kernel(  # type: ignore[no-untyped-def]
             zv[i] = zv[i] + dt * ((1.0 - gam) * za[i] + gam * acc)
             za[i] = acc
             z[i] = y[i]
+            # the next step's predictor vectors
+            tmp1[i] = a0 * z[i] + a2 * zv[i] + a3 * za[i]
+            tmp2[i] = a1 * z[i] + a4 * zv[i] + a5 * za[i]
         # ---- vehicle
         for k in range(nv):
             rhs_v[k] = 0.0

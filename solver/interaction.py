@@ -35,7 +35,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from solver._interaction_kernel import run_kernel, truncated_columns
+from solver._interaction_kernel import ELL_WIDTH, SWEEP_BAND, run_kernel, truncated_columns
 from solver.contact import ContactLaw
 from solver.indices import car_body_acceleration
 from solver.newmark import AVERAGE_ACCELERATION, NewmarkScheme
@@ -59,6 +59,10 @@ log = logging.getLogger(__name__)
 
 #: Columns ``K̂⁻¹ e_k`` are cut where they fall below this fraction of their peak [-].
 COLUMN_TOLERANCE = 1e-11
+
+#: Vehicle compliances between wheels below this fraction of the geometric mean of their
+#: diagonal compliances are dropped from the contact system [-].
+VEHICLE_COUPLING_TOLERANCE = 1e-16
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -467,7 +471,7 @@ def simulate(
     Kv_hat = Kv + a[0] * Mv + a[1] * Cv
     Kv_band = _banded_cholesky(Kv_hat)
     wd = np.asarray(vehicle.wheel_dofs, dtype=np.int64)
-    Gv = np.ascontiguousarray(np.linalg.inv(Kv_hat)[np.ix_(wd, wd)])
+    Gv = _vehicle_compliance(Kv_hat, wd)
     x0_w = x_front0 - np.asarray(vehicle.wheel_offsets, dtype=float)
     t: FloatArray = dt * np.arange(1, n_steps + 1, dtype=np.float64)
     xw = x0_w[:, None] + speed * t[None, :]
@@ -507,8 +511,9 @@ def simulate(
         op.el_gen,
         op.el_map,
         op.el_res,
-        *op.mass_damping,
+        *op.rows[:7],
         *op.lu,
+        *op.rows[7:],
         *op.columns,
         np.ascontiguousarray(reduced.residual),
         *_csr_parts(Mv),
@@ -578,7 +583,7 @@ class _Operator:
 
     lu: tuple[npt.NDArray[np.generic], ...]
     columns: tuple[npt.NDArray[np.generic], ...]
-    mass_damping: tuple[npt.NDArray[np.generic], ...]
+    rows: tuple[npt.NDArray[np.generic], ...]
     el_gen: IntArray
     el_map: FloatArray
     el_res: IntArray
@@ -642,8 +647,19 @@ def _operator(reduced: ReducedStructure, dt: float) -> _Operator:
     el_res = np.where(d >= 0, reduced.residual_index[np.maximum(d, 0)], -1)
     contact_dofs = np.unique(el_gen[el_gen >= 0]).astype(np.int64)
     cols = truncated_columns(contact_dofs, COLUMN_TOLERANCE, *parts)
-    mc = _merged_csr(reduced.M.tocsr(), reduced.C.tocsr())
-    return _Operator(parts, tuple(cols), mc, el_gen, el_map, el_res.astype(np.int64))
+    rows = _structure_rows(reduced.M.tocsr(), reduced.C.tocsr(), parts)
+    return _Operator(parts, tuple(cols), rows, el_gen, el_map, el_res.astype(np.int64))
+
+
+def _vehicle_compliance(Kv_hat: FloatArray, wheel_dofs: IntArray) -> FloatArray:
+    """``K̂v⁻¹`` at the wheel DOFs, shape (n_wheels, n_wheels) [m/N], with the couplings
+    below ``VEHICLE_COUPLING_TOLERANCE`` of the geometric mean of their diagonals set to
+    zero (they decay by orders of magnitude per bogie along a train and would otherwise
+    make the contact system dense; below round-off, they do not change the forces)."""
+    Gv = np.linalg.inv(Kv_hat)[np.ix_(wheel_dofs, wheel_dofs)]
+    d = np.sqrt(np.abs(np.diag(Gv)))
+    Gv[np.abs(Gv) < VEHICLE_COUPLING_TOLERANCE * np.outer(d, d)] = 0.0
+    return np.ascontiguousarray(Gv)
 
 
 def _banded_cholesky(A: FloatArray) -> FloatArray:
@@ -655,6 +671,80 @@ def _banded_cholesky(A: FloatArray) -> FloatArray:
     for k in range(u + 1):
         ab[u - k, k:] = np.diagonal(A, offset=k)
     return np.ascontiguousarray(sla.cholesky_banded(ab, lower=False))
+
+
+def _structure_rows(
+    M: sp.csr_matrix, C: sp.csr_matrix, lu: tuple[npt.NDArray[np.generic], ...]
+) -> tuple[npt.NDArray[np.generic], ...]:
+    """The per-step structure data of the kernel in the layouts its sweeps want.
+
+    Returns ``(Ei, Em, Ec, Op, Oi, Om, Oc, Lb, Lreg, Ub, Ureg)``:
+
+    - the mass/damping product ``M tmp1 + C tmp2`` on the union pattern of M and C, row
+      ``i`` being the right-hand side row the forward sweep needs at its row ``i``
+      (``perm_r`` applied): the first ``ELL_WIDTH`` entries of each row in fixed-width
+      arrays ``Ei`` (columns), ``Em``, ``Ec`` (values, zero-padded, padding pointing at
+      column 0), the rest in an overflow CSR ``Op``, ``Oi``, ``Om``, ``Oc``;
+    - the strictly triangular rows of L and U that reach at most ``SWEEP_BAND`` columns
+      from the diagonal, as ``Lb[i, d-1] = L[i, i-d]``, ``Ub[i, d-1] = U[i, i+d]`` with
+      flags ``Lreg``, ``Ureg``; the sweeps keep the last ``SWEEP_BAND`` results in
+      registers for those rows, so each row waits for one multiply-add of the previous
+      one; the other rows use the envelope storage of ``lu``.
+    """
+    Sp, Si, Mx, Cx = (np.asarray(a) for a in _merged_csr(M, C))
+    Lp, Ls, Lx, _, Up, Us, Ux, _, perm_r, _ = (np.asarray(a) for a in lu)
+    n = len(Sp) - 1
+    order = np.empty(n, dtype=np.int64)
+    order[np.asarray(perm_r, dtype=np.int64)] = np.arange(n)  # forward row i <- rhs row
+    counts = np.diff(Sp)
+    Ei = np.zeros((n, ELL_WIDTH), dtype=np.int64)
+    Em = np.zeros((n, ELL_WIDTH))
+    Ec = np.zeros((n, ELL_WIDTH))
+    o_ptr = np.zeros(n + 1, dtype=np.int64)
+    o_idx: list[npt.NDArray[np.generic]] = []
+    o_m: list[npt.NDArray[np.generic]] = []
+    o_c: list[npt.NDArray[np.generic]] = []
+    for i, r in enumerate(order):
+        a, b = Sp[r], Sp[r + 1]
+        k = min(ELL_WIDTH, int(counts[r]))
+        Ei[i, :k] = Si[a : a + k]
+        Em[i, :k] = Mx[a : a + k]
+        Ec[i, :k] = Cx[a : a + k]
+        o_idx.append(Si[a + k : b])
+        o_m.append(Mx[a + k : b])
+        o_c.append(Cx[a + k : b])
+        o_ptr[i + 1] = o_ptr[i] + (b - a - k)
+
+    def banded(
+        ptr: npt.NDArray[np.generic], start: npt.NDArray[np.generic], vals: npt.NDArray[np.generic],
+        lower: bool,
+    ) -> tuple[FloatArray, npt.NDArray[np.bool_]]:
+        band = np.zeros((n, SWEEP_BAND))
+        regular = np.zeros(n, dtype=bool)
+        for i in range(n):
+            p0, p1 = int(ptr[i]), int(ptr[i + 1])
+            cols = int(start[i]) + np.arange(p1 - p0)
+            dist = i - cols if lower else cols - i
+            if p1 == p0 or dist.max() <= SWEEP_BAND:
+                regular[i] = True
+                band[i, dist - 1] = vals[p0:p1]
+        return band, regular
+
+    Lb, Lreg = banded(Lp, Ls, Lx, True)
+    Ub, Ureg = banded(Up, Us, Ux, False)
+    return (
+        Ei,
+        Em,
+        Ec,
+        o_ptr,
+        np.concatenate(o_idx).astype(np.int64),
+        np.concatenate(o_m),
+        np.concatenate(o_c),
+        Lb,
+        Lreg,
+        Ub,
+        Ureg,
+    )
 
 
 def _merged_csr(M: sp.csr_matrix, C: sp.csr_matrix) -> tuple[npt.NDArray[np.generic], ...]:
