@@ -155,6 +155,74 @@ def _csr_matvec_add(p, idx, val, x, alpha, out):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True)
+def element_vectors(el_gen, el_map, el_h, col_lo, col_len, col_ptr, col_val):  # type: ignore[no-untyped-def]
+    """Per surface element, the coupling of a wheel at local coordinate s ∈ [0, 1]:
+    ``c_k(s) = Σ_p A[e, k, p] s^p`` on the element's generalised DOFs ``el_gen[e, k]``
+    (cubic Hermite interpolation of the rail) and the column ``K̂⁻¹ g(s) = Σ_p s^p V_p``
+    with ``V_p = Σ_k A[e, k, p] K̂⁻¹ e_{g_k}`` over the union window of the truncated
+    columns. Returns ``(mk, A, gmin, gmax, lo, length, ptr, values)``; ``V_p`` of element
+    ``e`` is ``values[ptr[e] + p·length[e] : ptr[e] + (p + 1)·length[e]]``, from row
+    ``lo[e]``."""
+    n_el = el_gen.shape[0]
+    m = el_gen.shape[1]
+    mk = np.zeros(n_el, dtype=np.int64)
+    A = np.zeros((n_el, m, 4))
+    gmin = np.zeros(n_el, dtype=np.int64)
+    gmax = np.zeros(n_el, dtype=np.int64)
+    lo = np.zeros(n_el, dtype=np.int64)
+    ln = np.zeros(n_el, dtype=np.int64)
+    ptr = np.zeros(n_el + 1, dtype=np.int64)
+    for e in range(n_el):
+        h = el_h[e]
+        k_ = 0
+        while k_ < m and el_gen[e, k_] >= 0:
+            k_ += 1
+        mk[e] = k_
+        a = col_lo.shape[0]
+        b = 0
+        gmin[e] = col_lo.shape[0]
+        gmax[e] = -1
+        for k in range(k_):
+            g = el_gen[e, k]
+            t0_ = el_map[e, 0, k]
+            t1_ = el_map[e, 1, k]
+            t2_ = el_map[e, 2, k]
+            t3_ = el_map[e, 3, k]
+            A[e, k, 0] = t0_
+            A[e, k, 1] = h * t1_
+            A[e, k, 2] = -3.0 * t0_ - 2.0 * h * t1_ + 3.0 * t2_ - h * t3_
+            A[e, k, 3] = 2.0 * t0_ + h * t1_ - 2.0 * t2_ + h * t3_
+            if col_lo[g] < a:
+                a = col_lo[g]
+            if col_lo[g] + col_len[g] > b:
+                b = col_lo[g] + col_len[g]
+            if g < gmin[e]:
+                gmin[e] = g
+            if g > gmax[e]:
+                gmax[e] = g
+        if b < a:
+            a = 0
+            b = 0
+        lo[e] = a
+        ln[e] = b - a
+        ptr[e + 1] = ptr[e] + 4 * (b - a)
+    vals = np.zeros(ptr[n_el])
+    for e in range(n_el):
+        for k in range(mk[e]):
+            g = el_gen[e, k]
+            p0 = col_ptr[g]
+            off = col_lo[g] - lo[e]
+            for pp in range(4):
+                c = A[e, k, pp]
+                if c == 0.0:
+                    continue
+                base = ptr[e] + pp * ln[e] + off
+                for j in range(col_len[g]):
+                    vals[base + j] += c * col_val[p0 + j]
+    return mk, A, gmin, gmax, lo, ln, ptr, vals
+
+
+@njit(cache=True)
 def run_kernel(  # type: ignore[no-untyped-def]
     n_steps,
     dt,
@@ -165,7 +233,14 @@ def run_kernel(  # type: ignore[no-untyped-def]
     el_x,
     el_h,
     el_gen,
-    el_map,
+    el_mk,
+    el_A,
+    el_gmin,
+    el_gmax,
+    ev_lo,
+    ev_len,
+    ev_ptr,
+    ev_val,
     el_res,
     # structure
     Ei,
@@ -189,10 +264,6 @@ def run_kernel(  # type: ignore[no-untyped-def]
     Lreg,
     Ub,
     Ureg,
-    col_lo,
-    col_len,
-    col_ptr,
-    col_val,
     R,
     # vehicle
     Mvp,
@@ -236,10 +307,6 @@ def run_kernel(  # type: ignore[no-untyped-def]
     nv = uv.shape[0]
     nw = x_wheel0.shape[0]
     m = el_gen.shape[1]
-    W = 0
-    for k in range(col_len.shape[0]):
-        if col_len[k] > W:
-            W = col_len[k]
     # per-wheel data
     gen = np.empty((nw, m), dtype=np.int64)
     coef = np.zeros((nw, m))
@@ -250,8 +317,6 @@ def run_kernel(  # type: ignore[no-untyped-def]
     whi = np.zeros(nw, dtype=np.int64)
     gmin = np.zeros(nw, dtype=np.int64)
     cur_el = -np.ones(nw, dtype=np.int64)
-    Acoef = np.zeros((nw, m, 4))
-    Vbuf = np.zeros((nw, 4, n))
     mw = np.zeros(nw, dtype=np.int64)
     gmax = np.zeros(nw, dtype=np.int64)
     wbuf = np.zeros((nw, n))  # the column K̂s⁻¹ g_j of each wheel (window only is valid)
@@ -310,68 +375,36 @@ def run_kernel(  # type: ignore[no-untyped-def]
                 Nw[i, 3] = h * (-s * s + s * s * s)
                 on[i] = True
                 if e != cur_el[i]:
-                    # entering element e: its coupling is cubic in s, c_k(s) = Σ_p A[k,p] s^p,
-                    # so the column K̂⁻¹ g(s) = Σ_p s^p V_p with V_p built once per element
+                    # entering element e: its coupling c_k(s) and column K̂⁻¹ g(s) are
+                    # cubics in s with coefficients precomputed per element
                     cur_el[i] = e
-                    mk = 0
-                    while mk < m and el_gen[e, mk] >= 0:
-                        mk += 1
-                    mw[i] = mk
-                    lo = n
-                    hi = 0
-                    gmin[i] = n
-                    gmax[i] = -1
-                    for k in range(mk):
-                        g = el_gen[e, k]
-                        gen[i, k] = g
-                        t0_ = el_map[e, 0, k]
-                        t1_ = el_map[e, 1, k]
-                        t2_ = el_map[e, 2, k]
-                        t3_ = el_map[e, 3, k]
-                        Acoef[i, k, 0] = t0_
-                        Acoef[i, k, 1] = h * t1_
-                        Acoef[i, k, 2] = -3.0 * t0_ - 2.0 * h * t1_ + 3.0 * t2_ - h * t3_
-                        Acoef[i, k, 3] = 2.0 * t0_ + h * t1_ - 2.0 * t2_ + h * t3_
-                        if col_lo[g] < lo:
-                            lo = col_lo[g]
-                        if col_lo[g] + col_len[g] > hi:
-                            hi = col_lo[g] + col_len[g]
-                        if g < gmin[i]:
-                            gmin[i] = g
-                        if g > gmax[i]:
-                            gmax[i] = g
+                    mw[i] = el_mk[e]
+                    for k in range(el_mk[e]):
+                        gen[i, k] = el_gen[e, k]
+                    gmin[i] = el_gmin[e]
+                    gmax[i] = el_gmax[e]
                     for d in range(4):
                         res_i[i, d] = el_res[e, d]
-                    wlo[i] = lo
-                    whi[i] = hi
-                    for pp in range(4):
-                        for j in range(lo, hi):
-                            Vbuf[i, pp, j] = 0.0
-                    for k in range(mk):
-                        g = gen[i, k]
-                        p0 = col_ptr[g]
-                        l0 = col_lo[g]
-                        for pp in range(4):
-                            c = Acoef[i, k, pp]
-                            if c == 0.0:
-                                continue
-                            for j in range(col_len[g]):
-                                Vbuf[i, pp, l0 + j] += c * col_val[p0 + j]
+                    wlo[i] = ev_lo[e]
+                    whi[i] = ev_lo[e] + ev_len[e]
                 s2 = s * s
                 s3 = s2 * s
                 for k in range(mw[i]):
                     coef[i, k] = (
-                        Acoef[i, k, 0]
-                        + Acoef[i, k, 1] * s
-                        + Acoef[i, k, 2] * s2
-                        + (Acoef[i, k, 3] * s3)
+                        el_A[e, k, 0]
+                        + el_A[e, k, 1] * s
+                        + el_A[e, k, 2] * s2
+                        + (el_A[e, k, 3] * s3)
                     )
-                for j in range(wlo[i], whi[i]):
-                    wbuf[i, j] = (
-                        Vbuf[i, 0, j]
-                        + s * Vbuf[i, 1, j]
-                        + s2 * Vbuf[i, 2, j]
-                        + (s3 * Vbuf[i, 3, j])
+                ln_ = ev_len[e]
+                p0 = ev_ptr[e]
+                lo = ev_lo[e]
+                for j in range(ln_):
+                    wbuf[i, lo + j] = (
+                        ev_val[p0 + j]
+                        + s * ev_val[p0 + ln_ + j]
+                        + s2 * ev_val[p0 + 2 * ln_ + j]
+                        + (s3 * ev_val[p0 + 3 * ln_ + j])
                     )
             else:
                 cur_el[i] = -1

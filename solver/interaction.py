@@ -35,7 +35,13 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from solver._interaction_kernel import ELL_WIDTH, SWEEP_BAND, run_kernel, truncated_columns
+from solver._interaction_kernel import (
+    ELL_WIDTH,
+    SWEEP_BAND,
+    element_vectors,
+    run_kernel,
+    truncated_columns,
+)
 from solver.contact import ContactLaw
 from solver.indices import car_body_acceleration
 from solver.newmark import AVERAGE_ACCELERATION, NewmarkScheme
@@ -509,12 +515,11 @@ def simulate(
         surf.x_start,
         surf.length,
         op.el_gen,
-        op.el_map,
+        *op.elements,
         op.el_res,
         *op.rows[:7],
         *op.lu,
         *op.rows[7:],
-        *op.columns,
         np.ascontiguousarray(reduced.residual),
         *_csr_parts(Mv),
         *_csr_parts(Cv),
@@ -582,10 +587,9 @@ class _Operator:
     """Everything of the structure that depends on the time step only."""
 
     lu: tuple[npt.NDArray[np.generic], ...]
-    columns: tuple[npt.NDArray[np.generic], ...]
     rows: tuple[npt.NDArray[np.generic], ...]
     el_gen: IntArray
-    el_map: FloatArray
+    elements: tuple[npt.NDArray[np.generic], ...]
     el_res: IntArray
 
 
@@ -647,8 +651,9 @@ def _operator(reduced: ReducedStructure, dt: float) -> _Operator:
     el_res = np.where(d >= 0, reduced.residual_index[np.maximum(d, 0)], -1)
     contact_dofs = np.unique(el_gen[el_gen >= 0]).astype(np.int64)
     cols = truncated_columns(contact_dofs, COLUMN_TOLERANCE, *parts)
-    rows = _structure_rows(reduced.M.tocsr(), reduced.C.tocsr(), parts)
-    return _Operator(parts, tuple(cols), rows, el_gen, el_map, el_res.astype(np.int64))
+    sweep_rows = _structure_rows(reduced.M.tocsr(), reduced.C.tocsr(), parts)
+    elements = element_vectors(el_gen, el_map, np.asarray(surf.length, dtype=float), *cols)
+    return _Operator(parts, sweep_rows, el_gen, tuple(elements), el_res.astype(np.int64))
 
 
 def _vehicle_compliance(Kv_hat: FloatArray, wheel_dofs: IntArray) -> FloatArray:
