@@ -17,7 +17,8 @@ Measured in one run, side by side:
    basis of the whole 400 m track + bridge up to the same cut-off, whose contact
    compliance between ~50 wheels is dense (``n_wheels² × n_modes`` per step);
 4. a slice of the study (24 profiles at ``--study-speeds`` speeds, 2 local processes)
-   and its extrapolation to 51 speeds.
+   and its extrapolation to 51 speeds (the profiles are drawn once per study, so their
+   time, measured separately, is not scaled with the speeds).
 
 Run: ``python -m benchmarks.bench_interaction [--no-reference] [--study-speeds N]``.
 """
@@ -35,8 +36,14 @@ import scipy.linalg as sla
 from solver.bridge import Bridge
 from solver.interaction import InteractionSettings, reduce_structure, simulate
 from solver.interaction_reference import reference_simulate
-from solver.irregularity import GERMAN_LOW, LOWER_QUALITY, place_on_bridge, worst_of
-from solver.study import InteractionStudy, run_interaction_study
+from solver.irregularity import (
+    GERMAN_LOW,
+    LOWER_QUALITY,
+    place_on_bridge,
+    realisations,
+    worst_of,
+)
+from solver.study import InteractionStudy, profile_target, run_interaction_study
 from solver.track import SlabTrack, build_structure
 from solver.vehicle import hslm_a_vehicle
 
@@ -129,6 +136,19 @@ def main() -> None:
 
     n = args.study_speeds
     speeds = tuple(np.linspace(148.0, 400.0, 51)[:: max(1, 51 // n)][:n] / 3.6)
+    # the study draws its 24 profiles (each the worst of 1000 samples) once, before the
+    # speeds: time that separately, so that only the per-speed part is scaled to 51 speeds
+    t0 = time.perf_counter()
+    realisations(
+        GERMAN_LOW,
+        LOWER_QUALITY,
+        24,
+        InteractionStudy(bridge, train=1).seed,
+        x_target=profile_target(bridge, structure.x_bridge),
+        cut_length=400.0,
+    )
+    t_profiles = time.perf_counter() - t0
+    print(f"study profiles (24 × worst of 1000, once per study): {t_profiles:.1f} s")
     for step in (settings.step_length, 2 * settings.step_length):
         st = InteractionStudy(
             bridge,
@@ -143,10 +163,12 @@ def main() -> None:
         out = run_interaction_study(st)
         t_study = time.perf_counter() - t0
         n_pass = len(out.passages)
+        per_speed = (t_study - t_profiles) / n
         print(
             f"study slice, step {step:g} m: {n_pass} passages ({n} speeds × 24 profiles, "
-            f"2 processes) in {t_study:.0f} s = {t_study / n_pass:.2f} s per passage -> "
-            f"51 speeds ≈ {t_study / n * 51 / 60:.1f} min (without the reference cases)"
+            f"2 processes) in {t_study:.0f} s = {(t_study - t_profiles) / n_pass:.2f} s per "
+            f"passage -> 51 speeds ≈ {(t_profiles + 51 * per_speed) / 60:.1f} min "
+            "(profiles once + 51 × the per-speed time; without the reference cases)"
         )
 
 
