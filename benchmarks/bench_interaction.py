@@ -58,6 +58,13 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--no-reference", action="store_true", help="skip the full-FE reference")
     ap.add_argument("--study-speeds", type=int, default=2, help="speeds of the study slice")
+    ap.add_argument(
+        "--study-steps",
+        type=float,
+        nargs="+",
+        default=None,
+        help="step lengths of the study slice [m] (default: the default step and twice it)",
+    )
     args = ap.parse_args()
     print(
         f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
@@ -149,7 +156,7 @@ def main() -> None:
     )
     t_profiles = time.perf_counter() - t0
     print(f"study profiles (24 × worst of 1000, once per study): {t_profiles:.1f} s")
-    for step in (settings.step_length, 2 * settings.step_length):
+    for step in args.study_steps or (settings.step_length, 2 * settings.step_length):
         st = InteractionStudy(
             bridge,
             train=1,
