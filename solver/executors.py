@@ -21,6 +21,7 @@ import multiprocessing
 import os
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from contextlib import contextmanager
 from typing import Any, Protocol, TypeVar
 
 __all__ = [
@@ -111,7 +112,14 @@ class LocalExecutor:
                 ctx = server
             else:  # pragma: no cover - Windows
                 ctx = multiprocessing.get_context("spawn")
-            self._pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
+            # every worker computes one case on one core: BLAS and OpenMP single-threaded
+            # (two workers each starting two BLAS threads on two cores run about 15 %
+            # slower, docs/performance.md); set while the workers start, they inherit it
+            with _environment(_ONE_THREAD_ENV):
+                pool = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
+                for f in [pool.submit(os.getpid) for _ in range(self.workers)]:
+                    f.result()
+            self._pool = pool
         return self._pool
 
     def map_unordered(self, fn: Callable[[T], R], items: Sequence[T]) -> Iterator[tuple[T, R]]:
@@ -149,6 +157,29 @@ class LocalExecutor:
 
 
 _END = object()
+
+_ONE_THREAD_ENV = {
+    "OMP_NUM_THREADS": "1",
+    "OPENBLAS_NUM_THREADS": "1",
+    "MKL_NUM_THREADS": "1",
+    "NUMBA_NUM_THREADS": "1",
+}
+"""Environment of the worker processes: one thread for BLAS, OpenMP and numba."""
+
+
+@contextmanager
+def _environment(values: dict[str, str]) -> Iterator[None]:
+    """Set environment variables for the duration (those the user set are kept)."""
+    saved = {k: os.environ.get(k) for k in values}
+    for k, v in values.items():
+        if saved[k] is None:
+            os.environ[k] = v
+    try:
+        yield
+    finally:
+        for k, old in saved.items():
+            if old is None:
+                os.environ.pop(k, None)
 
 
 class DaskExecutor:

@@ -19,7 +19,6 @@ import logging
 import math
 import os
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -29,6 +28,7 @@ import pandas as pd
 from solver.bridge import Bridge
 from solver.eurocode.checks import CheckResult
 from solver.eurocode.en1990_a2 import b_v
+from solver.executors import LocalExecutor
 from solver.indices import (
     CLAUSE_COMFORT_ACCELERATION,
     CLAUSE_CONTACT_LOSS,
@@ -467,6 +467,12 @@ def _run_speed(
     return rows
 
 
+def _run_task(
+    task: tuple[InteractionStudy, float, list[tuple[str, str, int, Profile | None]]],
+) -> list[dict[str, object]]:
+    return _run_speed(*task)
+
+
 def run_interaction_study(
     study: InteractionStudy, progress: ProgressCallback | None = None
 ) -> InteractionStudyResult:
@@ -474,7 +480,7 @@ def run_interaction_study(
     import time
 
     t0 = time.perf_counter()
-    red, _ = _models(study)  # built here once; forked workers inherit it
+    red, _ = _models(study)  # the bridge position, for the profiles; workers build their own
     s = red.structure
     target = profile_target(study.bridge, s.x_bridge)
     profiles: dict[str, tuple[Profile, ...]] = {}
@@ -507,17 +513,14 @@ def run_interaction_study(
                 progress(done, total)
     else:
         # one task per speed and a share of the jobs: each worker factorises once per speed
+        # (the processes start clean, single-threaded BLAS: solver.executors.LocalExecutor)
         chunks = max(1, min(len(jobs), math.ceil(workers * 2 / len(study.speeds))))
         parts = [jobs[i::chunks] for i in range(chunks)]
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            futs = {
-                pool.submit(_run_speed, study, v, part): len(part)
-                for v in study.speeds
-                for part in parts
-            }
-            for f in as_completed(futs):
-                rows += f.result()
-                done += futs[f]
+        tasks = [(study, v, part) for v in study.speeds for part in parts]
+        with LocalExecutor(workers) as pool:
+            for task, out in pool.map_unordered(_run_task, tasks):
+                rows += out
+                done += len(task[2])
                 if progress:
                     progress(done, total)
     df = pd.DataFrame(rows).sort_values(["case", "quality", "speed_kmh", "realisation"])
