@@ -111,6 +111,13 @@ class InteractionSettings:
     max_contact_dt_ratio : float
         Warn when ``dt`` exceeds this fraction of the contact period of a wheelset on its
         contact spring [-] (0.25: fewer than 4 steps per period; docs/interaction.md).
+    refine_contact_loss : bool
+        In a study (:func:`solver.study.run_passage`), run a passage that loses contact
+        again with half the step and report that one: where contact is lost the default
+        step underestimates the filtered ΔQ/Q0 and the contact-loss duration (up to 14 %
+        and 1 ms in the full-train convergence study, docs/interaction.md); half the step
+        is within 3 % and 0.1 ms of the converged values. Off by default: it doubles the
+        cost of those passages.
     """
 
     step_length: float = 0.0375
@@ -120,6 +127,7 @@ class InteractionSettings:
     deck_points: tuple[float, ...] = ()
     max_contact_dt_ratio: float = 0.25
     profile_taper: float = 20.0
+    refine_contact_loss: bool = False
 
     def __post_init__(self) -> None:
         if not (self.step_length > 0 and math.isfinite(self.step_length)):
@@ -721,7 +729,9 @@ def _structure_rows(
         o_ptr[i + 1] = o_ptr[i] + (b - a - k)
 
     def banded(
-        ptr: npt.NDArray[np.generic], start: npt.NDArray[np.generic], vals: npt.NDArray[np.generic],
+        ptr: npt.NDArray[np.generic],
+        start: npt.NDArray[np.generic],
+        vals: npt.NDArray[np.generic],
         lower: bool,
     ) -> tuple[FloatArray, npt.NDArray[np.bool_]]:
         band = np.zeros((n, SWEEP_BAND))

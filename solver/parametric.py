@@ -56,8 +56,7 @@ from solver.eurocode.en1990_a2 import b_v
 from solver.eurocode.en1991_2 import zeta_table_6_6
 from solver.executors import LocalExecutor
 from solver.indices import CONTACT_LOSS_LIMIT, DELTA_Q_LIMIT_FILTERED, DELTA_Q_LIMIT_UNFILTERED
-from solver.interaction import InteractionSettings, ReducedStructure, passage_end, reduce_structure
-from solver.interaction import simulate as simulate_passage
+from solver.interaction import InteractionSettings, ReducedStructure, reduce_structure
 from solver.irregularity import (
     GERMAN_LOW,
     LOWER_QUALITY,
@@ -79,8 +78,8 @@ from solver.store import STATUS_DONE, STATUS_FAILED, ResultsStore
 from solver.study import (
     InteractionStudyResult,
     default_study_speeds,
-    passage_indices,
     profile_target,
+    run_passage,
 )
 from solver.track import BallastedTrack, SlabTrack, build_structure
 from solver.trains import trains_by_name
@@ -724,9 +723,9 @@ def _run_interaction(case: StudyCase) -> dict[str, object]:
         prof = _profile(opt.psd, quality, opt.seed, int(p["realisation"]), target, length)  # type: ignore[call-overload]
     model = plain if p["reference"] == "plain track" else red
     speed = float(p["speed"])  # type: ignore[arg-type]
-    res = simulate_passage(model, veh, speed, prof, st, x_front_end=passage_end(veh, xb1))
-    ind = passage_indices(res, xb0, xb1)
+    ind, step = run_passage(model, veh, speed, prof, st, (xb0, xb1))
     return {
+        "step_length_m": step,
         "profile_seed": "" if prof is None or prof.seed is None else str(prof.seed),
         "delta_q_filtered": ind.delta_q_filtered,
         "delta_q_unfiltered": ind.delta_q_unfiltered,

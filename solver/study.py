@@ -15,6 +15,7 @@ realisations) and statistics per speed. Passages run on local processes.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 import os
@@ -73,6 +74,7 @@ __all__ = [
     "passage_indices",
     "profile_target",
     "run_interaction_study",
+    "run_passage",
 ]
 
 log = logging.getLogger(__name__)
@@ -80,6 +82,9 @@ FloatArray = npt.NDArray[np.float64]
 ProgressCallback = Callable[[int, int], None]
 
 CASES = ("bridge", "plain track", "smooth")
+CONVERGED_CONTACT_LOSS_STEP = 0.01875
+"""Step length at which the full-train indices are within 3 % / 0.1 ms of the finest step
+where contact is lost (docs/interaction.md, full-train convergence table) [m]."""
 DECK_FILTER_CUTOFF = 20.0  # Hz, report 2.6: deck results filtered at 20 Hz
 
 
@@ -181,6 +186,16 @@ def passage_indices(
     else:
         da = du = math.nan
     gov = idx.at_delta_q_filtered.carriage
+    warnings = tuple(result.warnings)
+    step = result.speed * result.dt
+    if idx.contact_loss_duration > 0 and step > CONVERGED_CONTACT_LOSS_STEP * (1 + 1e-9):
+        warnings += (
+            f"contact was lost ({idx.contact_loss_duration * 1e3:.1f} ms): at step_length = "
+            f"{step:g} m the filtered ΔQ/Q0 and the contact-loss duration may be "
+            "underestimated (by up to 14 % and 1 ms in the convergence study, "
+            "docs/interaction.md); rerun with step_length = "
+            f"{CONVERGED_CONTACT_LOSS_STEP:g} m or refine_contact_loss",
+        )
     return PassageIndices(
         speed=result.speed,
         delta_q_filtered=idx.delta_q_filtered,
@@ -190,7 +205,7 @@ def passage_indices(
         deck_acceleration=da,
         deck_displacement=du,
         governing_carriage=-1 if gov is None else int(gov),
-        warnings=result.warnings,
+        warnings=warnings,
     )
 
 
@@ -437,6 +452,37 @@ def _models(study: InteractionStudy) -> tuple[ReducedStructure, ReducedStructure
     return _MODELS["red"], _MODELS["plain"]  # type: ignore[return-value]
 
 
+def run_passage(
+    model: ReducedStructure,
+    vehicle: VehicleModel,
+    speed: float,
+    profile: Profile | None,
+    settings: InteractionSettings,
+    window: tuple[float, float],
+) -> tuple[PassageIndices, float]:
+    """One passage of a study and its indices over the bridge window ``(x0, x1)`` [m].
+
+    With ``settings.refine_contact_loss``, a passage that loses contact inside the windows
+    is run again with half the step (at most down to the converged 0.01875 m); returns the
+    indices and the step length used [m].
+    """
+    x0, x1 = window
+    x_end = passage_end(vehicle, x1)
+    res = simulate(model, vehicle, speed, profile, settings, x_front_end=x_end)
+    ind = passage_indices(res, x0, x1)
+    step = settings.step_length
+    if (
+        settings.refine_contact_loss
+        and ind.contact_loss_duration > 0
+        and step > CONVERGED_CONTACT_LOSS_STEP * (1 + 1e-9)
+    ):
+        step = max(step / 2, CONVERGED_CONTACT_LOSS_STEP)
+        fine = dataclasses.replace(settings, step_length=step)
+        res = simulate(model, vehicle, speed, profile, fine, x_front_end=x_end)
+        ind = passage_indices(res, x0, x1)
+    return ind, step
+
+
 def _run_speed(
     study: InteractionStudy, speed: float, jobs: list[tuple[str, str, int, Profile | None]]
 ) -> list[dict[str, object]]:
@@ -445,13 +491,11 @@ def _run_speed(
     s = red.structure
     xb0 = s.x_bridge
     xb1 = xb0 + study.bridge.length
-    x_end = passage_end(veh, xb1)
     rows: list[dict[str, object]] = []
     for case, quality, j, prof in jobs:
         model = plain if case == "plain track" else red
         assert model is not None
-        res = simulate(model, veh, speed, prof, study.settings, x_front_end=x_end)
-        ind = passage_indices(res, xb0, xb1)
+        ind, step = run_passage(model, veh, speed, prof, study.settings, (xb0, xb1))
         rows.append(
             {
                 "case": case,
@@ -461,6 +505,7 @@ def _run_speed(
                 "speed_kmh": round(ms_to_kmh(speed), 6),
                 **{k: getattr(ind, k) for k in InteractionStudyResult.INDICES},
                 "governing_carriage": ind.governing_carriage,
+                "step_length_m": step,
                 "warnings": "; ".join(ind.warnings),
             }
         )

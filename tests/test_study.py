@@ -14,7 +14,7 @@ import pytest
 from solver import vehicle as V  # noqa: N812
 from solver.bridge import Bridge
 from solver.indices import lowpass
-from solver.interaction import InteractionSettings, reduce_structure, simulate
+from solver.interaction import InteractionSettings, passage_end, reduce_structure, simulate
 from solver.irregularity import HIGHER_QUALITY, LOWER_QUALITY
 from solver.study import (
     InteractionStudy,
@@ -301,3 +301,35 @@ line_speed_kmh = 250
     long["interaction"]["track_length"] = 400.0
     with pytest.raises(InputError, match=r"\[interaction\] track_length.*420"):
         parse_case(long, "c.toml")
+
+
+def test_contact_loss_is_flagged_and_can_be_refined() -> None:
+    """Where contact is lost the default step is not converged (docs/interaction.md,
+    full-train table): the indices carry an explicit warning, and refine_contact_loss runs
+    the passage again at 0.01875 m. Reference: simulate at that step directly."""
+    from solver.irregularity import GERMAN_LOW, realisations
+    from solver.study import CONVERGED_CONTACT_LOSS_STEP, run_passage
+
+    red = reduce_structure(build_structure(None, SlabTrack(), track_length=300.0))
+    veh = V.carriage_10dof()
+    profs = realisations(GERMAN_LOW, LOWER_QUALITY, 3, 5, x_target=150.0, cut_length=300.0)
+    coarse = InteractionSettings()
+    lost = []
+    for p in profs:
+        ind, step = run_passage(red, veh, 400 / 3.6, p, coarse, (140.0, 160.0))
+        assert step == coarse.step_length
+        flagged = any("contact was lost" in w for w in ind.warnings)
+        assert flagged == (ind.contact_loss_duration > 0)
+        if flagged:
+            lost.append(p)
+    assert lost, "no profile loses contact: the test would check nothing"
+    p = lost[0]
+    refined = InteractionSettings(refine_contact_loss=True)
+    ind, step = run_passage(red, veh, 400 / 3.6, p, refined, (140.0, 160.0))
+    assert step == CONVERGED_CONTACT_LOSS_STEP
+    fine = InteractionSettings(step_length=CONVERGED_CONTACT_LOSS_STEP)
+    end = passage_end(veh, 160.0)
+    ref = passage_indices(simulate(red, veh, 400 / 3.6, p, fine, x_front_end=end), 140.0, 160.0)
+    assert ind.delta_q_filtered == pytest.approx(ref.delta_q_filtered, rel=1e-12)
+    assert ind.contact_loss_duration == pytest.approx(ref.contact_loss_duration, rel=1e-12)
+    assert not any("contact was lost" in w for w in ind.warnings)

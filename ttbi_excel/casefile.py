@@ -91,6 +91,7 @@ _KEYS: dict[str, set[str]] = {
         "references",
         "workers",
         "pad_stiffness_MN_per_m",
+        "refine_contact_loss",
     },
     "project": {"name", "description"},
     "bridge": {
@@ -801,6 +802,7 @@ class _Reader:
         )
         contact = self.choice(f"{w} contact", t.get("contact"), CONTACT_KINDS, "hertz")
         refs = self.boolean(f"{w} references", t.get("references"), True)
+        refine = self.boolean(f"{w} refine_contact_loss", t.get("refine_contact_loss"), False)
         if length is None or step_l is None or f_cut is None or kp is None:
             return None
         return InteractionCase(
@@ -812,7 +814,10 @@ class _Reader:
             psd=GERMAN_LOW if psd_name == "low" else GERMAN_HIGH,
             track_length=length,
             settings=InteractionSettings(
-                step_length=step_l, f_cut=f_cut, contact=ContactLaw(contact)
+                step_length=step_l,
+                f_cut=f_cut,
+                contact=ContactLaw(contact),
+                refine_contact_loss=refine,
             ),
             references=refs,
             workers=workers,
