@@ -78,16 +78,6 @@ def _describe(case: Case, basis: ModalBasis, stream: TextIO) -> None:
     print(f"Modes    : {basis.n_modes} ({cut}), f1 = {basis.frequencies[0]:.3f} Hz", file=stream)
 
 
-def _write_csv(tables: dict[str, pd.DataFrame], out: Path) -> list[Path]:
-    out.mkdir(parents=True, exist_ok=True)
-    written = []
-    for name, df in tables.items():
-        path = out / f"{name}.csv"
-        df.to_csv(path, index=False, float_format="%.6g")
-        written.append(path)
-    return written
-
-
 def cmd_modes(args: argparse.Namespace) -> int:
     """``ttbi modes``: frequencies and shapes of the bridge of a case."""
     case = load_case(args.case)
@@ -95,7 +85,7 @@ def cmd_modes(args: argparse.Namespace) -> int:
     basis = compute_modes(inp.bridge, f_max=inp.f_max, n_modes=inp.n_modes)
     modes = rt.modes_table(basis)
     out = _out_dir(Path(args.case), args.out)
-    written = _write_csv({"modes": modes, "mode_shapes": rt.mode_shapes_table(basis)}, out)
+    written = rt.export_csv({"modes": modes, "mode_shapes": rt.mode_shapes_table(basis)}, out)
     if args.json:
         json.dump(
             {
@@ -261,7 +251,7 @@ def cmd_check(args: argparse.Namespace) -> int:
             bar.close()
         tables["interaction_passages"] = study.passages
         tables["interaction_envelope"] = study.envelope()
-    written = _write_csv(tables, out)
+    written = rt.export_csv(tables, out)
     if args.json:
         payload = {
             "ttbi_version": ttbi_version(),

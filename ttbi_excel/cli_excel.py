@@ -147,7 +147,7 @@ def cmd_report(args: argparse.Namespace) -> int:
         except (ValueError, KeyError) as exc:
             raise InputError(src.name, [InputProblem(src.name, "(no results)", str(exc))]) from None
         if args.csv:
-            paths = report.export_csv(tables, args.csv)
+            paths = rt.export_csv(tables, args.csv)
             done.append(f"CSV      : {Path(args.csv)}/ ({', '.join(p.name for p in paths)})")
         if args.md:
             name = str(tables["summary"].set_index("item")["value"].get("Project", src.stem))

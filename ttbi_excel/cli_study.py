@@ -33,6 +33,7 @@ from tqdm import tqdm
 from solver.executors import EXECUTORS, make_executor
 from solver.parametric import StudyProgress, StudyResult, format_duration, run_study
 from ttbi_excel.errors import InputError, InputProblem
+from ttbi_excel.report_tables import export_csv
 from ttbi_excel.studyfile import RunOptions, StudyFile, load_study
 
 EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
@@ -209,11 +210,7 @@ def cmd_study(args: argparse.Namespace) -> int:
     written = []
     if args.out or not workbook:
         out = Path(args.out) if args.out else src.with_name(src.stem + "_results")
-        out.mkdir(parents=True, exist_ok=True)
-        for name, df in study_tables(result).items():
-            path = out / f"{name}.csv"
-            df.to_csv(path, index=False, float_format="%.6g")
-            written.append(path)
+        written += export_csv(study_tables(result), out)
     if xlsx is not None:
         from ttbi_excel.study_export import export_study
 

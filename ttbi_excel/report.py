@@ -6,7 +6,7 @@
   a temporary copy with the other sheets hidden is converted.
 - :func:`report_tables` reads the result blocks back from a results workbook (through a
   port, so it works on any workbook ttbi has written) into DataFrames;
-  :func:`export_csv` and :func:`export_markdown` write them.
+  :func:`export_markdown` writes them, :func:`ttbi_excel.report_tables.export_csv` the CSV.
 """
 
 from __future__ import annotations
@@ -223,18 +223,6 @@ def report_tables(port: WorkbookPort) -> dict[str, pd.DataFrame]:
     if not inter.empty:  # the interaction analysis ran
         tables["interaction"] = inter
     return tables
-
-
-def export_csv(tables: dict[str, pd.DataFrame], directory: str | Path) -> list[Path]:
-    """Write each table to ``DIR/<name>.csv``; return the paths."""
-    d = Path(directory)
-    d.mkdir(parents=True, exist_ok=True)
-    out = []
-    for name, df in tables.items():
-        p = d / f"{name}.csv"
-        df.to_csv(p, index=False, float_format="%.6g")
-        out.append(p)
-    return out
 
 
 def _md_cell(v: object) -> str:

@@ -7,6 +7,7 @@ accelerations in m/s², frequencies in Hz, damping in %.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -199,3 +200,15 @@ def result_json(result: EurocodeCheckResult) -> dict[str, Any]:
         "track": inp.track,
         "warnings": list(result.warnings),
     }
+
+
+def export_csv(tables: dict[str, pd.DataFrame], directory: str | Path) -> list[Path]:
+    """Write each table to ``DIR/<name>.csv`` (6 significant digits); return the paths."""
+    d = Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    out = []
+    for name, df in tables.items():
+        p = d / f"{name}.csv"
+        df.to_csv(p, index=False, float_format="%.6g")
+        out.append(p)
+    return out
