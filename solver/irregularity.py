@@ -61,6 +61,7 @@ __all__ = [
     "candidate",
     "place_on_bridge",
     "read_profile_csv",
+    "realisation",
     "realisations",
     "require_coverage",
     "scale_to_quality",
@@ -940,18 +941,60 @@ def realisations(
     tuple of Profile, length n
         Sections on ``0 ≤ x ≤ cut_length``.
     """
-    _check_seed("seed", seed)
     _check_count("n", n)
-    out = []
-    for j, child in enumerate(np.random.SeedSequence(int(seed)).spawn(int(n))):
-        s_j = int(child.generate_state(1, np.uint64)[0])
-        worst = worst_of(
-            psd, quality, s_j, n_samples, sample_length, dx, wavelength_min, wavelength_max
+    return tuple(
+        realisation(
+            psd,
+            quality,
+            seed,
+            j,
+            x_target=x_target,
+            cut_length=cut_length,
+            n_samples=n_samples,
+            sample_length=sample_length,
+            dx=dx,
+            wavelength_min=wavelength_min,
+            wavelength_max=wavelength_max,
+            of=int(n),
         )
-        placed = place_on_bridge(worst, x_target=x_target, cut_length=cut_length)
-        source = f"realisation {j} of {n} from seed {seed} (seed {s_j}): {placed.source}"
-        out.append(Profile(placed.x, placed.r, s_j, source))
-    return tuple(out)
+        for j in range(int(n))
+    )
+
+
+def realisation(
+    psd: GermanPSD,
+    quality: TrackQuality,
+    seed: int,
+    j: int,
+    *,
+    x_target: float,
+    cut_length: float = 400.0,
+    n_samples: int = 1000,
+    sample_length: float = 800.0,
+    dx: float = 0.25,
+    wavelength_min: float = 1.0,
+    wavelength_max: float = 150.0,
+    of: int | None = None,
+) -> Profile:
+    """Realisation ``j`` of :func:`realisations` alone, without the ones before it.
+
+    ``SeedSequence(seed).spawn(n)[j]`` is ``SeedSequence(seed, spawn_key=(j,))`` whatever
+    ``n``, so a study case can regenerate its own profile from the study seed. ``of`` (the
+    number of realisations) only goes into the profile's description.
+    """
+    _check_seed("seed", seed)
+    if isinstance(j, bool) or not isinstance(j, int | np.integer) or j < 0:
+        raise ValueError(f"j = {j!r}: expected a realisation index >= 0")
+    child = np.random.SeedSequence(int(seed), spawn_key=(int(j),))
+    s_j = int(child.generate_state(1, np.uint64)[0])
+    worst = worst_of(
+        psd, quality, s_j, n_samples, sample_length, dx, wavelength_min, wavelength_max
+    )
+    placed = place_on_bridge(worst, x_target=x_target, cut_length=cut_length)
+    which = f"realisation {j}" + ("" if of is None else f" of {of}")
+    return Profile(
+        placed.x, placed.r, s_j, f"{which} from seed {seed} (seed {s_j}): {placed.source}"
+    )
 
 
 # ============================================================================ CSV

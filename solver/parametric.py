@@ -63,8 +63,7 @@ from solver.irregularity import (
     GermanPSD,
     Profile,
     TrackQuality,
-    place_on_bridge,
-    worst_of,
+    realisation,
 )
 from solver.sections import (
     BALLASTED_TRACK_MASS_PER_TRACK,
@@ -697,12 +696,8 @@ def _vehicle(number: int) -> VehicleModel:
 def _profile(
     psd: GermanPSD, quality: TrackQuality, seed: int, j: int, x_target: float, length: float
 ) -> Profile:
-    """Realisation ``j`` of a study seed: the same as :func:`solver.irregularity.realisations`
-    (``SeedSequence(seed).spawn(n)[j]`` is ``SeedSequence(seed, spawn_key=(j,))``)."""
-    child = np.random.SeedSequence(int(seed), spawn_key=(int(j),))
-    s_j = int(child.generate_state(1, np.uint64)[0])
-    placed = place_on_bridge(worst_of(psd, quality, s_j), x_target=x_target, cut_length=length)
-    return Profile(placed.x, placed.r, s_j, f"realisation {j} from seed {seed}: {placed.source}")
+    """Realisation ``j`` of the study seed (cached: a worker reuses it at every speed)."""
+    return realisation(psd, quality, seed, j, x_target=x_target, cut_length=length)
 
 
 def _run_interaction(case: StudyCase) -> dict[str, object]:
