@@ -56,7 +56,7 @@ from solver.eurocode.en1990_a2 import b_v
 from solver.eurocode.en1991_2 import zeta_table_6_6
 from solver.executors import LocalExecutor
 from solver.indices import CONTACT_LOSS_LIMIT, DELTA_Q_LIMIT_FILTERED, DELTA_Q_LIMIT_UNFILTERED
-from solver.interaction import InteractionSettings, ReducedStructure, reduce_structure
+from solver.interaction import InteractionSettings
 from solver.irregularity import (
     GERMAN_LOW,
     LOWER_QUALITY,
@@ -76,11 +76,13 @@ from solver.sizing import SizingOptions, size_section
 from solver.store import STATUS_DONE, STATUS_FAILED, ResultsStore
 from solver.study import (
     InteractionStudyResult,
+    bridge_model,
     default_study_speeds,
+    plain_track_model,
     profile_target,
     run_passage,
 )
-from solver.track import BallastedTrack, SlabTrack, build_structure
+from solver.track import BallastedTrack, SlabTrack
 from solver.trains import trains_by_name
 from solver.units import kmh_to_ms, ms_to_kmh
 from solver.vehicle import VehicleModel, hslm_a_vehicle
@@ -678,15 +680,6 @@ def _run_sizing(case: StudyCase) -> dict[str, object]:
     return out
 
 
-@lru_cache(maxsize=4)
-def _models(
-    bridge: Bridge, track: SlabTrack | BallastedTrack, length: float, f_cut: float, rf: bool
-) -> tuple[ReducedStructure, ReducedStructure]:
-    red = reduce_structure(build_structure(bridge, track, track_length=length), f_cut, rf)
-    plain = reduce_structure(build_structure(None, track, track_length=length))
-    return red, plain
-
-
 @lru_cache(maxsize=16)
 def _vehicle(number: int) -> VehicleModel:
     return hslm_a_vehicle(number)
@@ -707,7 +700,7 @@ def _run_interaction(case: StudyCase) -> dict[str, object]:
     track = opt.slab_track if case.variant.track == "slab" else opt.ballasted_track
     length = opt.length_for(bridge)
     st = opt.settings
-    red, plain = _models(bridge, track, length, st.f_cut, st.residual_flexibility)
+    red = bridge_model(bridge, track, length, st.f_cut, st.residual_flexibility)
     veh = _vehicle(int(str(p["train"]).removeprefix("HSLM-A")))
     xb0 = red.structure.x_bridge
     xb1 = xb0 + bridge.length
@@ -716,7 +709,7 @@ def _run_interaction(case: StudyCase) -> dict[str, object]:
         quality = next(q for q in opt.qualities if q.name == p["quality"])
         target = profile_target(bridge, xb0)
         prof = _profile(opt.psd, quality, opt.seed, int(p["realisation"]), target, length)  # type: ignore[call-overload]
-    model = plain if p["reference"] == "plain track" else red
+    model = plain_track_model(track, length) if p["reference"] == "plain track" else red
     speed = float(p["speed"])  # type: ignore[arg-type]
     ind, step = run_passage(model, veh, speed, prof, st, (xb0, xb1))
     return {

@@ -21,6 +21,7 @@ import math
 import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 import numpy.typing as npt
@@ -69,9 +70,11 @@ __all__ = [
     "InteractionStudy",
     "InteractionStudyResult",
     "PassageIndices",
+    "bridge_model",
     "critical_hslm_train",
     "default_study_speeds",
     "passage_indices",
+    "plain_track_model",
     "profile_target",
     "run_interaction_study",
     "run_passage",
@@ -429,27 +432,33 @@ def _plain(v: object) -> object:
 
 # ------------------------------------------------------------------ worker side
 
-_MODELS: dict[str, object] = {}
+
+@lru_cache(maxsize=4)
+def bridge_model(
+    bridge: Bridge,
+    track: SlabTrack | BallastedTrack,
+    track_length: float,
+    f_cut: float,
+    residual_flexibility: bool,
+) -> ReducedStructure:
+    """The reduced track + bridge model of a study (cached: once per worker and bridge)."""
+    s = build_structure(bridge, track, track_length=track_length)
+    return reduce_structure(s, f_cut, residual_flexibility)
+
+
+@lru_cache(maxsize=4)
+def plain_track_model(track: SlabTrack | BallastedTrack, track_length: float) -> ReducedStructure:
+    """The reduced plain-track model of the reference case (cached)."""
+    return reduce_structure(build_structure(None, track, track_length=track_length))
 
 
 def _models(study: InteractionStudy) -> tuple[ReducedStructure, ReducedStructure | None]:
-    key = (
-        study.bridge,
-        study.track,
-        study.track_length,
-        study.settings.f_cut,
-        study.settings.residual_flexibility,
-        study.references,
+    st = study.settings
+    red = bridge_model(
+        study.bridge, study.track, study.track_length, st.f_cut, st.residual_flexibility
     )
-    if _MODELS.get("key") != key:
-        s = build_structure(study.bridge, study.track, track_length=study.track_length)
-        red = reduce_structure(s, study.settings.f_cut, study.settings.residual_flexibility)
-        plain = None
-        if study.references:
-            p = build_structure(None, study.track, track_length=study.track_length)
-            plain = reduce_structure(p)
-        _MODELS.update(key=key, red=red, plain=plain)
-    return _MODELS["red"], _MODELS["plain"]  # type: ignore[return-value]
+    plain = plain_track_model(study.track, study.track_length) if study.references else None
+    return red, plain
 
 
 def run_passage(
