@@ -1033,13 +1033,17 @@ def run_study(
                 # this stage's wall-clock rate, applied to every case still to come
                 report(stage, (time.perf_counter() - wall0) / n)
 
-        run_stage(sizing_cases(study))
-        rows = store.frame()
+        # later stages read back only this definition's rows: the table may also hold
+        # rows of an earlier definition for the same bridges (another sized height)
+        sized = sizing_cases(study)
+        run_stage(sized)
+        rows = store.frame([c.id for c in sized], stage="sizing")
         heights = _resolve_heights(study, rows, skipped)
         total -= (n_bridges - len(heights)) * (n_trains + n_interaction_cases(study.interaction))
-        run_stage(eurocode_cases(study, heights))
+        checked = eurocode_cases(study, heights)
+        run_stage(checked)
         if study.interaction is not None:
-            rows = store.frame()
+            rows = store.frame([c.id for c in checked], stage="eurocode")
             trains = _resolve_trains(study, heights, rows, skipped)
             total -= (len(heights) - len(trains)) * n_interaction_cases(study.interaction)
             run_stage(interaction_cases(study, heights, trains))

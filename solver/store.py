@@ -136,9 +136,14 @@ class ResultsStore:
         """``case_id`` → status of every stored case."""
         return dict(self._con.execute("SELECT case_id, status FROM cases").fetchall())
 
-    def frame(self, case_ids: Iterable[str] | None = None) -> pd.DataFrame:
-        """The stored rows (all, or those of ``case_ids``) as a DataFrame."""
-        df = pd.read_sql_query("SELECT * FROM cases ORDER BY rowid", self._con)
+    def frame(
+        self, case_ids: Iterable[str] | None = None, stage: str | None = None
+    ) -> pd.DataFrame:
+        """The stored rows (all, those of one ``stage``, and/or those of ``case_ids``)."""
+        where, args = ("", ()) if stage is None else (" WHERE stage = ?", (stage,))
+        df = pd.read_sql_query(
+            f"SELECT * FROM cases{where} ORDER BY rowid", self._con, params=args
+        )
         for _, name, kind, *_rest in self._con.execute("PRAGMA table_info(cases)"):
             if kind == "REAL" and name in df:
                 df[name] = pd.to_numeric(df[name], errors="coerce").astype(float)

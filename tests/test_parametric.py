@@ -405,3 +405,22 @@ def test_results_store_rejects_rows_without_id(tmp_path):
     assert df["value"].iloc[0] == 1.5 and np.isnan(df["value"].iloc[1])
     with pytest.raises(FileNotFoundError, match="does not exist"):
         ResultsStore(Path(tmp_path) / "missing" / "x.sqlite")
+
+
+def test_later_stages_use_only_the_current_definitions_rows(tmp_path):
+    """A results table that also holds the rows of an earlier definition of the study
+    (another sizing range, so another sized height): the eurocode stage runs on the height
+    of the current sizing case, not on a stale row of the same bridge."""
+    v = BridgeVariant("slab", 20.0)
+    eurocode = EurocodeOptions(trains=("HSLM-A1",), speeds=COARSE)
+    path = tmp_path / "s.sqlite"
+    # a sizing whose 5 % check fails far above the minimum: the lowest height passes
+    first = ParametricStudy("s", (v,), eurocode, sizing=SizingOptions(height_min=2.5))
+    a = run_study(first, path, executor=SerialExecutor())
+    second = ParametricStudy("s", (v,), eurocode, sizing=SizingOptions(height_min=1.2))
+    b = run_study(second, path, executor=SerialExecutor())
+    assert len(load_results(path)) == 4  # both definitions' rows are kept
+    for res in (a, b):
+        h = float(res.stage("sizing").iloc[0]["sized_height_m"])
+        assert res.stage("eurocode").iloc[0]["height_m"] == pytest.approx(h)
+        assert res.summary().iloc[0]["height_m"] == pytest.approx(h)
