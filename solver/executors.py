@@ -17,10 +17,11 @@ numbers on every executor.
 
 from __future__ import annotations
 
+import itertools
 import multiprocessing
 import os
-from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from contextlib import contextmanager
 from typing import Any, Protocol, TypeVar
 
@@ -124,25 +125,12 @@ class LocalExecutor:
 
     def map_unordered(self, fn: Callable[[T], R], items: Sequence[T]) -> Iterator[tuple[T, R]]:
         pool = self._get_pool()
-        pending: dict[Future[R], T] = {}
-        it = iter(items)
-        window = 2 * self.workers
-        try:
-            for item in it:
-                pending[pool.submit(fn, item)] = item
-                if len(pending) >= window:
-                    break
-            while pending:
-                done, _ = wait(pending, return_when=FIRST_COMPLETED)
-                for f in done:
-                    item = pending.pop(f)
-                    yield item, f.result()
-                    nxt: Any = next(it, _END)
-                    if nxt is not _END:
-                        pending[pool.submit(fn, nxt)] = nxt
-        finally:
-            for f in pending:
-                f.cancel()
+        return _windowed(
+            lambda item: pool.submit(fn, item),
+            lambda fs: wait(fs, return_when=FIRST_COMPLETED).done,
+            items,
+            2 * self.workers,
+        )
 
     def close(self) -> None:
         if self._pool is not None:
@@ -157,6 +145,35 @@ class LocalExecutor:
 
 
 _END = object()
+
+
+def _windowed(
+    submit: Callable[[Any], Any],
+    wait_any: Callable[[list[Any]], Iterable[Any]],
+    items: Sequence[T],
+    window: int,
+) -> Iterator[tuple[T, Any]]:
+    """Keep at most ``window`` items in flight; yield ``(item, result)`` as each completes.
+
+    ``submit(item)`` returns a future, ``wait_any(futures)`` those that are done (at least
+    one). Futures still pending when the caller stops are cancelled.
+    """
+    pending: dict[Any, T] = {}
+    it = iter(items)
+    try:
+        for item in itertools.islice(it, window):
+            pending[submit(item)] = item
+        while pending:
+            for f in wait_any(list(pending)):
+                item = pending.pop(f)
+                yield item, f.result()
+                nxt: Any = next(it, _END)
+                if nxt is not _END:
+                    pending[submit(nxt)] = nxt
+    finally:
+        for f in pending:
+            f.cancel()
+
 
 _ONE_THREAD_ENV = {
     "OMP_NUM_THREADS": "1",
@@ -229,29 +246,13 @@ class DaskExecutor:
         self.workers = max(1, n)
 
     def map_unordered(self, fn: Callable[[T], R], items: Sequence[T]) -> Iterator[tuple[T, R]]:
-        as_completed = self._distributed.as_completed
-        it = iter(items)
-        window = max(4, 2 * self.workers)
-        pending: dict[Any, T] = {}
-        for item in it:
-            pending[self._client.submit(fn, item, pure=False)] = item
-            if len(pending) >= window:
-                break
-        queue = as_completed(list(pending))
-        try:
-            for f in queue:
-                item = pending.pop(f)
-                result = f.result()
-                f.release()
-                yield item, result
-                nxt: Any = next(it, _END)
-                if nxt is not _END:
-                    nf = self._client.submit(fn, nxt, pure=False)
-                    pending[nf] = nxt
-                    queue.add(nf)
-        finally:
-            for f in pending:
-                f.cancel()
+        wait_any = self._distributed.wait
+        return _windowed(
+            lambda item: self._client.submit(fn, item, pure=False),
+            lambda fs: wait_any(fs, return_when="FIRST_COMPLETED").done,
+            items,
+            max(4, 2 * self.workers),
+        )
 
     def close(self) -> None:
         if self._own:
