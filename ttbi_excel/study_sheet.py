@@ -235,6 +235,14 @@ def _put(table: dict[str, Any], key: str, value: Any) -> None:
         table[key] = value
 
 
+def _speed_range(scalar: Any, prefix: str) -> dict[str, Any]:
+    """``{min, max, step}`` of the speed cells named ``PREFIX_min`` … (blank ones left out)."""
+    out: dict[str, Any] = {}
+    for key in ("min", "max", "step"):
+        _put(out, key, scalar(f"{prefix}_{key}"))
+    return out
+
+
 def study_mapping(sheet: _Sheet) -> dict[str, Any]:
     """The study-file mapping of the Study sheet (blank cells left out: the file's defaults)."""
     s = sheet.scalar
@@ -261,12 +269,7 @@ def study_mapping(sheet: _Sheet) -> dict[str, Any]:
     trains = sheet.column("trains")
     if trains:
         a["trains"] = trains
-    sp: dict[str, Any] = {}
-    _put(sp, "min", s("in_study_speed_min"))
-    _put(sp, "max", s("in_study_speed_max"))
-    _put(sp, "step", s("in_study_speed_step"))
-    if sp:
-        a["speed_kmh"] = sp
+    _put(a, "speed_kmh", _speed_range(s, "in_study_speed") or None)
     sheet.range_loc("[analysis] speed_kmh", "in_study_speed_min", "in_study_speed_max")
     _put(a, "line_speed_kmh", s("in_study_line_speed"))
     _put(a, "comfort", s("in_study_comfort"))
@@ -274,12 +277,12 @@ def study_mapping(sheet: _Sheet) -> dict[str, Any]:
     m["analysis"] = a
     z: dict[str, Any] = {}
     chosen = [(name, check, s(name)) for name, check, _ in sc.STUDY_CRITERIA]
+    sheet.range_loc("[sizing] criteria", sc.STUDY_CRITERIA[0][0], sc.STUDY_CRITERIA[-1][0])
     if all(v is not None for _, _, v in chosen):
         crit = [check for _, check, v in chosen if v]
         if crit:
             z["criteria"] = crit
         else:
-            sheet.range_loc("[sizing] criteria", sc.STUDY_CRITERIA[0][0], sc.STUDY_CRITERIA[-1][0])
             first = sheet.locs["[sizing] criteria"].where
             sheet.problems.append(
                 InputProblem(
@@ -288,7 +291,6 @@ def study_mapping(sheet: _Sheet) -> dict[str, Any]:
                     "yes for at least one sizing criterion (study file: [sizing] criteria)",
                 )
             )
-    sheet.range_loc("[sizing] criteria", sc.STUDY_CRITERIA[0][0], sc.STUDY_CRITERIA[-1][0])
     _put(z, "height_min", s("in_study_height_min"))
     _put(z, "height_max", s("in_study_height_max"))
     _put(z, "scan_ratio", s("in_study_scan_ratio"))
@@ -297,12 +299,7 @@ def study_mapping(sheet: _Sheet) -> dict[str, Any]:
     enabled = s("in_study_interaction")
     i: dict[str, Any] = {}
     _put(i, "train", s("in_study_int_train"))
-    isp: dict[str, Any] = {}
-    _put(isp, "min", s("in_study_int_speed_min"))
-    _put(isp, "max", s("in_study_int_speed_max"))
-    _put(isp, "step", s("in_study_int_speed_step"))
-    if isp:
-        i["speed_kmh"] = isp
+    _put(i, "speed_kmh", _speed_range(s, "in_study_int_speed") or None)
     sheet.range_loc("[interaction] speed_kmh", "in_study_int_speed_min", "in_study_int_speed_max")
     qualities = sheet.column("qualities")
     if qualities:
