@@ -87,7 +87,7 @@ def _passage(job: tuple[float, float, int, Profile]) -> dict[str, float]:
         kmh / 3.6,
         prof,
         InteractionSettings(step_length=dx),
-        x_front_end=passage_end(_TRAIN, xb1),
+        x_front_end=passage_end(_TRAIN, xb1, kmh / 3.6),
     )
     ind = passage_indices(res, xb0, xb1)
     return {"speed_kmh": kmh, "dx": dx, "profile": j, **{k: getattr(ind, k) for k in INDICES}}

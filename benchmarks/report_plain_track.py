@@ -30,13 +30,12 @@ from solver.vehicle import HSLM_VEHICLE_RULES, hslm_a_vehicle, hslm_vehicle_prop
 
 STRUCTURE = reduce_structure(build_structure(None, SlabTrack(), track_length=400.0))
 VEHICLE = hslm_a_vehicle(1)
-X_END = passage_end(VEHICLE, 210.0)
 
 
 def _set_vehicle(damping_definition: str, zeta_primary: float | None) -> tuple[float, float]:
     """Rebuild the module's train with other damping rules (before the pool forks);
     returns its (cp, cs) [N s/m]."""
-    global VEHICLE, X_END
+    global VEHICLE
     rules = dataclasses.replace(
         HSLM_VEHICLE_RULES,
         damping_definition=damping_definition,
@@ -44,13 +43,15 @@ def _set_vehicle(damping_definition: str, zeta_primary: float | None) -> tuple[f
     )
     props = hslm_vehicle_properties(1, rules=rules)
     VEHICLE = hslm_a_vehicle(1, properties=props)
-    X_END = passage_end(VEHICLE, 210.0)
     return props.central.cp, props.central.cs
 
 
 def _run(job: tuple[str, float, Profile]) -> tuple[str, float, float, float, float, float]:
     quality, v, profile = job
-    res = simulate(STRUCTURE, VEHICLE, v / 3.6, profile, x_front_end=X_END)
+    speed = v / 3.6
+    res = simulate(
+        STRUCTURE, VEHICLE, speed, profile, x_front_end=passage_end(VEHICLE, 210.0, speed)
+    )
     i = passage_indices(res, 190.0, 210.0)
     return (
         quality,

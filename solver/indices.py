@@ -46,6 +46,7 @@ __all__ = [
     "DELTA_Q_LIMIT_UNFILTERED",
     "DELTA_Q_LIMIT_UNFILTERED_PROVENANCE",
     "FILTER_CUTOFF",
+    "FILTER_END_TOLERANCE",
     "FILTER_ORDER",
     "CarBodyAcceleration",
     "GoverningPoint",
@@ -54,6 +55,7 @@ __all__ = [
     "car_body_acceleration",
     "contact_loss_intervals",
     "extraction_window",
+    "filter_settling_time",
     "lowpass",
     "lowpass_gain",
     "max_contact_loss_duration",
@@ -74,6 +76,9 @@ FILTER_CUTOFF = 20.0
 §2.6, §3.1.4, "as suggested by EN 14363")."""
 FILTER_ORDER = 4
 """Order of the Butterworth filter, applied forward and backward (ttbi choice)."""
+FILTER_END_TOLERANCE = 1e-4
+"""Largest influence of a record's end on the filtered signal that :func:`filter_settling_time`
+allows, as a fraction of the signal's magnitude [-]."""
 
 DELTA_Q_LIMIT_FILTERED = 0.6
 """Limit of the wheel-unloading ratio ΔQ/Q0 from forces filtered at 20 Hz [-]."""
@@ -171,6 +176,41 @@ def lowpass(
     xp = np.pad(x, widths, mode="reflect", reflect_type="odd")
     y = sig.sosfiltfilt(sos, xp, axis=-1, padlen=0)
     return np.asarray(y[..., pad : pad + n_t])
+
+
+def filter_settling_time(
+    cutoff: float = FILTER_CUTOFF,
+    order: int = FILTER_ORDER,
+    tolerance: float = FILTER_END_TOLERANCE,
+) -> float:
+    """How far from a record's ends :func:`lowpass` still depends on where the record ends [s].
+
+    :func:`lowpass` pads each end by odd reflection, which pins the filtered signal to the
+    raw one at the end sample; the influence of that padding on the filtered value at a time
+    ``τ`` from the end decays like the slowest pole of the Butterworth filter,
+    ``exp(−σ τ)`` with ``σ = 2π f_c sin(π / (2·order))``. The time returned,
+    ``ln(1/tolerance) / σ``, is where it has fallen to ``tolerance`` (0.19 s for the 20 Hz
+    filter of order 4 at the default 1e-4). A window evaluated on a filtered record must end
+    at least this long before the record ends (and start this long after it starts) for its
+    result not to depend on the record's length (tests/test_indices.py checks the bound on
+    random records).
+
+    Parameters
+    ----------
+    cutoff : float
+        Cut-off frequency [Hz].
+    order : int
+        Order of the single-pass filter.
+    tolerance : float
+        Allowed relative influence of the end, in (0, 1) [-].
+    """
+    positive("cutoff", cutoff, "Hz")
+    if isinstance(order, bool) or not isinstance(order, int) or order < 1:
+        raise ValueError(f"order = {order!r}: expected an integer ≥ 1")
+    if not 0 < tolerance < 1:
+        raise ValueError(f"tolerance = {tolerance!r}: expected in (0, 1) [-]")
+    sigma = 2.0 * math.pi * cutoff * math.sin(math.pi / (2 * order))
+    return math.log(1.0 / tolerance) / sigma
 
 
 def _pad_length(sos: FloatArray, dt: float, cutoff: float) -> int:
@@ -594,6 +634,8 @@ class RunningSafetyIndices:
         Cut-off of the filter [Hz].
     filter_order : int
         Order of the single-pass Butterworth filter.
+    warnings : tuple of str
+        E.g. a window closer to the record's ends than the filter's settling time.
     """
 
     delta_q_filtered: float
@@ -610,6 +652,7 @@ class RunningSafetyIndices:
     per_body_car_body_acceleration: FloatArray | None
     filter_cutoff: float = FILTER_CUTOFF
     filter_order: int = FILTER_ORDER
+    warnings: tuple[str, ...] = ()
 
     def checks(
         self, comfort_level: str = "very good", include_comparisons: bool = True
@@ -750,6 +793,7 @@ def running_safety_indices(
             f"windows[{i}] = {wins[i]!r}: contains no sample of t ({ta[0]:g}–{ta[-1]:g} s)"
         )
     qf = lowpass(q, dt, cutoff, order)
+    warnings = _end_warnings(ta, wins, filter_settling_time(cutoff, order))
 
     def unloading(force: FloatArray) -> tuple[FloatArray, float, GoverningPoint]:
         masked = np.where(masks, force, np.inf)
@@ -813,4 +857,27 @@ def running_safety_indices(
         per_body_car_body_acceleration=per_body,
         filter_cutoff=float(cutoff),
         filter_order=int(order),
+        warnings=warnings,
+    )
+
+
+def _end_warnings(
+    t: FloatArray, windows: Sequence[TimeWindow | None], settle: float
+) -> tuple[str, ...]:
+    """A warning when a window lies within the filter's settling time of the record's ends."""
+    close = [
+        i
+        for i, w in enumerate(windows)
+        if w is not None and (w.t_end > t[-1] - settle or w.t_start < t[0] + settle)
+    ]
+    if not close:
+        return ()
+    i = close[0]
+    w = windows[i]
+    assert w is not None
+    return (
+        f"the window of wheel {i} ({w.t_start:.4g}–{w.t_end:.4g} s) lies within the filter's "
+        f"settling time ({settle:.3g} s) of the record's ends ({t[0]:.4g}–{t[-1]:.4g} s), "
+        f"as do {len(close) - 1} other windows: the filtered ΔQ/Q0 may depend on where the "
+        "record ends; simulate further past the windows (solver.interaction.passage_end)",
     )

@@ -43,7 +43,7 @@ from solver._interaction_kernel import (
     truncated_columns,
 )
 from solver.contact import ContactLaw
-from solver.indices import car_body_acceleration
+from solver.indices import car_body_acceleration, filter_settling_time
 from solver.newmark import AVERAGE_ACCELERATION, NewmarkScheme
 from solver.track import Structure
 from solver.vehicle import VehicleModel
@@ -55,6 +55,7 @@ __all__ = [
     "body_points",
     "default_front_end",
     "newmark_constants",
+    "passage_end",
     "reduce_structure",
     "simulate",
     "wheel_irregularity",
@@ -379,27 +380,31 @@ def wheel_profile(profile: object | None, x: FloatArray) -> FloatArray:
     return np.asarray(np.interp(x, px, pr, left=0.0, right=0.0), dtype=np.float64)
 
 
-def passage_end(vehicle: VehicleModel, window_end: float) -> float:
-    """Front-wheel position [m] when every carriage's extraction window has ended.
+def passage_end(vehicle: VehicleModel, window_end: float, speed: float) -> float:
+    """Front-wheel position [m] when every carriage's extraction window has ended and the
+    filtered indices no longer depend on the record's end.
 
     A carriage's window ends when its last wheel is one carriage length past
-    ``window_end`` (the bridge's right end; report 2.6); the passage ends when the last
-    central carriage's window ends (every carriage's for a train without central
-    carriages).
+    ``window_end`` (the bridge's right end; report 2.6); the last central carriage's window
+    (every carriage's for a train without central carriages) ends last. The passage then
+    runs on for the settling time of the 20 Hz filter
+    (:func:`solver.indices.filter_settling_time`, 0.19 s), i.e. ``speed × 0.19 s`` further:
+    the filter's padding at a record's end pins the filtered force to the raw one there, so a
+    record that ended with a window would make the filtered ΔQ/Q0 depend on where it ends.
     """
     cars = [c for c in vehicle.carriages if c.kind == "central"] or list(vehicle.carriages)
-    if not cars:
-        return window_end + float(vehicle.wheel_offsets[-1])
-    return window_end + max(
-        float(vehicle.wheel_offsets[max(c.wheel_indices)]) + c.length for c in cars
-    )
+    if cars:
+        last = max(float(vehicle.wheel_offsets[max(c.wheel_indices)]) + c.length for c in cars)
+    else:
+        last = float(vehicle.wheel_offsets[-1])
+    return window_end + last + speed * filter_settling_time()
 
 
-def default_front_end(vehicle: VehicleModel, structure: Structure) -> float:
-    """Where a passage ends by default [m]: :func:`passage_end` of the bridge, or, on
-    plain track, when the last wheel has left the modelled track."""
+def default_front_end(vehicle: VehicleModel, structure: Structure, speed: float) -> float:
+    """Where a passage at ``speed`` [m/s] ends by default [m]: :func:`passage_end` of the
+    bridge, or, on plain track, when the last wheel has left the modelled track."""
     if structure.bridge is not None:
-        return passage_end(vehicle, structure.x_bridge + structure.bridge.length)
+        return passage_end(vehicle, structure.x_bridge + structure.bridge.length, speed)
     return structure.length + float(vehicle.wheel_offsets[-1])
 
 
@@ -463,7 +468,7 @@ def simulate(
                 f"{s.surface.x_min:g}–{s.surface.x_max:g} m"
             )
     dt = st.step_length / speed
-    x_end = default_front_end(vehicle, s) if x_front_end is None else x_front_end
+    x_end = default_front_end(vehicle, s, speed) if x_front_end is None else x_front_end
     n_steps = max(1, math.ceil((x_end - x_front0) / st.step_length))
     k = st.contact.wheelset_stiffness(vehicle.static_wheel_loads)
     inv_k = np.where(np.isinf(k), 0.0, 1.0 / k)

@@ -64,7 +64,7 @@ def reference_simulate(
         raise ValueError("contact.kind = 'rigid': the reference supports 'hertz' and 'bilateral'")
     s = structure
     dt = step_length / speed
-    x_end = default_front_end(vehicle, s) if x_front_end is None else x_front_end
+    x_end = default_front_end(vehicle, s, speed) if x_front_end is None else x_front_end
     n_steps = max(1, math.ceil((x_end - x_front0) / step_length))
     a = newmark_constants(dt)
     ns, nv = s.n_dof, vehicle.n_dof

@@ -40,6 +40,7 @@ from solver.indices import (
     DELTA_Q_LIMIT_FILTERED,
     DELTA_Q_LIMIT_UNFILTERED,
     CarBodyAcceleration,
+    RunningSafetyIndices,
     TimeWindow,
     extraction_window,
     lowpass,
@@ -70,10 +71,13 @@ __all__ = [
     "InteractionStudy",
     "InteractionStudyResult",
     "PassageIndices",
+    "PassageWindows",
     "bridge_model",
     "critical_hslm_train",
     "default_study_speeds",
     "passage_indices",
+    "passage_running_safety",
+    "passage_windows",
     "plain_track_model",
     "profile_target",
     "run_interaction_study",
@@ -130,23 +134,33 @@ class PassageIndices:
     warnings: tuple[str, ...] = ()
 
 
-def passage_indices(
+@dataclass(frozen=True)
+class PassageWindows:
+    """The report's extraction windows of a passage (KTH report §3.1.4).
+
+    Attributes
+    ----------
+    wheels : tuple of (TimeWindow or None), length n_wheels
+        Window of each wheel: its carriage's; None for wheels of carriages not evaluated.
+    bodies : tuple of (TimeWindow or None), length n_carriages
+        Window of each car body.
+    wheel_carriage : tuple of int, length n_wheels
+        Carriage index of each evaluated wheel, -1 for the others.
+    """
+
+    wheels: tuple[TimeWindow | None, ...]
+    bodies: tuple[TimeWindow | None, ...]
+    wheel_carriage: tuple[int, ...]
+
+
+def passage_windows(
     result: InteractionResult,
     window_start: float,
     window_end: float,
     kinds: Sequence[str] = ("central",),
-) -> PassageIndices:
-    """Indices of a passage over the report's extraction windows.
-
-    Parameters
-    ----------
-    result : InteractionResult
-    window_start, window_end : float
-        Track positions of the bridge ends [m] (the same on plain track).
-    kinds : sequence of str
-        Carriage kinds evaluated (the report: the central articulated carriages); all
-        carriages when the train has none of these kinds.
-    """
+) -> PassageWindows:
+    """Extraction windows of the carriages of ``kinds`` (all carriages when the train has
+    none of them) over the track positions ``window_start``–``window_end`` [m]."""
     veh = result.vehicle
     cars = [i for i, c in enumerate(veh.carriages) if c.kind in kinds] or list(
         range(len(veh.carriages))
@@ -171,25 +185,56 @@ def passage_indices(
         for j in c.wheel_indices:
             windows[j] = w
             wheel_car[j] = i
+    return PassageWindows(tuple(windows), tuple(body_windows), tuple(wheel_car))
+
+
+def passage_running_safety(
+    result: InteractionResult,
+    window_start: float,
+    window_end: float,
+    kinds: Sequence[str] = ("central",),
+) -> RunningSafetyIndices:
+    """Running-safety and comfort indices of a passage over :func:`passage_windows`, with
+    the per-wheel and per-car-body values."""
+    win = passage_windows(result, window_start, window_end, kinds)
     ba = result.body_acceleration
-    body = CarBodyAcceleration(ba[:, 0], ba[:, 1], ba[:, 2])
-    idx = running_safety_indices(
+    return running_safety_indices(
         result.wheel_forces,
         result.static_wheel_loads,
         result.t,
         result.dt,
-        windows,
-        wheel_carriage=wheel_car,
-        car_body=body,
-        body_windows=body_windows,
+        win.wheels,
+        wheel_carriage=win.wheel_carriage,
+        car_body=CarBodyAcceleration(ba[:, 0], ba[:, 1], ba[:, 2]),
+        body_windows=win.bodies,
     )
+
+
+def passage_indices(
+    result: InteractionResult,
+    window_start: float,
+    window_end: float,
+    kinds: Sequence[str] = ("central",),
+) -> PassageIndices:
+    """Indices of a passage over the report's extraction windows.
+
+    Parameters
+    ----------
+    result : InteractionResult
+    window_start, window_end : float
+        Track positions of the bridge ends [m] (the same on plain track).
+    kinds : sequence of str
+        Carriage kinds evaluated (the report: the central articulated carriages); all
+        carriages when the train has none of these kinds.
+    """
+    idx = passage_running_safety(result, window_start, window_end, kinds)
     if result.deck_acceleration.shape[0]:
         da = float(np.max(np.abs(lowpass(result.deck_acceleration, result.dt, DECK_FILTER_CUTOFF))))
         du = float(np.max(np.abs(lowpass(result.deck_displacement, result.dt, DECK_FILTER_CUTOFF))))
     else:
         da = du = math.nan
     gov = idx.at_delta_q_filtered.carriage
-    warnings = tuple(result.warnings)
+    warnings = tuple(result.warnings) + idx.warnings
     step = result.speed * result.dt
     if idx.contact_loss_duration > 0 and step > CONVERGED_CONTACT_LOSS_STEP * (1 + 1e-9):
         warnings += (
@@ -476,7 +521,7 @@ def run_passage(
     indices and the step length used [m].
     """
     x0, x1 = window
-    x_end = passage_end(vehicle, x1)
+    x_end = passage_end(vehicle, x1, speed)
     res = simulate(model, vehicle, speed, profile, settings, x_front_end=x_end)
     ind = passage_indices(res, x0, x1)
     step = settings.step_length

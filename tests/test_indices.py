@@ -28,6 +28,7 @@ from solver.indices import (
     car_body_acceleration,
     contact_loss_intervals,
     extraction_window,
+    filter_settling_time,
     lowpass,
     lowpass_gain,
     max_contact_loss_duration,
@@ -87,6 +88,27 @@ def test_lowpass_handles_short_records_and_batches() -> None:
     np.testing.assert_allclose(out[0], lowpass(batch[0], DT), atol=1e-15)
     with pytest.raises(ValueError, match="cutoff = 600"):
         lowpass(batch, DT, cutoff=600.0)
+
+
+@pytest.mark.parametrize("dt", [1e-4, 3.5e-4, 1e-3])
+def test_filter_settling_time_bounds_the_influence_of_the_record_end(dt: float) -> None:
+    """Reference: the same record filtered whole and cut short. Before the settling time of
+    the end (exp(−σ τ) of the slowest Butterworth pole, σ = 2π f_c sin(π/2N)), the filtered
+    values of the short record differ from those of the long one by less than the tolerance
+    times the signal's magnitude; right at the end the difference is large (the odd-reflection
+    padding pins the filtered value to the raw one there), so the bound is not trivial."""
+    rng = np.random.default_rng(5)
+    n, extra = round(2.0 / dt), round(0.5 / dt)
+    x = np.cumsum(rng.standard_normal(n + extra)) + 50.0 * rng.standard_normal(n + extra)
+    short, whole = lowpass(x[:n], dt), lowpass(x, dt)[:n]
+    scale = float(np.max(np.abs(x[:n])))
+    for tol in (1e-2, 1e-3, 1e-4):
+        k = n - math.ceil(filter_settling_time(tolerance=tol) / dt)
+        assert np.max(np.abs(short[:k] - whole[:k])) < tol * scale
+    assert abs(short[-1] - whole[n - 1]) > 1e-2 * scale
+    assert filter_settling_time() == pytest.approx(
+        math.log(1e4) / (40 * math.pi * math.sin(math.pi / 8))
+    )
 
 
 # ============================================================================ unloading

@@ -328,8 +328,90 @@ def test_contact_loss_is_flagged_and_can_be_refined() -> None:
     ind, step = run_passage(red, veh, 400 / 3.6, p, refined, (140.0, 160.0))
     assert step == CONVERGED_CONTACT_LOSS_STEP
     fine = InteractionSettings(step_length=CONVERGED_CONTACT_LOSS_STEP)
-    end = passage_end(veh, 160.0)
+    end = passage_end(veh, 160.0, 400 / 3.6)
     ref = passage_indices(simulate(red, veh, 400 / 3.6, p, fine, x_front_end=end), 140.0, 160.0)
     assert ind.delta_q_filtered == pytest.approx(ref.delta_q_filtered, rel=1e-12)
     assert ind.contact_loss_duration == pytest.approx(ref.contact_loss_duration, rel=1e-12)
     assert not any("contact was lost" in w for w in ind.warnings)
+
+
+@pytest.fixture(scope="module")
+def full_train_models():  # type: ignore[no-untyped-def]
+    """HSLM-A1 with 400 m of plain slab track and with the 20 m bridge in 400 m of track."""
+    plain = reduce_structure(build_structure(None, SlabTrack(), track_length=400.0))
+    bs = build_structure(BRIDGE, SlabTrack(), track_length=400.0)
+    return V.hslm_a_vehicle(1), plain, reduce_structure(bs)
+
+
+@pytest.mark.parametrize(
+    ("case", "kmh", "quality", "j"),
+    [
+        ("plain", 384.0, LOWER_QUALITY, 3),  # once 0.965 at the default end, 0.110 extended
+        ("plain", 300.0, HIGHER_QUALITY, 0),
+        ("bridge", 320.0, LOWER_QUALITY, 1),
+    ],
+)
+def test_indices_do_not_depend_on_where_the_record_ends(
+    full_train_models,  # type: ignore[no-untyped-def]
+    case: str,
+    kmh: float,
+    quality: object,
+    j: int,
+) -> None:
+    """Invariance: the same passage simulated 60 m further gives the same indices of every
+    central carriage (≤ 1 %): the filtered ΔQ/Q0 per wheel, the unfiltered one, the
+    contact loss and the car-body acceleration per carriage, and the deck. Reference: the
+    longer record itself. Once the record ended with the last carriage's window, and the
+    filter's end padding pinned the filtered force to the raw one there (plain track,
+    384 km/h, realisation 3: 0.965 instead of 0.110)."""
+    from solver.irregularity import GERMAN_LOW, realisation
+    from solver.study import passage_running_safety, run_passage
+
+    veh, plain, bridge = full_train_models
+    model = plain if case == "plain" else bridge
+    s = model.structure
+    x0, x1 = (190.0, 210.0) if case == "plain" else (s.x_bridge, s.x_bridge + BRIDGE.length)
+    target = 200.0 if case == "plain" else profile_target(BRIDGE, s.x_bridge)
+    prof = realisation(GERMAN_LOW, quality, 2017, j, x_target=target, cut_length=400.0)  # type: ignore[arg-type]
+    v = kmh / 3.6
+    ind, _ = run_passage(model, veh, v, prof, InteractionSettings(), (x0, x1))
+    short = simulate(model, veh, v, prof, x_front_end=passage_end(veh, x1, v))
+    long = simulate(model, veh, v, prof, x_front_end=passage_end(veh, x1, v) + 60.0)
+    assert long.t[-1] > short.t[-1] + 0.5  # 60 m at ≤ 384 km/h
+    a, b = passage_running_safety(short, x0, x1), passage_running_safety(long, x0, x1)
+    used = ~np.isnan(b.per_wheel_delta_q_filtered)
+    assert used.sum() >= 36  # the wheelsets of the 18 central carriages
+    np.testing.assert_allclose(
+        a.per_wheel_delta_q_filtered[used], b.per_wheel_delta_q_filtered[used], rtol=0.01
+    )
+    np.testing.assert_allclose(
+        a.per_wheel_delta_q_unfiltered[used], b.per_wheel_delta_q_unfiltered[used], rtol=0.01
+    )
+    np.testing.assert_allclose(
+        a.per_wheel_contact_loss[used], b.per_wheel_contact_loss[used], rtol=0.01, atol=1e-5
+    )
+    body = ~np.isnan(b.per_body_car_body_acceleration)
+    np.testing.assert_allclose(
+        a.per_body_car_body_acceleration[body], b.per_body_car_body_acceleration[body], rtol=0.01
+    )
+    assert not a.warnings and not ind.warnings
+    assert ind.delta_q_filtered == pytest.approx(b.delta_q_filtered, rel=0.01)
+    pl = passage_indices(long, x0, x1)
+    if case == "bridge":
+        assert ind.deck_acceleration == pytest.approx(pl.deck_acceleration, rel=0.01)
+        assert ind.deck_displacement == pytest.approx(pl.deck_displacement, rel=0.01)
+
+
+def test_a_record_ending_with_a_window_is_flagged() -> None:
+    """A record that ends when the last carriage's window ends (the filter's settling time
+    cut off) carries a warning in the indices instead of a silently pinned value."""
+    red = reduce_structure(build_structure(None, SlabTrack(), track_length=300.0))
+    veh = V.carriage_10dof()
+    v = 300 / 3.6
+    end = passage_end(veh, 160.0, v)
+    from solver.indices import filter_settling_time
+
+    cut = simulate(red, veh, v, None, x_front_end=end - v * filter_settling_time())
+    assert any("settling time" in w for w in passage_indices(cut, 140.0, 160.0).warnings)
+    full = simulate(red, veh, v, None, x_front_end=end)
+    assert not any("settling time" in w for w in passage_indices(full, 140.0, 160.0).warnings)
