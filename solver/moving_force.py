@@ -27,7 +27,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
-import scipy.linalg as sla
 import scipy.signal as sig
 import scipy.sparse.linalg as spla
 from numpy.typing import ArrayLike, NDArray
@@ -183,6 +182,27 @@ class PassageHistory:
     acceleration: FloatArray
 
 
+def _phi_functions(z: NDArray[np.complex128], n: int) -> list[NDArray[np.complex128]]:
+    """``φ_1(z) … φ_n(z)`` of exponential integrators, ``φ_j(z) = Σ_m z^m / (m + j)!``.
+
+    ``φ_0 = e^z`` and ``φ_{j+1}(z) = (φ_j(z) − 1/j!) / z``; the recurrence loses digits for
+    small ``|z|``, so there the series is summed instead (30 terms: below 1e-30 for
+    ``|z| < 1``).
+    """
+    small = np.abs(z) < 1.0
+    zs = np.where(small, z, 0.0)
+    zl = np.where(small, 1.0, z)
+    out: list[NDArray[np.complex128]] = []
+    rec = np.exp(zl)
+    for j in range(1, n + 1):
+        rec = (rec - 1.0 / math.factorial(j - 1)) / zl
+        ser = np.zeros_like(z)
+        for m in range(29, -1, -1):  # Horner: Σ z^m / (m + j)!
+            ser = ser * zs + 1.0 / math.factorial(m + j)
+        out.append(np.where(small, ser, rec))
+    return out
+
+
 def hold_matrices(
     omega: FloatArray, zeta: FloatArray, h: FloatArray
 ) -> tuple[FloatArray, FloatArray]:
@@ -193,14 +213,18 @@ def hold_matrices(
 
         s_{n+1} = Phi s_n + W[0] F_n + W[1] h F'_n + W[2] F_{n+1} + W[3] h F'_{n+1}
 
-    holds exactly. The integrals ``J_k = ∫_0^h e^{A(h-τ)} B τ^k/k! dτ`` are read off the
-    matrix exponential of the state matrix augmented with a chain of polynomial inputs
-    (Van Loan's method).
+    holds exactly. In closed form (no matrix exponential): with the poles
+    ``λ = −ζω + iω_d``, ``ω_d = ω √(1 − ζ²)``, the impulse response is ``g(t) = Im e^{λt} /
+    ω_d``; ``Phi = [[g' + 2ζω g, g], [−ω² g, g']](h)``, and the responses to the polynomial
+    inputs ``τ^k / k!`` are ``J_k = ∫_0^h [g, g'](s) (h − s)^k / k! ds = Im([1, λ] h^{k+1}
+    φ_{k+1}(λh)) / ω_d`` with the φ-functions of exponential integrators
+    (:func:`_phi_functions`). tests/test_moving_force.py compares it with Van Loan's matrix
+    exponential of the augmented state matrix.
 
     Parameters
     ----------
     omega, zeta : ndarray, shape (n_modes,)
-        Circular frequency [rad/s] and damping ratio [-] of each mode.
+        Circular frequency [rad/s] (> 0) and damping ratio [-] (0 ≤ ζ < 1) of each mode.
     h : ndarray, shape (n_speeds,)
         Time step of each speed [s].
 
@@ -209,24 +233,30 @@ def hold_matrices(
     Phi : ndarray, shape (n_speeds, n_modes, 2, 2)
     W : ndarray, shape (n_speeds, n_modes, 4, 2)
     """
-    n_s, n_m = h.shape[0], omega.shape[0]
-    A = np.zeros((n_s, n_m, 6, 6))
-    A[..., 0, 1] = 1.0
-    A[..., 1, 0] = -(omega**2)
-    A[..., 1, 1] = -2.0 * zeta * omega
-    A[..., 1, 2] = 1.0  # the load enters the velocity equation ...
-    A[..., 2, 3] = 1.0  # ... as the first of a chain of polynomial inputs
-    A[..., 3, 4] = 1.0
-    A[..., 4, 5] = 1.0
-    hh = h[:, None, None, None]
-    E = sla.expm((A * hh).reshape(-1, 6, 6)).reshape(n_s, n_m, 6, 6)
-    Phi = E[..., :2, :2]
-    J = [E[..., :2, 2 + k] for k in range(4)]  # (n_s, n_m, 2) each
-    hb = h[:, None, None]
+    w = np.asarray(omega, dtype=np.float64)[None, :]
+    zt = np.asarray(zeta, dtype=np.float64)[None, :]
+    hb = np.asarray(h, dtype=np.float64)[:, None]
+    wd = w * np.sqrt(1.0 - zt * zt)
+    lam = -zt * w + 1j * wd
+    z = lam * hb
+    e = np.exp(z)
+    g, gd = e.imag / wd, (lam * e).imag / wd
+    n_s, n_m = hb.shape[0], w.shape[1]
+    Phi = np.empty((n_s, n_m, 2, 2))
+    Phi[..., 0, 0] = gd + 2.0 * zt * w * g
+    Phi[..., 0, 1] = g
+    Phi[..., 1, 0] = -(w**2) * g
+    Phi[..., 1, 1] = gd
+    phis = _phi_functions(z, 4)
+    J = []
+    for k in range(4):
+        c = hb ** (k + 1) * phis[k]
+        J.append(np.stack((c.imag / wd, (lam * c).imag / wd), axis=-1))  # (n_s, n_m, 2)
+    hh = hb[..., None]
     # F(τ) = c0 + c1 τ + c2 τ² + c3 τ³ from the Hermite data; response J0 c0 + J1 c1
     # + 2 J2 c2 + 6 J3 c3 with c0 = F_n, c1 = F'_n, c2 = (3 (F1 - F0)/h - 2 F'_0 - F'_1)/h
     # and c3 = (2 (F0 - F1)/h + F'_0 + F'_1)/h²
-    j0, j1, j2, j3 = J[0], J[1] / hb, 2.0 * J[2] / hb**2, 6.0 * J[3] / hb**3
+    j0, j1, j2, j3 = J[0], J[1] / hh, 2.0 * J[2] / hh**2, 6.0 * J[3] / hh**3
     W = np.stack(
         (
             j0 - 3.0 * j2 + 2.0 * j3,  # F_n

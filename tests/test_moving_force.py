@@ -226,6 +226,62 @@ def test_hold_recurrence_is_fourth_order_for_a_smooth_load() -> None:
     assert np.all((orders > 3.5) & (orders < 4.5)), orders  # measured 4.05, 3.99, 4.00
 
 
+def _quadrature_hold(w: float, z: float, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """Phi from the free-vibration closed form, and the polynomial-input responses
+    ``J_k = ∫_0^h [g, g'](s) (h − s)^k / k! ds`` by adaptive quadrature of the impulse
+    response ``g(s) = e^{−ζωs} sin(ω_d s) / ω_d``."""
+    from scipy.integrate import quad
+
+    wd = w * math.sqrt(1 - z * z)
+
+    def g(s: float) -> float:
+        return math.exp(-z * w * s) * math.sin(wd * s) / wd
+
+    def gd(s: float) -> float:
+        return math.exp(-z * w * s) * (math.cos(wd * s) - z * w / wd * math.sin(wd * s))
+
+    Phi = np.array([[gd(h) + 2 * z * w * g(h), g(h)], [-(w**2) * g(h), gd(h)]])
+    J = np.array(
+        [
+            [
+                quad(
+                    lambda s, f=f, k=k: f(s) * (h - s) ** k / math.factorial(k),
+                    0,
+                    h,
+                    epsabs=0,
+                    epsrel=1e-10,
+                    limit=200,
+                )[0]
+                for f in (g, gd)
+            ]
+            for k in range(4)
+        ]
+    )
+    return Phi, J
+
+
+@pytest.mark.parametrize("wh", [1e-4, 1e-2, 0.3, 0.99, 1.01, 3.0, 20.0])
+@pytest.mark.parametrize("z", [0.0, 0.005, 0.05, 0.3])
+def test_closed_form_hold_matrices_equal_the_quadrature_of_the_impulse_response(
+    wh: float, z: float
+) -> None:
+    """Reference: adaptive quadrature (scipy.integrate.quad) of the convolution integrals of
+    the closed-form impulse response, a second method. The closed form agrees to 1e-9 of
+    each entry's scale from tiny steps (ωh = 1e-4, where the recurrence of the φ-functions
+    would cancel) to coarse ones, on both sides of the series/recurrence switch at
+    |λh| = 1. (Van Loan's matrix exponential, used before, is off by up to 1e-7 in J at
+    ωh = 0.01 against a 50-digit evaluation; the closed form by 3e-16.)"""
+    w = 2 * math.pi * 7.3
+    h = wh / w
+    Phi, W = (a[0, 0] for a in hold_matrices(np.array([w]), np.array([z]), np.array([h])))
+    Phi_ref, J = _quadrature_hold(w, z, h)
+    np.testing.assert_allclose(Phi, Phi_ref, rtol=1e-12, atol=1e-15)
+    j0, j1, j2, j3 = J[0], J[1] / h, 2 * J[2] / h**2, 6 * J[3] / h**3
+    W_ref = np.stack((j0 - 3 * j2 + 2 * j3, j1 - 2 * j2 + j3, 3 * j2 - 2 * j3, -j2 + j3))
+    scale = np.abs(np.stack((j0, j1, j2, j3))).max(axis=0)
+    assert np.all(np.abs(W - W_ref) <= 1e-9 * scale), np.abs(W - W_ref) / scale
+
+
 def test_hold_matrices_reproduce_the_free_decay() -> None:
     """Phi is the exact free-vibration transition: q(h) from q(0) = 1, q'(0) = 0 equals
     e^{-ζωh}(cos ω_d h + ζω/ω_d sin ω_d h); a constant unit load has the static fixed point
