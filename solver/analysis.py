@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
 
+from solver._threads import single_threaded_blas
 from solver.bridge import Bridge
 from solver.eurocode.checks import (
     CheckResult,
@@ -265,6 +266,7 @@ def _warnings(inp: EurocodeCheckInput, basis: ModalBasis) -> list[str]:
     return out
 
 
+@single_threaded_blas
 def run_eurocode_check(
     inp: EurocodeCheckInput,
     basis: ModalBasis | None = None,

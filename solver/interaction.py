@@ -42,6 +42,7 @@ from solver._interaction_kernel import (
     run_kernel,
     truncated_columns,
 )
+from solver._threads import single_threaded_blas
 from solver.contact import ContactLaw
 from solver.indices import car_body_acceleration, filter_settling_time
 from solver.newmark import AVERAGE_ACCELERATION, NewmarkScheme
@@ -178,6 +179,7 @@ class ReducedStructure:
         return int(self.K.shape[0])
 
 
+@single_threaded_blas
 def reduce_structure(
     structure: Structure, f_cut: float = 400.0, residual_flexibility: bool = True
 ) -> ReducedStructure:
@@ -426,6 +428,7 @@ def body_points(vehicle: VehicleModel, bounce: FloatArray, pitch: FloatArray) ->
     return np.stack([b.centre, b.front, b.rear], axis=1)
 
 
+@single_threaded_blas
 def simulate(
     reduced: ReducedStructure,
     vehicle: VehicleModel,

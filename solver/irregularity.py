@@ -50,6 +50,7 @@ __all__ = [
     "GERMAN_OMEGA_PROVENANCE",
     "HIGHER_QUALITY",
     "LOWER_QUALITY",
+    "PROFILE_STEP",
     "TRACK_QUALITIES",
     "TRACK_QUALITIES_PROVENANCE",
     "BandStatistics",
@@ -78,6 +79,13 @@ TWO_PI = 2.0 * math.pi
 _REL = 1e-9
 """Relative tolerance for band edges, grid checks and range checks."""
 _MM = 1.0e-3
+
+PROFILE_STEP = 0.05
+"""Sampling step of synthesised profiles [m]. The wheels read the profile by linear
+interpolation between samples; at 0.05 m that misses at most 1.2 % of a 1 m wave's
+amplitude (h² k² / 8), while 0.25 m missed 31 % and raised the unfiltered ΔQ/Q0 by about
+3 % (docs/interaction-data.md). The spectral lines and phases do not depend on the step
+(every line lies below both Nyquist limits), so a finer step samples the same profile."""
 """Metres in one millimetre (CSV files with an ``r_mm`` column only)."""
 
 # ============================================================================ bands
@@ -746,7 +754,7 @@ def candidate(
     seed: int,
     index: int,
     sample_length: float = 800.0,
-    dx: float = 0.25,
+    dx: float = PROFILE_STEP,
     wavelength_min: float = 1.0,
     wavelength_max: float = 150.0,
 ) -> Profile:
@@ -785,7 +793,7 @@ def worst_of(
     seed: int,
     n_samples: int = 1000,
     sample_length: float = 800.0,
-    dx: float = 0.25,
+    dx: float = PROFILE_STEP,
     wavelength_min: float = 1.0,
     wavelength_max: float = 150.0,
     batch_size: int = 200,
@@ -913,7 +921,7 @@ def realisations(
     cut_length: float = 400.0,
     n_samples: int = 1000,
     sample_length: float = 800.0,
-    dx: float = 0.25,
+    dx: float = PROFILE_STEP,
     wavelength_min: float = 1.0,
     wavelength_max: float = 150.0,
 ) -> tuple[Profile, ...]:
@@ -971,7 +979,7 @@ def realisation(
     cut_length: float = 400.0,
     n_samples: int = 1000,
     sample_length: float = 800.0,
-    dx: float = 0.25,
+    dx: float = PROFILE_STEP,
     wavelength_min: float = 1.0,
     wavelength_max: float = 150.0,
     of: int | None = None,

@@ -17,6 +17,7 @@ import scipy.linalg as sla
 import scipy.sparse.linalg as spla
 from numpy.typing import ArrayLike, NDArray
 
+from solver._threads import single_threaded_blas
 from solver.bridge import Bridge, BridgeMesh, mesh_bridge
 
 FloatArray = NDArray[np.float64]
@@ -121,6 +122,7 @@ def _eigen(mesh: BridgeMesh, k: int) -> tuple[FloatArray, FloatArray]:
     return np.asarray(w2[order]), np.asarray(v[:, order])
 
 
+@single_threaded_blas
 def compute_modes(
     bridge: Bridge | BridgeMesh,
     f_max: float | None = None,

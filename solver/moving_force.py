@@ -238,7 +238,7 @@ def hold_matrices(
     hb = np.asarray(h, dtype=np.float64)[:, None]
     wd = w * np.sqrt(1.0 - zt * zt)
     lam = -zt * w + 1j * wd
-    z = lam * hb
+    z = np.asarray(lam * hb, dtype=np.complex128)
     e = np.exp(z)
     g, gd = e.imag / wd, (lam * e).imag / wd
     n_s, n_m = hb.shape[0], w.shape[1]

@@ -37,18 +37,17 @@ import os
 import socket
 import time
 import traceback
-from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
-from contextlib import contextmanager
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
 
-import numba
 import numpy as np
 import pandas as pd
 
+from solver._threads import one_thread
 from solver.analysis import EurocodeCheckInput, run_eurocode_check
 from solver.bridge import Bridge
 from solver.eurocode.checks import CheckResult
@@ -115,6 +114,14 @@ SECTION_KINDS = ("slab", "beam", "composite", "direct")
 HSLM_A = tuple(f"HSLM-A{i}" for i in range(1, 11))
 
 
+RESULTS_VERSION = 2
+"""What a study case computes, beyond its own inputs: part of every case id, so that a
+results table written by an earlier solver is not resumed with rows the current one would
+compute differently. 2: interaction passages run on for the filter's settling time past the
+last window and read profiles sampled at 0.05 m; sizing searches from the stiff side with
+the Figure 6.10 floor."""
+
+
 def _default_speeds() -> tuple[float, ...]:
     """144 km/h to 1.2 × 320 km/h = 384 km/h in 5 km/h steps [m/s]."""
     return tuple(kmh_to_ms(float(v)) for v in np.arange(144.0, 384.0 + 1e-9, 5.0))
@@ -154,6 +161,10 @@ class BridgeVariant:
         ``"direct"`` variant.
     label : str
         Name of a direct section, used in tables.
+    non_structural_mass : float
+        Mass per length added to the section's structure and track [kg/m]: edge beams,
+        parapets, cable troughs, noise barriers, waterproofing. The report's sections carry
+        none (docs/sections.md); default 0.
     """
 
     kind: str
@@ -167,8 +178,14 @@ class BridgeVariant:
     EI: float | None = None
     mass: float | None = None
     label: str = ""
+    non_structural_mass: float = 0.0
 
     def __post_init__(self) -> None:
+        if not (self.non_structural_mass >= 0 and math.isfinite(self.non_structural_mass)):
+            raise ValueError(
+                f"non_structural_mass = {self.non_structural_mass!r}: expected a mass per "
+                "length ≥ 0 [kg/m]"
+            )
         if self.kind not in SECTION_KINDS:
             raise ValueError(f"bridge kind = {self.kind!r}: expected one of {SECTION_KINDS}")
         if not (self.span > 0 and math.isfinite(self.span)):
@@ -227,7 +244,7 @@ class BridgeVariant:
         return Bridge.uniform(
             [L] * self.n_spans,
             p.EI,
-            p.mass,
+            p.mass + self.non_structural_mass,
             zeta_table_6_6(self.damping_material, L),
             continuous=self.continuous,
             name=self.describe(height),
@@ -247,7 +264,12 @@ class BridgeVariant:
             sec = f"{self.label or 'direct'} (EI {self.EI:.4g} N m², m {self.mass:.4g} kg/m)"
         else:
             sec = f"h = {h:.3f} m" if h is not None else "h sized"
-        return f"{self.kind}, {spans}, {sec}, {self.tracks} {self.track} track(s)"
+        extra = (
+            f", + {self.non_structural_mass:g} kg/m non-structural"
+            if self.non_structural_mass
+            else ""
+        )
+        return f"{self.kind}, {spans}, {sec}, {self.tracks} {self.track} track(s){extra}"
 
     def key(self) -> dict[str, object]:
         """The parameters that identify the variant (for ids)."""
@@ -504,7 +526,8 @@ class StudyCase:
 
     @property
     def id(self) -> str:
-        """Stable id from everything that determines the result."""
+        """Stable id from everything that determines the result, and the
+        :data:`RESULTS_VERSION` of the solver."""
         opts = self.options
         extra: object = None
         if self.stage == "interaction":
@@ -516,7 +539,9 @@ class StudyCase:
             )
         elif self.stage == "eurocode":
             opts = dataclasses.replace(opts, trains=("HSLM-A1",))
-        digest = _digest([self.stage, self.variant, self.height, self.params, opts, extra])
+        digest = _digest(
+            [RESULTS_VERSION, self.stage, self.variant, self.height, self.params, opts, extra]
+        )
         return f"{self.stage[:2]}-{digest}"
 
     @property
@@ -657,9 +682,14 @@ def _run_sizing(case: StudyCase) -> dict[str, object]:
     v = case.variant
     inp = eurocode.check_input(v.bridge(1.0), eurocode.trains, v.track)
     res = size_section(v.bridge, inp, sizing)
+    band = res.frequency_band
     out: dict[str, object] = {
         "sized_height_m": res.height,
-        "n0_hz": float(res.check.basis.frequencies[0]),
+        "n0_hz": res.n0,
+        "n0_lower_hz": math.nan if band.n0_lower is None else band.n0_lower,
+        "n0_upper_hz": math.nan if band.n0_upper is None else band.n0_upper,
+        "n0_in_band": "" if band.within is None else ("yes" if band.within else "no"),
+        "search": res.search,
         "governing_check": res.governing.name,
         "governing_utilisation": res.governing.utilisation,
         "governing_train": res.governing.train or "",
@@ -758,18 +788,6 @@ def case_columns(case: StudyCase) -> dict[str, object]:
     }
 
 
-@contextmanager
-def _one_thread() -> Iterator[None]:
-    """Run compiled kernels on one thread: executors parallelise over cases, and a case
-    gives the same numbers whatever the number of threads."""
-    before = numba.get_num_threads()
-    numba.set_num_threads(1)
-    try:
-        yield
-    finally:
-        numba.set_num_threads(before)
-
-
 def execute_case(case: StudyCase) -> dict[str, object]:
     """Run one case and return its row; an error becomes the row's ``error`` (never raises).
 
@@ -777,7 +795,7 @@ def execute_case(case: StudyCase) -> dict[str, object]:
     t0 = time.perf_counter()
     row = case_columns(case)
     try:
-        with _one_thread():
+        with one_thread():
             row.update(_RUNNERS[case.stage](case))
         row["status"], row["error"] = STATUS_DONE, ""
     except Exception as exc:  # a failing case is recorded and does not stop the others
@@ -1102,6 +1120,7 @@ def summarise(cases: pd.DataFrame, study: ParametricStudy) -> pd.DataFrame:
         if not s.empty:
             height = float(s.iloc[0]["sized_height_m"])
             base["sizing_governing"] = s.iloc[0]["governing_check"]
+            base["n0_in_band"] = s.iloc[0].get("n0_in_band", "")
         base["height_m"] = math.nan if height is None else height
         base["bridge"] = b.describe(height)
         e = eu[eu["bridge_id"] == b.id]

@@ -141,9 +141,7 @@ class ResultsStore:
     ) -> pd.DataFrame:
         """The stored rows (all, those of one ``stage``, and/or those of ``case_ids``)."""
         where, args = ("", ()) if stage is None else (" WHERE stage = ?", (stage,))
-        df = pd.read_sql_query(
-            f"SELECT * FROM cases{where} ORDER BY rowid", self._con, params=args
-        )
+        df = pd.read_sql_query(f"SELECT * FROM cases{where} ORDER BY rowid", self._con, params=args)
         for _, name, kind, *_rest in self._con.execute("PRAGMA table_info(cases)"):
             if kind == "REAL" and name in df:
                 df[name] = pd.to_numeric(df[name], errors="coerce").astype(float)

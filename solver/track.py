@@ -40,6 +40,7 @@ import numpy.typing as npt
 import scipy.linalg as sla
 import scipy.sparse as sp
 
+from solver._threads import single_threaded_blas
 from solver._validate import non_negative, positive
 from solver.beam import beam_consistent_mass, beam_stiffness, hermite_shape
 from solver.bridge import Bridge
@@ -398,6 +399,7 @@ def _bridge_pads(x0: float, span: float, spacing: float) -> list[float]:
     return [x0 + (i + 0.5) * s for i in range(n)]
 
 
+@single_threaded_blas
 def build_structure(
     bridge: Bridge | None,
     track: SlabTrack | BallastedTrack | None = SlabTrack(),

@@ -188,13 +188,28 @@ def test_time_step_convergence_is_second_order(short_case) -> None:  # type: ign
 
 
 def test_contact_stiffness_from_hertz() -> None:
-    """Reference: hand calculation of the linearised Hertz law, k = 3 F0^{1/3} / (2 G)
-    with G = 4.57e-8 R^-0.149 (R = 0.46 m, F0 = 85 kN): 1.29e9 N/m per wheel."""
+    """References: hand calculations of the linearised Hertz law at F0 = 85 kN.
+    Classical (report eqs. 2.3–2.4, the default): C_H = 2 E (R_w R_r)^{1/4} / (3 (1 − ν²))
+    with E = 210 GPa, ν = 0.3, R_w = 0.46 m, R_r = 0.30 m, and k = dF/dδ at F0 by a central
+    difference of F = C_H δ^{3/2}: 1.36e9 N/m per wheel. Empirical: k = 3 F0^{1/3} / (2 G),
+    G = 4.57e-8 R^-0.149: 1.29e9 N/m, 5.5 % softer."""
+    C = 2 * 210e9 * (0.46 * 0.30) ** 0.25 / (3 * (1 - 0.3**2))
+    d0 = (85e3 / C) ** (2 / 3)
+    h = 1e-4 * d0
+    k_fd = C * ((d0 + h) ** 1.5 - (d0 - h) ** 1.5) / (2 * h)
+    assert hertz_stiffness(85e3, 0.46) == pytest.approx(k_fd, rel=1e-7)
+    assert hertz_stiffness(85e3, 0.46) == pytest.approx(1.36e9, rel=0.01)
     G = 4.57e-8 * 0.46**-0.149
-    assert hertz_stiffness(85e3, 0.46) == pytest.approx(1.5 * 85e3 ** (1 / 3) / G)
-    assert hertz_stiffness(85e3, 0.46) == pytest.approx(1.29e9, rel=0.01)
+    k_emp = hertz_stiffness(85e3, 0.46, form="empirical")
+    assert k_emp == pytest.approx(1.5 * 85e3 ** (1 / 3) / G)
+    assert k_emp == pytest.approx(1.29e9, rel=0.01)
+    assert k_emp / hertz_stiffness(85e3) == pytest.approx(1 - 0.055, abs=0.002)
     law = ContactLaw()
     assert law.wheelset_stiffness([170e3])[0] == pytest.approx(2 * hertz_stiffness(85e3))
+    emp = ContactLaw(hertz="empirical")
+    assert emp.wheelset_stiffness([170e3])[0] == pytest.approx(2 * k_emp)
+    with pytest.raises(ValueError, match=r"contact\.hertz"):
+        ContactLaw(hertz="Hertz")
 
 
 def test_bad_inputs_are_named() -> None:

@@ -34,6 +34,7 @@ from solver.irregularity import (
     GERMAN_LOW_A,
     HIGHER_QUALITY,
     LOWER_QUALITY,
+    PROFILE_STEP,
     TRACK_QUALITIES,
     GermanPSD,
     Profile,
@@ -242,7 +243,7 @@ def test_worst_of_returns_the_largest_deviation_among_all_candidates() -> None:
             np.max(
                 np.abs(
                     scale_to_quality(
-                        synthesise(GERMAN_LOW, 800.0, 0.25, spawned_rng(seed, i, n)),
+                        synthesise(GERMAN_LOW, 800.0, PROFILE_STEP, spawned_rng(seed, i, n)),
                         LOWER_QUALITY,
                     ).r
                 )
@@ -260,8 +261,8 @@ def test_worst_of_returns_the_largest_deviation_among_all_candidates() -> None:
 
 
 def test_worst_of_is_fast() -> None:
-    """Report sizes (1000 samples of 800 m at dx = 0.25 m) in well under a few seconds
-    (≈ 0.1 s measured; the bound leaves room for slow CI machines)."""
+    """Report sizes (1000 samples of 800 m at dx = 0.05 m) in well under a few seconds
+    (≈ 0.3 s measured; the bound leaves room for slow CI machines)."""
     t0 = time.perf_counter()
     worst_of(GERMAN_LOW, LOWER_QUALITY, 1)
     assert time.perf_counter() - t0 < 3.0
@@ -276,9 +277,9 @@ def test_placement_puts_the_largest_deviation_at_the_target() -> None:
     w = worst_of(GERMAN_LOW, LOWER_QUALITY, 21, n_samples=50)
     for x_target in (210.0, 123.4):
         p = place_on_bridge(w, x_target=x_target)
-        assert p.x[0] == 0.0 and p.x[-1] == pytest.approx(400.0) and p.dx == 0.25
+        assert p.x[0] == 0.0 and p.x[-1] == pytest.approx(400.0) and p.dx == PROFILE_STEP
         i = int(np.argmax(np.abs(p.r)))
-        assert abs(p.x[i] - x_target) <= 0.25
+        assert abs(p.x[i] - x_target) <= PROFILE_STEP
         assert np.max(np.abs(p.r)) == np.max(np.abs(w.r))
         assert p.seed == 21 and "cut" in p.source
 

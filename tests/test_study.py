@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -415,3 +416,39 @@ def test_a_record_ending_with_a_window_is_flagged() -> None:
     assert any("settling time" in w for w in passage_indices(cut, 140.0, 160.0).warnings)
     full = simulate(red, veh, v, None, x_front_end=end)
     assert not any("settling time" in w for w in passage_indices(full, 140.0, 160.0).warnings)
+
+
+_THREADS_SCRIPT = """
+import json
+from solver import vehicle as V
+from solver.bridge import Bridge
+from solver.interaction import reduce_structure, simulate
+from solver.irregularity import GERMAN_LOW, LOWER_QUALITY, realisation
+from solver.study import passage_indices
+from solver.track import SlabTrack, build_structure
+bridge = Bridge.uniform([20.0], EI=2.4317e10, mass=15000.0, damping=0.01)
+s = build_structure(bridge, SlabTrack(), track_length=320.0)
+red = reduce_structure(s)
+p = realisation(GERMAN_LOW, LOWER_QUALITY, 3, 0, x_target=160.0, cut_length=320.0)
+res = simulate(red, V.carriage_10dof(), 300 / 3.6, p)
+i = passage_indices(res, s.x_bridge, s.x_bridge + 20.0)
+print(json.dumps([i.delta_q_filtered, i.car_body_acceleration, i.deck_acceleration,
+                  float(red.frequencies.sum()), float(abs(s.C).sum())]))
+"""
+
+
+def test_results_do_not_depend_on_the_number_of_blas_threads() -> None:
+    """Invariance: the same passage with one and with two BLAS threads (the environment's
+    OPENBLAS_NUM_THREADS) gives the same numbers to round-off: the model is built and reduced
+    with one BLAS thread whatever the environment (solver._threads). Once the bridge
+    damping and the Craig–Bampton modes differed in the last digits, and the car body by
+    1e-8."""
+    out = []
+    for n in ("1", "2"):
+        env = {**os.environ, "OPENBLAS_NUM_THREADS": n, "OMP_NUM_THREADS": n}
+        run = subprocess.run(
+            [sys.executable, "-c", _THREADS_SCRIPT], capture_output=True, text=True, env=env
+        )
+        assert run.returncode == 0, run.stderr
+        out.append(json.loads(run.stdout))
+    np.testing.assert_allclose(out[0], out[1], rtol=1e-13)

@@ -38,7 +38,7 @@ import numpy as np
 
 from solver.analysis import EurocodeCheckInput
 from solver.bridge import Bridge, Segment, Span, Support
-from solver.contact import CONTACT_KINDS, ContactLaw
+from solver.contact import CONTACT_KINDS, HERTZ_FORMS, ContactLaw
 from solver.eurocode.en1990_a2 import (
     COMFORT_LEVELS,
     FIGURE_A2_3_DEFAULT,
@@ -88,6 +88,7 @@ _KEYS: dict[str, set[str]] = {
         "step_length",
         "f_cut",
         "contact",
+        "hertz",
         "references",
         "workers",
         "pad_stiffness_MN_per_m",
@@ -801,6 +802,7 @@ class _Reader:
             f"{w} pad_stiffness_MN_per_m", t.get("pad_stiffness_MN_per_m", 45.0), "MN/m"
         )
         contact = self.choice(f"{w} contact", t.get("contact"), CONTACT_KINDS, "hertz")
+        hertz = self.choice(f"{w} hertz", t.get("hertz"), HERTZ_FORMS, "classical")
         refs = self.boolean(f"{w} references", t.get("references"), True)
         refine = self.boolean(f"{w} refine_contact_loss", t.get("refine_contact_loss"), False)
         if length is None or step_l is None or f_cut is None or kp is None:
@@ -816,7 +818,7 @@ class _Reader:
             settings=InteractionSettings(
                 step_length=step_l,
                 f_cut=f_cut,
-                contact=ContactLaw(contact),
+                contact=ContactLaw(contact, hertz=hertz),
                 refine_contact_loss=refine,
             ),
             references=refs,

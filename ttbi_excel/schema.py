@@ -2613,6 +2613,7 @@ STUDY_SUMMARY_COLUMNS: tuple[StudyColumn, ...] = (
     StudyColumn("sized", "Sized"),
     StudyColumn("sizing_governing", "Sizing governed by", width=22.0),
     StudyColumn("n0_hz", "n0 [Hz]", number_format="0.00"),
+    StudyColumn("n0_in_band", "n0 in Figure 6.10 band"),
     StudyColumn("governing_check", "Governing check", width=22.0),
     StudyColumn("utilisation", "Utilisation [-]", number_format="0.000"),
     StudyColumn("critical_train", "Critical train"),

@@ -48,7 +48,7 @@ from solver.parametric import (
     ParametricStudy,
     default_results_path,
 )
-from solver.sizing import CRITERIA, DEFAULT_CRITERIA, SizingOptions
+from solver.sizing import CRITERIA, DEFAULT_CRITERIA, SEARCHES, SizingOptions
 from solver.trains import train_names, trains_by_name
 from solver.units import kmh_to_ms
 from ttbi_excel.casefile import _Reader, read_toml
@@ -68,11 +68,20 @@ _KEYS: dict[str, set[str]] = {
         "track",
         "material",
         "continuous",
+        "non_structural_mass",
         "direct",
     },
     "direct": {"name", "EI", "mass"},
     "analysis": {"enabled", "trains", "speed_kmh", "line_speed_kmh", "comfort", "points_per_span"},
-    "sizing": {"criteria", "height_min", "height_max", "scan_ratio", "tolerance"},
+    "sizing": {
+        "criteria",
+        "height_min",
+        "height_max",
+        "scan_ratio",
+        "tolerance",
+        "search",
+        "below_band",
+    },
     "run": {"executor", "workers", "scheduler", "results", "retry_failed"},
 }
 _REPORT_KINDS = ("slab", "beam", "composite")
@@ -179,11 +188,15 @@ class _StudyReader(_Reader):
             self.p.add(f"{w} material", material, "one of " + ", ".join(_MATERIALS))
             material = None
         continuous = self.boolean(f"{w} continuous", b.get("continuous"), True)
+        nsm = self.number(
+            f"{w} non_structural_mass", b.get("non_structural_mass", 0.0), "kg/m", lo_open=False
+        )
         common: dict[str, Any] = {
             "tracks": tracks,
             "track": track,
             "material": material.strip().lower() if isinstance(material, str) else None,
             "continuous": continuous,
+            "non_structural_mass": 0.0 if nsm is None else nsm,
         }
         out: list[BridgeVariant] = []
         hs: list[float | None] = [None] if heights is None else list(heights)
@@ -273,12 +286,14 @@ class _StudyReader(_Reader):
         hi = self.number(f"{w} height_max", s.get("height_max", 6.0), "m")
         ratio = self.number(f"{w} scan_ratio", s.get("scan_ratio", 1.1), "-", 1.0, 2.0)
         tol = self.number(f"{w} tolerance", s.get("tolerance", 0.005), "-", 0.0, 0.04)
+        search = self.choice(f"{w} search", s.get("search"), SEARCHES, "stiff-side")
+        below = self.boolean(f"{w} below_band", s.get("below_band"), False)
         if lo is None or hi is None or ratio is None or tol is None:
             return None
         if hi <= lo:
             self.p.add(f"{w} height_max", hi, f"a height above height_min = {lo:g} [m]")
             return None
-        return SizingOptions(tuple(crit), lo, hi, ratio, tol)
+        return SizingOptions(tuple(crit), lo, hi, ratio, tol, below_band=below, search=search)
 
     def interaction_options(self) -> InteractionOptions | None:
         inter = self.interaction()

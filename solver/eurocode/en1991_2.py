@@ -32,6 +32,7 @@ __all__ = [
     "ALPHA_VALUES",
     "ALPHA_VALUES_PROVENANCE",
     "ANNEX_C",
+    "CLAUSE_FIGURE_6_10",
     "DELTA_ZETA_FIGURE_6_15",
     "FIGURE_6_9_CRITERIA",
     "K_TABLE_6_2",
@@ -546,6 +547,8 @@ class LoadModel71:
 
 # =========================================================================== n0 limits
 
+CLAUSE_FIGURE_6_10 = "EN 1991-2 6.4.4, Figure 6.10"
+
 N0_L_MIN = 4.0
 """Lower end of the span range of EN 1991-2 Figure 6.10 [m] (believed range 4–100 m)."""
 
@@ -559,7 +562,7 @@ N0_LIMITS_PROVENANCE = Provenance(
         "French check table 'act-freq-ferro'; Rust test; NTC18 module (its −0.902 exponent is "
         "a bug)"
     ),
-    clause="EN 1991-2 6.4.4, Figure 6.10",
+    clause=CLAUSE_FIGURE_6_10,
     note="range 4 m ≤ L ≤ 100 m is believed, not verified",
 )
 
