@@ -76,7 +76,9 @@ from solver.store import STATUS_DONE, STATUS_FAILED, ResultsStore
 from solver.study import (
     InteractionStudyResult,
     bridge_model,
+    check_track_length,
     default_study_speeds,
+    default_track_length,
     plain_track_model,
     profile_target,
     run_passage,
@@ -412,15 +414,11 @@ class InteractionOptions:
             )
 
     def length_for(self, bridge: Bridge) -> float:
-        """Track length for ``bridge`` [m]."""
-        need = bridge.length + 300.0
+        """Track length for ``bridge`` [m] (:func:`solver.study.default_track_length` unless
+        given)."""
         if self.track_length is None:
-            return max(400.0, need)
-        if self.track_length < need - 1e-9:
-            raise ValueError(
-                f"interaction.track_length = {self.track_length:g} m: expected at least the "
-                f"bridge length + 2 × 150 m = {need:g} m"
-            )
+            return default_track_length(bridge)
+        check_track_length(bridge, self.track_length, "interaction.track_length")
         return float(self.track_length)
 
 

@@ -67,14 +67,18 @@ from solver.units import kmh_to_ms, ms_to_kmh
 from solver.vehicle import VehicleModel, hslm_a_vehicle
 
 __all__ = [
+    "APPROACH_LENGTH",
     "CASES",
     "InteractionStudy",
     "InteractionStudyResult",
     "PassageIndices",
     "PassageWindows",
     "bridge_model",
+    "check_track_length",
     "critical_hslm_train",
     "default_study_speeds",
+    "default_track_length",
+    "minimum_track_length",
     "passage_indices",
     "passage_running_safety",
     "passage_windows",
@@ -93,6 +97,37 @@ CONVERGED_CONTACT_LOSS_STEP = 0.01875
 """Step length at which the full-train indices are within 3 % / 0.1 ms of the finest step
 where contact is lost (docs/interaction.md, full-train convergence table) [m]."""
 DECK_FILTER_CUTOFF = 20.0  # Hz, report 2.6: deck results filtered at 20 Hz
+
+
+APPROACH_LENGTH = 150.0
+"""Least plain track modelled before and after the bridge (report 3.1.3) [m]."""
+TRACK_SECTION = 400.0
+"""The report's modelled track section [m] (500 m for three or more spans)."""
+TRACK_SECTION_THREE_SPANS = 500.0
+
+
+def minimum_track_length(bridge: Bridge) -> float:
+    """The bridge plus :data:`APPROACH_LENGTH` of plain track on each side [m]."""
+    return float(bridge.length + 2.0 * APPROACH_LENGTH)
+
+
+def default_track_length(bridge: Bridge) -> float:
+    """The modelled track of an interaction study (report 3.1.3) [m]: a 400 m section, 500 m
+    for three or more spans, and at least :func:`minimum_track_length` (rounded up to a
+    metre) where the bridge needs more."""
+    section = TRACK_SECTION_THREE_SPANS if bridge.n_spans >= 3 else TRACK_SECTION
+    return max(section, float(math.ceil(minimum_track_length(bridge) - 1e-9)))
+
+
+def check_track_length(bridge: Bridge, length: float, field: str) -> None:
+    """ValueError naming ``field`` when ``length`` [m] is shorter than
+    :func:`minimum_track_length` of ``bridge``."""
+    need = minimum_track_length(bridge)
+    if length < need - 1e-9:
+        raise ValueError(
+            f"{field} = {length:g} m: expected at least the bridge length + 2 × "
+            f"{APPROACH_LENGTH:g} m of approach track = {need:g} m"
+        )
 
 
 def default_study_speeds() -> tuple[float, ...]:
@@ -279,8 +314,9 @@ class InteractionStudy:
         Irregularity spectrum.
     track : SlabTrack or BallastedTrack
         The track.
-    track_length : float
-        Modelled track length [m] (the report: 400 m, 500 m for three spans).
+    track_length : float, optional
+        Modelled track length [m]; default :func:`default_track_length` (the report: 400 m,
+        500 m for three spans, at least 150 m of approach track on each side).
     settings : InteractionSettings
         Time step, modes, contact.
     references : bool
@@ -297,7 +333,7 @@ class InteractionStudy:
     seed: int = 2017
     psd: GermanPSD = GERMAN_LOW
     track: SlabTrack | BallastedTrack = field(default_factory=SlabTrack)
-    track_length: float = 400.0
+    track_length: float | None = None
     settings: InteractionSettings = field(default_factory=InteractionSettings)
     references: bool = True
     workers: int = 0
@@ -315,11 +351,15 @@ class InteractionStudy:
             raise ValueError(
                 f"study.n_realisations = {self.n_realisations!r}: expected an integer >= 1"
             )
-        if self.bridge.length + 2 * 150.0 > self.track_length + 1e-9:
-            raise ValueError(
-                f"study.track_length = {self.track_length!r} m: expected at least the bridge "
-                f"length + 2 × 150 m of approach track = {self.bridge.length + 300:g} m"
-            )
+        if self.track_length is None:
+            object.__setattr__(self, "track_length", default_track_length(self.bridge))
+        check_track_length(self.bridge, self.length, "study.track_length")
+
+    @property
+    def length(self) -> float:
+        """The modelled track length [m]."""
+        assert self.track_length is not None  # set in __post_init__
+        return float(self.track_length)
 
     def vehicle(self) -> VehicleModel:
         """The train as a multibody vehicle."""
@@ -499,10 +539,8 @@ def plain_track_model(track: SlabTrack | BallastedTrack, track_length: float) ->
 
 def _models(study: InteractionStudy) -> tuple[ReducedStructure, ReducedStructure | None]:
     st = study.settings
-    red = bridge_model(
-        study.bridge, study.track, study.track_length, st.f_cut, st.residual_flexibility
-    )
-    plain = plain_track_model(study.track, study.track_length) if study.references else None
+    red = bridge_model(study.bridge, study.track, study.length, st.f_cut, st.residual_flexibility)
+    plain = plain_track_model(study.track, study.length) if study.references else None
     return red, plain
 
 
@@ -590,7 +628,7 @@ def run_interaction_study(
             study.n_realisations,
             study.seed,
             x_target=target,
-            cut_length=study.track_length,
+            cut_length=study.length,
         )
     jobs: list[tuple[str, str, int, Profile | None]] = []
     for q in study.qualities:

@@ -279,8 +279,9 @@ def test_plain_track_behaves_as_the_report_describes() -> None:
 
 
 def test_case_file_track_length_fits_the_bridge() -> None:
-    """The default track grows to bridge + 2 × 150 m (report 3.1.3); a given length that
-    is too short is named with the field, value and minimum."""
+    """The default track is the report's section (3.1.3): 400 m, 500 m for three spans, and
+    at least the bridge + 2 × 150 m (2 × 60 m: 420 m); a given length that is too short is
+    named with the field, value and minimum."""
     import tomllib
 
     long = tomllib.loads(
@@ -298,10 +299,17 @@ line_speed_kmh = 250
 """
     )
     case = parse_case(long, "c.toml")
-    assert case.interaction is not None and case.interaction.track_length == 420.0
+    assert case.interaction is not None and case.interaction.track_length == 500.0
     long["interaction"]["track_length"] = 400.0
     with pytest.raises(InputError, match=r"\[interaction\] track_length.*420"):
         parse_case(long, "c.toml")
+    del long["interaction"]["track_length"]
+    long["bridge"]["spans"] = [60.0, 60.0]
+    case = parse_case(long, "c.toml")
+    assert case.interaction is not None and case.interaction.track_length == 420.0
+    long["bridge"]["spans"] = [20.0]
+    case = parse_case(long, "c.toml")
+    assert case.interaction is not None and case.interaction.track_length == 400.0
 
 
 def test_contact_loss_is_flagged_and_can_be_refined() -> None:

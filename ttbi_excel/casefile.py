@@ -60,7 +60,14 @@ from solver.sections import (
     TrackMass,
     report_section,
 )
-from solver.study import InteractionStudy
+from solver.study import (
+    APPROACH_LENGTH,
+    TRACK_SECTION,
+    InteractionStudy,
+    check_track_length,
+    default_track_length,
+    minimum_track_length,
+)
 from solver.track import SlabTrack
 from solver.trains import Train, hslm_b_for_span, train_names, trains_by_name, user_train
 from solver.units import kmh_to_ms
@@ -795,7 +802,7 @@ class _Reader:
             self.p.add(f"{w} workers", workers, "an integer >= 0 (0 = all cores)")
             workers = 0
         psd_name = self.choice(f"{w} psd", t.get("psd"), ("low", "high"), "low")
-        length = self.number(f"{w} track_length", t.get("track_length", 400.0), "m")
+        length = self.number(f"{w} track_length", t.get("track_length", TRACK_SECTION), "m")
         step_l = self.number(f"{w} step_length", t.get("step_length", 0.0375), "m", 0.0, 0.6)
         f_cut = self.number(f"{w} f_cut", t.get("f_cut", 400.0), "Hz", 20.0)
         kp = self.number(
@@ -826,25 +833,31 @@ class _Reader:
             track=SlabTrack(pad_stiffness=kp * 1e6),
         )
 
-    def _fit_track(self, inter: InteractionCase, bridge_length: float) -> InteractionCase:
-        """The modelled track must hold the bridge and 150 m of approach on each side
-        (report 3.1.3): the default grows to fit, a given length that is too short is a
-        problem."""
-        need = bridge_length + 300.0
+    def _fit_track(self, inter: InteractionCase, bridge: Bridge) -> InteractionCase:
+        """The modelled track: the report's section (400 m, 500 m for three or more spans)
+        holding the bridge and 150 m of approach on each side (report 3.1.3,
+        :func:`solver.study.default_track_length`) unless given; a given length that is too
+        short is a problem."""
         given = self.given("interaction", "track_length")
-        if inter.track_length >= need - 1e-9:
-            return inter
         if given is None:
-            self.notes.append(
-                f"[interaction] track_length: {need:g} m (bridge {bridge_length:g} m + "
-                "2 × 150 m of approach track)"
+            length = default_track_length(bridge)
+            if length != inter.track_length:
+                self.notes.append(
+                    f"[interaction] track_length: {length:g} m (the report's section, holding "
+                    f"the {bridge.length:g} m bridge and {APPROACH_LENGTH:g} m of approach "
+                    "track on each side)"
+                )
+            return dataclasses.replace(inter, track_length=length)
+        try:
+            check_track_length(bridge, inter.track_length, "[interaction] track_length")
+        except ValueError:
+            need = minimum_track_length(bridge)
+            self.p.add(
+                "[interaction] track_length",
+                given,
+                f"at least the bridge length + 2 × {APPROACH_LENGTH:g} m of approach track = "
+                f"{need:g} [m]",
             )
-            return dataclasses.replace(inter, track_length=need)
-        self.p.add(
-            "[interaction] track_length",
-            given,
-            f"at least the bridge length + 2 × 150 m of approach track = {need:g} [m]",
-        )
         return inter
 
     def figure_a23(self) -> FigureA23Table:
@@ -928,7 +941,7 @@ class _Reader:
         fig = self.figure_a23()
         inter = self.interaction()
         if inter is not None and bridge is not None:
-            inter = self._fit_track(inter, bridge.length)
+            inter = self._fit_track(inter, bridge)
         self.p.raise_if_any()
         if bridge is None or sp is None or alpha is None or spp is None or not trains:
             # every path that leaves one of these unset has recorded a problem

@@ -29,7 +29,7 @@ from datetime import date, datetime, time
 from typing import Any, Literal
 
 from solver.eurocode.en1990_a2 import COMFORT_LEVELS
-from solver.study import InteractionStudy
+from solver.study import APPROACH_LENGTH, TRACK_SECTION, InteractionStudy, default_track_length
 from solver.track import BeamLayer, SlabTrack
 from solver.units import ms_to_kmh
 from ttbi_excel import schema as sc
@@ -95,11 +95,6 @@ class Loc:
     scale: float = 1.0
 
 
-APPROACH_LENGTH = 150.0
-"""Plain track modelled on each side of the bridge at least [m] (docs/case-file.md)."""
-
-DEFAULT_TRACK_LENGTH = 400.0
-"""Modelled track length of the interaction study unless the bridge needs more [m]."""
 
 
 @dataclass(frozen=True)
@@ -798,12 +793,6 @@ def is_hslm_a(name: str) -> bool:
     return key.startswith("HSLM-A") and key[6:].isdigit() and 1 <= int(key[6:]) <= 10
 
 
-def study_track_length(bridge_length: float) -> float:
-    """Modelled track of the interaction study: 400 m, or the bridge plus 150 m of plain
-    track on each side when that is longer (rounded up to a metre) [m]."""
-    return max(DEFAULT_TRACK_LENGTH, float(math.ceil(bridge_length + 2 * APPROACH_LENGTH)))
-
-
 def _interaction_messages(case: Case, it: InteractionSettings, inp: WorkbookInput,
                           method: str) -> list[Message]:
     """What the parsed case says about a requested interaction analysis: the critical train
@@ -840,10 +829,11 @@ def _interaction_messages(case: Case, it: InteractionSettings, inp: WorkbookInpu
             "NOTE", _where(inp, "in_int_speed_max"), "",
             f"interaction speeds above 1.2 × line speed = {top:.1f} km/h are on the "
             "Interaction sheet but not checked"))
-    length = study_track_length(chk.bridge.length)
-    if length > inter.track_length:
+    length = default_track_length(chk.bridge)
+    if length > TRACK_SECTION:
         out.append(Message(
-            "NOTE", "", "", f"interaction: {length:g} m of track modelled (the bridge and "
+            "NOTE", "", "", f"interaction: {length:g} m of track modelled (the report's section "
+            f"of {TRACK_SECTION:g} m, 500 m for three or more spans, holding the bridge and "
             f"{APPROACH_LENGTH:g} m of plain track on each side; docs/case-file.md "
             "[interaction] track_length)"))
     if chk.track == "ballasted":
@@ -875,7 +865,8 @@ def interaction_study(conv: Conversion, train: int) -> InteractionStudy:
 
     The case's ``[interaction]`` table (speeds, quality, realisations, seed, pad stiffness:
     :meth:`~ttbi_excel.casefile.InteractionCase.study`, as ``ttbi check`` builds it) with
-    the whole slab track of the Track sheet and :func:`study_track_length` of track.
+    the whole slab track of the Track sheet and the case's track length
+    (:func:`solver.study.default_track_length` unless the case gives one).
 
     Parameters
     ----------
@@ -895,8 +886,7 @@ def interaction_study(conv: Conversion, train: int) -> InteractionStudy:
                          "analysis (Analysis ▸ Method) or its inputs have errors")
     bridge = case.check.bridge
     study = case.interaction.study(bridge, train)
-    return replace(study, track=it.slab_track(),
-                   track_length=max(study.track_length, study_track_length(bridge.length)))
+    return replace(study, track=it.slab_track())
 
 
 def _same_table(rows: list[list[Any]], default: list[list[Any]]) -> bool:

@@ -49,6 +49,7 @@ from solver.parametric import (
     default_results_path,
 )
 from solver.sizing import CRITERIA, DEFAULT_CRITERIA, SEARCHES, SizingOptions
+from solver.study import APPROACH_LENGTH, minimum_track_length
 from solver.trains import train_names, trains_by_name
 from solver.units import kmh_to_ms
 from ttbi_excel.casefile import _Reader, read_toml
@@ -362,13 +363,13 @@ class _StudyReader(_Reader):
                 "critical",
                 "a named train (HSLM-A1 … HSLM-A10) when [analysis] is disabled",
             )
-        if inter is not None and bridges:
-            longest = max(b.span * b.n_spans for b in bridges)
-            if inter.track_length is not None and inter.track_length < longest + 300 - 1e-9:
+        if inter is not None and bridges and inter.track_length is not None:
+            need = max(minimum_track_length(b.bridge(1.0)) for b in bridges)
+            if inter.track_length < need - 1e-9:
                 self.p.add(
                     "[interaction] track_length",
                     inter.track_length,
-                    f"at least the longest bridge + 2 × 150 m = {longest + 300:g} [m]",
+                    f"at least the longest bridge + 2 × {APPROACH_LENGTH:g} m = {need:g} [m]",
                 )
         self.p.raise_if_any()
         try:
