@@ -62,8 +62,9 @@ def single_car() -> None:
     )
     print("|---|---|---|---|---|---|---|")
     for dx in (0.15, 0.075, 0.0375, 0.01875, 0.009375):
-        res = simulate(red, veh, v, prof, InteractionSettings(step_length=dx), x_front_end=110.0)
+        res = simulate(red, veh, v, prof, InteractionSettings(step_length=dx))
         ind = passage_indices(res, s.x_bridge, s.x_bridge + 20.0)
+        assert not any("settling time" in w for w in ind.warnings)
         m = (res.wheel_x > 40) & (res.wheel_x < 100)
         print(
             f"| {dx:g} | {res.dt * 1e3:.3f} | {np.where(m, res.wheel_forces, 0).max() / 1e3:.1f} "

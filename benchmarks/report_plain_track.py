@@ -10,7 +10,9 @@ contact loss and about 0.5 m/s².
 
 Run: ``python -m benchmarks.report_plain_track`` (about a minute on 2 cores). Options
 ``--damping-definition modal --zeta-primary Z`` build the train with the modal damping
-definition of docs/vehicles.md (car-body bounce 15 %, bogie bounce Z).
+definition of docs/vehicles.md (car-body bounce 15 %, bogie bounce Z); ``--trains 1 2 …
+10`` runs those HSLM-A trains and reports the upper limit over them, as the report's
+Figure 3.5 does (about 8 minutes for all ten).
 """
 
 from __future__ import annotations
@@ -29,29 +31,31 @@ from solver.track import SlabTrack, build_structure
 from solver.vehicle import HSLM_VEHICLE_RULES, hslm_a_vehicle, hslm_vehicle_properties
 
 STRUCTURE = reduce_structure(build_structure(None, SlabTrack(), track_length=400.0))
-VEHICLE = hslm_a_vehicle(1)
+VEHICLES = {1: hslm_a_vehicle(1)}
 
 
-def _set_vehicle(damping_definition: str, zeta_primary: float | None) -> tuple[float, float]:
-    """Rebuild the module's train with other damping rules (before the pool forks);
-    returns its (cp, cs) [N s/m]."""
-    global VEHICLE
+def _set_vehicles(
+    trains: list[int], damping_definition: str, zeta_primary: float | None
+) -> tuple[float, float]:
+    """Build the module's trains with the given damping rules (before the pool forks);
+    returns (cp, cs) [N s/m] of the first."""
     rules = dataclasses.replace(
         HSLM_VEHICLE_RULES,
         damping_definition=damping_definition,
         zeta_primary=HSLM_VEHICLE_RULES.zeta_primary if zeta_primary is None else zeta_primary,
     )
-    props = hslm_vehicle_properties(1, rules=rules)
-    VEHICLE = hslm_a_vehicle(1, properties=props)
+    VEHICLES.clear()
+    for n in trains:
+        VEHICLES[n] = hslm_a_vehicle(n, properties=hslm_vehicle_properties(n, rules=rules))
+    props = hslm_vehicle_properties(trains[0], rules=rules)
     return props.central.cp, props.central.cs
 
 
-def _run(job: tuple[str, float, Profile]) -> tuple[str, float, float, float, float, float]:
-    quality, v, profile = job
+def _run(job: tuple[str, float, Profile, int]) -> tuple[str, float, float, float, float, float]:
+    quality, v, profile, n = job
     speed = v / 3.6
-    res = simulate(
-        STRUCTURE, VEHICLE, speed, profile, x_front_end=passage_end(VEHICLE, 210.0, speed)
-    )
+    veh = VEHICLES[n]
+    res = simulate(STRUCTURE, veh, speed, profile, x_front_end=passage_end(veh, 210.0, speed))
     i = passage_indices(res, 190.0, 210.0)
     return (
         quality,
@@ -67,14 +71,18 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--damping-definition", default=HSLM_VEHICLE_RULES.damping_definition)
     ap.add_argument("--zeta-primary", type=float, default=None)
+    ap.add_argument("--trains", type=int, nargs="+", default=[1], help="HSLM-A numbers")
     args = ap.parse_args()
-    cp, cs = _set_vehicle(args.damping_definition, args.zeta_primary)
-    print(f"damping: {args.damping_definition}, cp = {cp:.0f} N s/m, cs = {cs:.0f} N s/m")
-    jobs: list[tuple[str, float, Profile]] = []
+    cp, cs = _set_vehicles(args.trains, args.damping_definition, args.zeta_primary)
+    print(
+        f"HSLM-A{', A'.join(map(str, args.trains))}; damping: {args.damping_definition}, "
+        f"cp = {cp:.0f} N s/m, cs = {cs:.0f} N s/m"
+    )
+    jobs: list[tuple[str, float, Profile, int]] = []
     for q in (LOWER_QUALITY, HIGHER_QUALITY):
         profiles = realisations(GERMAN_LOW, q, 6, 2017, x_target=200.0, cut_length=400.0)
         for v in (250.0, 280.0, 300.0, 320.0, 360.0):
-            jobs += [(q.name, v, p) for p in profiles]
+            jobs += [(q.name, v, p, n) for p in profiles for n in args.trains]
     t0 = time.perf_counter()
     with ProcessPoolExecutor(2) as pool:
         rows = list(pool.map(_run, jobs))

@@ -707,7 +707,8 @@ class RunningSafetyIndices:
                     b_v(comfort_level),
                     "m/s²",
                     note=f"car body {self.at_car_body_acceleration.describe()}; max |a| at "
-                    f"centre and ends, unfiltered; comfort level {comfort_level!r}",
+                    f"centre and ends, unfiltered; comfort level {comfort_level!r}; the vehicle "
+                    "damping's definition moves it by up to 19 % (docs/vehicles.md)",
                 )
             )
         return out

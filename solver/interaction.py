@@ -116,10 +116,10 @@ class InteractionSettings:
     refine_contact_loss : bool
         In a study (:func:`solver.study.run_passage`), run a passage that loses contact
         again with half the step and report that one: where contact is lost the default
-        step underestimates the filtered ΔQ/Q0 and the contact-loss duration (up to 14 %
-        and 1 ms in the full-train convergence study, docs/interaction.md); half the step
-        is within 3 % and 0.1 ms of the converged values. Off by default: it doubles the
-        cost of those passages.
+        step underestimates the contact-loss duration (by up to 0.5 ms in the full-train
+        convergence study, docs/interaction.md; the filtered ΔQ/Q0 is converged to 0.001
+        there); half the step is within 0.2 ms. Off by default: it doubles the cost of those
+        passages.
     """
 
     step_length: float = 0.0375

@@ -94,9 +94,15 @@ ProgressCallback = Callable[[int, int], None]
 
 CASES = ("bridge", "plain track", "smooth")
 CONVERGED_CONTACT_LOSS_STEP = 0.01875
-"""Step length at which the full-train indices are within 3 % / 0.1 ms of the finest step
-where contact is lost (docs/interaction.md, full-train convergence table) [m]."""
+"""Step length at which the full-train contact-loss duration is within 0.2 ms of the finest
+step's where contact is lost (docs/interaction.md, full-train convergence table) [m]."""
 DECK_FILTER_CUTOFF = 20.0  # Hz, report 2.6: deck results filtered at 20 Hz
+COMFORT_DAMPING_NOTE = (
+    "; vehicle damping by the element rule: the modal-ratio reading of the report's damping "
+    "gives up to 19 % more car-body acceleration (docs/vehicles.md)"
+)
+"""The sensitivity of the car-body acceleration to the vehicle's damping definition,
+measured on plain track (7–19 %, docs/vehicles.md), stated with every comfort check."""
 
 
 APPROACH_LENGTH = 150.0
@@ -274,9 +280,8 @@ def passage_indices(
     if idx.contact_loss_duration > 0 and step > CONVERGED_CONTACT_LOSS_STEP * (1 + 1e-9):
         warnings += (
             f"contact was lost ({idx.contact_loss_duration * 1e3:.1f} ms): at step_length = "
-            f"{step:g} m the filtered ΔQ/Q0 and the contact-loss duration may be "
-            "underestimated (by up to 14 % and 1 ms in the convergence study, "
-            "docs/interaction.md); rerun with step_length = "
+            f"{step:g} m the contact-loss duration may be underestimated (by up to 0.5 ms in "
+            "the convergence study, docs/interaction.md); rerun with step_length = "
             f"{CONVERGED_CONTACT_LOSS_STEP:g} m or refine_contact_loss",
         )
     return PassageIndices(
@@ -492,7 +497,8 @@ class InteractionStudyResult:
                     train=train,
                     speed=kmh_to_ms(float(row["speed_kmh"])),
                     note=f"maximum over {self.study.n_realisations} realisations "
-                    f"({row['quality']} quality, seed {row['seed']}), central carriages",
+                    f"({row['quality']} quality, seed {row['seed']}), central carriages"
+                    + (COMFORT_DAMPING_NOTE if col == "car_body_acceleration" else ""),
                 )
             )
         return out

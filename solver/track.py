@@ -127,6 +127,10 @@ class SlabTrack:
     bed_changes : tuple of (float, float)
         Abrupt bed-stiffness changes ``(x, factor)``: from track position ``x`` [m] on,
         the embankment bed modulus is multiplied by ``factor`` [-].
+    slab_joints : tuple of float
+        Further joints of the track slab at these track positions [m] (the slab is always
+        jointed at the bridge ends and over the supports); e.g. at a bed change, where a
+        joint is usual (report 2.8.1).
     """
 
     rail: BeamLayer = RAIL_UIC60_PAIR
@@ -139,6 +143,7 @@ class SlabTrack:
     bed_width_bridge: float = 2.4
     bed_damping_ratio: float = 0.10
     bed_changes: tuple[tuple[float, float], ...] = ()
+    slab_joints: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
         positive("track.pad_stiffness", self.pad_stiffness, "N/m")
@@ -151,6 +156,9 @@ class SlabTrack:
         object.__setattr__(self, "bed_changes", tuple(tuple(c) for c in self.bed_changes))
         for i, (_, factor) in enumerate(self.bed_changes):
             positive(f"track.bed_changes[{i}].factor", factor, "-")
+        object.__setattr__(self, "slab_joints", tuple(float(x) for x in self.slab_joints))
+        for i, x in enumerate(self.slab_joints):
+            positive(f"track.slab_joints[{i}]", x, "m")
 
 
 @dataclass(frozen=True)
@@ -486,6 +494,7 @@ def build_structure(
             pads += [p for p in _pad_positions(xe, length, s, s / 2)]
         if isinstance(track, SlabTrack):
             special.extend(x for x, _ in track.bed_changes if 0 < x < length)
+            special.extend(x for x in track.slab_joints if 0 < x < length)
         grid = _grid(pads + special, s / elements_per_bay)
     else:
         assert bridge is not None
@@ -493,6 +502,8 @@ def build_structure(
         grid = _grid(special, min(h, min(bridge.span_lengths) / 10))
     pad_set = {round(p, 9) for p in pads}
     joints = {round(float(x), 9) for x in supports}
+    if isinstance(track, SlabTrack):
+        joints |= {round(x, 9) for x in track.slab_joints if 0 < x < length}
 
     # ---- bridge-beam properties along the deck
     def bridge_props(x_mid: float) -> tuple[float, float]:

@@ -67,6 +67,20 @@ def test_abrupt_bed_change() -> None:
     assert d_after > 1.2 * d_before
 
 
+def test_a_slab_joint_splits_the_slab_and_softens_the_track_there() -> None:
+    """Reference: a second model — a jointed slab is two free slab ends: its rail deflects
+    more under a load at the joint than over a continuous slab (by the slab's lost bending
+    continuity), the same far from it, and the model has one more slab node (2 DOFs)."""
+    plain = build_structure(None, SlabTrack(), track_length=120.0)
+    jointed = build_structure(None, SlabTrack(slab_joints=(60.3,)), track_length=120.0)
+    assert jointed.n_dof == plain.n_dof + 2
+    at_joint = _static_rail_deflection(jointed, 60.3)
+    assert at_joint > 1.05 * _static_rail_deflection(plain, 60.3)
+    assert _static_rail_deflection(jointed, 20.1) == pytest.approx(
+        _static_rail_deflection(plain, 20.1), rel=1e-4
+    )
+
+
 def test_stiffer_pads_give_a_stiffer_track_and_joints_are_where_expected() -> None:
     """Pad stiffness is an option; the slab is jointed at the bridge ends (its DOFs there are
     duplicated) while the rail is continuous."""
