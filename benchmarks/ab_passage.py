@@ -25,11 +25,11 @@ import numpy as np
 
 def worker() -> None:
     """Build the case with the ``solver`` on the path, then time one passage per line."""
-    from solver.bridge import Bridge
-    from solver.interaction import InteractionSettings, reduce_structure, simulate
-    from solver.irregularity import GERMAN_LOW, LOWER_QUALITY, place_on_bridge, worst_of
-    from solver.track import SlabTrack, build_structure
-    from solver.vehicle import hslm_a_vehicle
+    from solver.interaction.irregularity import GERMAN_LOW, LOWER_QUALITY, place_on_bridge, worst_of
+    from solver.interaction.passage import InteractionSettings, reduce_structure, simulate
+    from solver.interaction.track import SlabTrack, build_structure
+    from solver.interaction.vehicle import hslm_a_vehicle
+    from solver.model.bridge import Bridge
 
     bridge = Bridge.uniform([20.0], EI=2.4317e10, mass=15000.0, damping=0.01)
     reduced = reduce_structure(build_structure(bridge, SlabTrack(), track_length=400.0), 400.0)

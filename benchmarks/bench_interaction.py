@@ -33,19 +33,19 @@ import time
 import numpy as np
 import scipy.linalg as sla
 
-from solver.bridge import Bridge
-from solver.interaction import InteractionSettings, reduce_structure, simulate
-from solver.interaction_reference import reference_simulate
-from solver.irregularity import (
+from solver.interaction.irregularity import (
     GERMAN_LOW,
     LOWER_QUALITY,
     place_on_bridge,
     realisations,
     worst_of,
 )
-from solver.study import InteractionStudy, profile_target, run_interaction_study
-from solver.track import SlabTrack, build_structure
-from solver.vehicle import hslm_a_vehicle
+from solver.interaction.passage import InteractionSettings, reduce_structure, simulate
+from solver.interaction.reference import reference_simulate
+from solver.interaction.study import InteractionStudy, profile_target, run_interaction_study
+from solver.interaction.track import SlabTrack, build_structure
+from solver.interaction.vehicle import hslm_a_vehicle
+from solver.model.bridge import Bridge
 
 SPEED = 320 / 3.6
 

@@ -7,8 +7,8 @@ The case of issue 2: all ten HSLM-A trains × 101 speeds (150–400 km/h, step 2
 1. the production sweep (``MovingForceSolver.envelopes``, compiled recurrence), per passage;
 2. the same recurrence through :func:`scipy.signal.lfilter` with full histories
    (``MovingForceSolver.history``), per passage, on a subset;
-3. the project's full-FE direct Newmark reference (:mod:`solver.direct`), per passage, on a
-   subset — and the deviation of (1) from it on that subset.
+3. the project's full-FE direct Newmark reference (:mod:`solver.moving_force.direct`), per
+   passage, on a subset — and the deviation of (1) from it on that subset.
 
 Run:  python -m benchmarks.bench_moving_force [--repeat 5] [--ref-passages 6]
 """
@@ -24,11 +24,11 @@ import time
 
 import numpy as np
 
-from solver.bridge import Bridge
-from solver.direct import direct_moving_force
-from solver.modal import compute_modes
-from solver.moving_force import MovingForceSolver
-from solver.trains import hslm_a_all
+from solver.model.bridge import Bridge
+from solver.model.trains import hslm_a_all
+from solver.moving_force.direct import direct_moving_force
+from solver.moving_force.modal import compute_modes
+from solver.moving_force.sweep import MovingForceSolver
 
 
 def machine() -> str:

@@ -32,7 +32,7 @@ import numpy as np
 
 from benchmarks.bench_moving_force import machine
 from solver.executors import DaskExecutor, LocalExecutor
-from solver.parametric import (
+from solver.studies.parametric import (
     InteractionOptions,
     ParametricStudy,
     bridge_grid,

@@ -22,9 +22,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 import pandas as pd
 
-from solver.bridge import Bridge
-from solver.interaction import InteractionSettings, passage_end, reduce_structure, simulate
-from solver.irregularity import (
+from solver.interaction.irregularity import (
     GERMAN_LOW,
     LOWER_QUALITY,
     Profile,
@@ -32,9 +30,11 @@ from solver.irregularity import (
     realisations,
     worst_of,
 )
-from solver.study import passage_indices, profile_target
-from solver.track import SlabTrack, build_structure
-from solver.vehicle import carriage_10dof, hslm_a_vehicle
+from solver.interaction.passage import InteractionSettings, passage_end, reduce_structure, simulate
+from solver.interaction.study import passage_indices, profile_target
+from solver.interaction.track import SlabTrack, build_structure
+from solver.interaction.vehicle import carriage_10dof, hslm_a_vehicle
+from solver.model.bridge import Bridge
 
 BRIDGE = Bridge.uniform([20.0], EI=2.4317e10, mass=15000.0, damping=0.01)
 INDICES = (

@@ -40,22 +40,22 @@ from functools import cache
 import numpy as np
 import pandas as pd
 
-from solver.bridge import Bridge
-from solver.contact import ContactLaw
 from solver.executors import LocalExecutor
-from solver.indices import lowpass
-from solver.interaction import InteractionSettings, reduce_structure, simulate
-from solver.irregularity import GERMAN_LOW, LOWER_QUALITY, Profile, realisation
-from solver.parametric import BridgeVariant
-from solver.study import (
+from solver.interaction.contact import ContactLaw
+from solver.interaction.indices import lowpass
+from solver.interaction.irregularity import GERMAN_LOW, LOWER_QUALITY, Profile, realisation
+from solver.interaction.passage import InteractionSettings, reduce_structure, simulate
+from solver.interaction.study import (
     InteractionStudy,
     passage_indices,
     profile_target,
     run_interaction_study,
 )
-from solver.track import SlabTrack, build_structure
+from solver.interaction.track import SlabTrack, build_structure
+from solver.interaction.vehicle import hslm_a_vehicle
+from solver.model.bridge import Bridge
+from solver.studies.parametric import BridgeVariant
 from solver.units import kmh_to_ms
-from solver.vehicle import hslm_a_vehicle
 
 SEED = 2017
 
@@ -150,7 +150,7 @@ def slab20() -> None:
 
 
 def _n0(bridge: Bridge) -> float:
-    from solver.modal import compute_modes
+    from solver.moving_force.modal import compute_modes
 
     return float(compute_modes(bridge, n_modes=1).frequencies[0])
 
@@ -298,7 +298,7 @@ def approach() -> None:
 
 
 def profiles() -> None:
-    from solver.irregularity import (
+    from solver.interaction.irregularity import (
         D1,
         D2,
         D3,

@@ -24,11 +24,17 @@ from concurrent.futures import ProcessPoolExecutor
 
 import pandas as pd
 
-from solver.interaction import passage_end, reduce_structure, simulate
-from solver.irregularity import GERMAN_LOW, HIGHER_QUALITY, LOWER_QUALITY, Profile, realisations
-from solver.study import passage_indices
-from solver.track import SlabTrack, build_structure
-from solver.vehicle import HSLM_VEHICLE_RULES, hslm_a_vehicle, hslm_vehicle_properties
+from solver.interaction.irregularity import (
+    GERMAN_LOW,
+    HIGHER_QUALITY,
+    LOWER_QUALITY,
+    Profile,
+    realisations,
+)
+from solver.interaction.passage import passage_end, reduce_structure, simulate
+from solver.interaction.study import passage_indices
+from solver.interaction.track import SlabTrack, build_structure
+from solver.interaction.vehicle import HSLM_VEHICLE_RULES, hslm_a_vehicle, hslm_vehicle_properties
 
 STRUCTURE = reduce_structure(build_structure(None, SlabTrack(), track_length=400.0))
 VEHICLES = {1: hslm_a_vehicle(1)}

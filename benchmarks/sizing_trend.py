@@ -16,8 +16,8 @@ from __future__ import annotations
 import argparse
 import time
 
-from solver.parametric import BridgeVariant, EurocodeOptions
-from solver.sizing import SizingOptions, size_section
+from solver.studies.parametric import BridgeVariant, EurocodeOptions
+from solver.studies.sizing import SizingOptions, size_section
 
 
 def main() -> None:

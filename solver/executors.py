@@ -109,7 +109,7 @@ class LocalExecutor:
             ctx: multiprocessing.context.BaseContext
             if "forkserver" in multiprocessing.get_all_start_methods():
                 server = multiprocessing.get_context("forkserver")
-                server.set_forkserver_preload(["solver.parametric"])
+                server.set_forkserver_preload(["solver.studies.parametric"])
                 ctx = server
             else:  # pragma: no cover - Windows
                 ctx = multiprocessing.get_context("spawn")

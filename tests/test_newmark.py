@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from solver.bridge import Bridge, mesh_bridge
+from solver.model.bridge import Bridge, mesh_bridge
 from solver.newmark import NewmarkIntegrator, NewmarkScheme, integrate
 
 OMEGA = 2 * math.pi * 1.7  # [rad/s]

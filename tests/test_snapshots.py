@@ -74,7 +74,7 @@ def _check_or_store(name: str, got: Any) -> None:
 
 def _ttbi(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
     run = subprocess.run(
-        [sys.executable, "-m", "ttbi_excel.cli", *args],
+        [sys.executable, "-m", "ttbi_excel.cli.main", *args],
         capture_output=True,
         text=True,
         cwd=cwd,

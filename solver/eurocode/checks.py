@@ -2,7 +2,7 @@
 
 Each function takes responses the solver has computed (SI units) and the limit of the
 clause it checks, and returns :class:`CheckResult` objects. The functions do no analysis;
-:mod:`solver.analysis` runs the analyses and calls them.
+:mod:`solver.moving_force.check` runs the analyses and calls them.
 """
 
 from __future__ import annotations

@@ -1,0 +1,202 @@
+"""Compiled inner loop of the moving-force sweep (numba).
+
+One call handles every (train, speed) passage of a speed band: it advances the exact
+recurrence of each mode (load cubic in time between samples, see
+:func:`solver.moving_force.sweep.hold_matrices`) and reduces the deck displacement and
+acceleration at the output points to their maxima on the fly, so no time history is stored.
+After the last axle has left, it continues the free vibration only until the decaying
+amplitude bound of every mode can no longer raise any maximum.
+
+The numpy path ``MovingForceSolver.history`` evaluates the same recurrence with
+:func:`scipy.signal.lfilter`; the tests check one against the other.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+
+@numba.njit(cache=True, inline="always")
+def _track(
+    val: float,
+    t: int,
+    best: FloatArray,
+    prev: FloatArray,
+    nxt: FloatArray,
+    last: FloatArray,
+    best_t: IntArray,
+    p: int,
+) -> None:
+    if val > best[p]:
+        best[p] = val
+        prev[p] = last[p]
+        best_t[p] = t
+        nxt[p] = -1.0
+    elif best_t[p] == t - 1:
+        nxt[p] = val
+    last[p] = val
+
+
+@numba.njit(cache=True, inline="always")
+def _refined(best: float, prev: float, nxt: float, bt: int, bound: float) -> float:
+    """Vertex of the parabola through the samples around the peak, capped at ``bound``."""
+    if bt <= 0 or nxt < 0.0:
+        return best
+    curv = prev - 2.0 * best + nxt
+    if curv >= 0.0:
+        return best
+    corr = -((nxt - prev) ** 2) / (8.0 * curv)
+    return best + min(corr, bound * best)
+
+
+@numba.njit(cache=True, parallel=True)
+def envelope_band(
+    F: FloatArray,
+    S: FloatArray,
+    R: FloatArray,
+    n_on: int,
+    n_cap: IntArray,
+    Phi: FloatArray,
+    W: FloatArray,
+    omega: FloatArray,
+    zeta: FloatArray,
+    phi_x: FloatArray,
+    use_residual: bool,
+    refine: bool,
+    bound: float,
+    out_u: FloatArray,
+    out_a: FloatArray,
+) -> None:
+    """Maxima of |deck displacement| and |deck acceleration| for every passage of a band.
+
+    Parameters
+    ----------
+    F : ndarray, shape (n_trains, n_steps, n_modes)
+        Modal loads at the front-axle positions ``n dx`` [N kg^-1/2] (step-major).
+    S : ndarray, shape (n_trains, n_steps, n_modes)
+        ``dx`` times the rate of change of the modal loads per metre of travel [N kg^-1/2].
+    R : ndarray, shape (n_trains, n_steps, n_points)
+        Static residual displacement of the truncated modes [m] (ignored unless
+        ``use_residual``).
+    n_on : int
+        Steps until the last axle has left the bridge (loads are zero from there on).
+    n_cap : ndarray, shape (n_speeds,)
+        Largest number of steps of each speed (train on the bridge plus the longest tail).
+    Phi : ndarray, shape (n_speeds, n_modes, 2, 2)
+        State transition of each mode over one time step.
+    W : ndarray, shape (n_speeds, n_modes, 4, 2)
+        Weights of ``F_n, S_n, F_{n+1}, S_{n+1}`` in the new state.
+    omega, zeta : ndarray, shape (n_modes,)
+        Circular frequencies [rad/s] and damping ratios [-].
+    phi_x : ndarray, shape (n_points, n_modes)
+        Mode shapes at the output points [kg^-1/2].
+    out_u, out_a : ndarray, shape (n_trains, n_speeds, n_points)
+        Filled with the maxima [m] and [m/s²].
+    """
+    n_tr, n_steps, n_modes = F.shape
+    n_sp = n_cap.shape[0]
+    n_p = phi_x.shape[0]
+    sigma = zeta * omega
+    omega_d = omega * np.sqrt(1.0 - zeta * zeta)
+    for job in numba.prange(n_tr * n_sp):
+        i = job // n_sp
+        k = job % n_sp
+        q = np.zeros(n_modes)
+        qd = np.zeros(n_modes)
+        qdd = np.zeros(n_modes)
+        amp = np.zeros(n_modes)
+        bu = np.zeros(n_p)
+        pu = np.zeros(n_p)
+        nu = np.zeros(n_p)
+        lu = np.zeros(n_p)
+        tu = np.full(n_p, -2, dtype=np.int64)
+        ba = np.zeros(n_p)
+        pa = np.zeros(n_p)
+        na = np.zeros(n_p)
+        la = np.zeros(n_p)
+        ta = np.full(n_p, -2, dtype=np.int64)
+        t = 0
+        while True:
+            for j in range(n_modes):
+                f = F[i, t, j] if t < n_steps else 0.0
+                qdd[j] = f - 2.0 * sigma[j] * qd[j] - omega[j] * omega[j] * q[j]
+            for p in range(n_p):
+                u = 0.0
+                a = 0.0
+                for j in range(n_modes):
+                    u += phi_x[p, j] * q[j]
+                    a += phi_x[p, j] * qdd[j]
+                if use_residual and t < n_steps:
+                    u += R[i, t, p]
+                _track(abs(u), t, bu, pu, nu, lu, tu, p)
+                _track(abs(a), t, ba, pa, na, la, ta, p)
+            if t >= n_cap[k]:
+                break
+            if t >= n_on:
+                # free vibration: stop once no mode's decaying amplitude can raise a maximum
+                for j in range(n_modes):
+                    amp[j] = math.sqrt(q[j] ** 2 + ((qd[j] + sigma[j] * q[j]) / omega_d[j]) ** 2)
+                done = True
+                for p in range(n_p):
+                    if tu[p] == t or ta[p] == t:
+                        done = False
+                        break
+                    bound_u = 0.0
+                    bound_a = 0.0
+                    for j in range(n_modes):
+                        bound_u += abs(phi_x[p, j]) * amp[j]
+                        bound_a += abs(phi_x[p, j]) * omega[j] * omega[j] * amp[j]
+                    if bound_u > bu[p] or bound_a > ba[p]:
+                        done = False
+                        break
+                if done:
+                    break
+            for j in range(n_modes):
+                if t + 1 < n_steps:
+                    f0 = F[i, t, j]
+                    s0 = S[i, t, j]
+                    f1 = F[i, t + 1, j]
+                    s1 = S[i, t + 1, j]
+                elif t < n_steps:
+                    f0 = F[i, t, j]
+                    s0 = S[i, t, j]
+                    f1 = 0.0
+                    s1 = 0.0
+                else:
+                    f0 = 0.0
+                    s0 = 0.0
+                    f1 = 0.0
+                    s1 = 0.0
+                q0 = q[j]
+                v0 = qd[j]
+                q[j] = (
+                    Phi[k, j, 0, 0] * q0
+                    + Phi[k, j, 0, 1] * v0
+                    + W[k, j, 0, 0] * f0
+                    + W[k, j, 1, 0] * s0
+                    + W[k, j, 2, 0] * f1
+                    + W[k, j, 3, 0] * s1
+                )
+                qd[j] = (
+                    Phi[k, j, 1, 0] * q0
+                    + Phi[k, j, 1, 1] * v0
+                    + W[k, j, 0, 1] * f0
+                    + W[k, j, 1, 1] * s0
+                    + W[k, j, 2, 1] * f1
+                    + W[k, j, 3, 1] * s1
+                )
+            t += 1
+        for p in range(n_p):
+            if refine:
+                out_u[i, k, p] = _refined(bu[p], pu[p], nu[p], tu[p], bound)
+                out_a[i, k, p] = _refined(ba[p], pa[p], na[p], ta[p], bound)
+            else:
+                out_u[i, k, p] = bu[p]
+                out_a[i, k, p] = ba[p]

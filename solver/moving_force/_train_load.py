@@ -1,0 +1,77 @@
+"""Train load operator shared by the moving-force and the static analyses.
+
+For a train moving over the bridge, the front axle at ``s_n = n dx`` puts axle ``k`` (at
+``a_k`` behind the front) at ``s_n - a_k``. Any linear functional of the load — the modal
+force of a mode, the static deflection at a point through its influence line — is then
+``sum_k P_k g(s_n - a_k)`` over the axles on the bridge, with ``g`` a nodal field
+interpolated on the mesh. The operator below collects those sums as one sparse matrix so that
+``T @ nodal_fields`` gives all of them at once.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+from numpy.typing import NDArray
+
+from solver.model.beam import hermite_shape
+from solver.model.bridge import BridgeMesh
+from solver.model.trains import Train
+
+
+def front_positions_count(train: Train, bridge_length: float, dx: float) -> int:
+    """Number of front-axle positions ``0, dx, …`` until the last axle has left the bridge."""
+    return int(np.floor((train.length + bridge_length) / dx + 1e-9)) + 2
+
+
+def train_load_operator(
+    mesh: BridgeMesh, train: Train, dx: float, n_steps: int, derivative: int = 0
+) -> sp.csr_matrix:
+    """Sparse operator ``T``, shape (n_steps, n_dof): ``(T @ g)[n] = sum_k P_k g(n dx - a_k)``.
+
+    With ``derivative=1`` the operator sums the slopes ``g'`` instead (the rate of change of
+    the loaded field per metre of train travel).
+
+    Parameters
+    ----------
+    mesh : BridgeMesh
+        Finite-element model whose nodal fields ``g`` (shape (n_dof, k)) will be loaded.
+    train : Train
+        Axle positions behind the front axle [m] and loads [N].
+    dx : float
+        Spatial step of the front axle [m].
+    n_steps : int
+        Number of front positions ``n = 0 .. n_steps - 1``.
+    derivative : {0, 1}
+        Field (0) or its slope along the deck (1).
+    """
+    L = mesh.bridge.length
+    a = train.positions
+    n_first = np.ceil(a / dx - 1e-12).astype(np.int64)
+    n_last = np.minimum(np.floor((a + L) / dx + 1e-12).astype(np.int64), n_steps - 1)
+    counts = np.maximum(n_last - n_first + 1, 0)
+    axle = np.repeat(np.arange(train.n_axles), counts)
+    starts = np.repeat(n_first - np.concatenate(([0], np.cumsum(counts)[:-1])), counts)
+    n_idx = np.arange(axle.size) + starts
+    x = np.clip(n_idx * dx - a[axle], 0.0, L)
+    e, xi = mesh.locate(x)
+    vals = hermite_shape(xi, mesh.lengths[e], derivative) * train.loads[axle][:, None]
+    n1, n2 = mesh.elements[e, 0], mesh.elements[e, 1]
+    cols = np.stack((2 * n1, 2 * n1 + 1, 2 * n2, 2 * n2 + 1), axis=-1)
+    rows = np.repeat(n_idx, 4)
+    op = sp.csr_matrix((vals.ravel(), (rows, cols.ravel())), shape=(n_steps, mesh.n_dof))
+    op.sum_duplicates()
+    return op
+
+
+def loaded_fields(
+    mesh: BridgeMesh,
+    train: Train,
+    dx: float,
+    n_steps: int,
+    nodal: NDArray[np.float64],
+    derivative: int = 0,
+) -> NDArray[np.float64]:
+    """``sum_k P_k g_j(n dx - a_k)`` for nodal fields ``g`` (n_dof, k) → (k, n_steps), time last."""
+    op = train_load_operator(mesh, train, dx, n_steps, derivative)
+    return np.asarray((op @ nodal).T)

@@ -1,0 +1,457 @@
+"""The Eurocode dynamic design check of a bridge, end to end.
+
+:func:`run_eurocode_check` computes the bridge modes once, runs the moving-force sweep of
+every train over the speed range (refined around resonances), the static HSLM and LM71
+responses, and turns them into the EN 1990 A2 / EN 1991-2 checks. Everything is SI.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+import pandas as pd
+from numpy.typing import NDArray
+
+from solver._threads import single_threaded_blas
+from solver.eurocode.checks import (
+    CheckResult,
+    check_comfort_dynamic,
+    check_comfort_lm71,
+    check_deck_acceleration,
+    check_deflection_l600,
+    nan_argmax,
+)
+from solver.eurocode.en1990_a2 import (
+    FIGURE_A2_3_DEFAULT,
+    SPAN_FACTORS,
+    FigureA23Table,
+    SpanFactors,
+    b_v,
+    gamma_deck,
+)
+from solver.eurocode.en1991_2 import (
+    DynamicAnalysisDecision,
+    LoadModel71,
+    Phi2,
+    Phi3,
+    determinant_length,
+    dynamic_analysis_required,
+    n0_lower,
+    n0_upper,
+)
+from solver.model.bridge import Bridge
+from solver.model.trains import Train
+from solver.moving_force.modal import ModalBasis, compute_modes
+from solver.moving_force.static import influence_nodal, lm71_envelope, static_train_envelope
+from solver.moving_force.sweep import (
+    MovingForceSolver,
+    ProgressCallback,
+    SweepResult,
+    SweepSettings,
+    deck_points,
+    sweep,
+)
+from solver.units import kmh_to_ms
+
+__all__ = [
+    "FINE_FACTOR",
+    "DynamicFactor",
+    "EurocodeCheckInput",
+    "EurocodeCheckResult",
+    "FrequencyLimitCheck",
+    "run_eurocode_check",
+]
+
+
+FloatArray = NDArray[np.float64]
+
+log = logging.getLogger(__name__)
+
+TrackType = Literal["slab", "ballasted"]
+
+FINE_FACTOR = 5
+"""The fine deck grid for static responses and governing passages has this many times the
+intervals of the sweep grid [-]."""
+
+
+@dataclass(frozen=True)
+class EurocodeCheckInput:
+    """Everything the Eurocode check needs (SI units).
+
+    Parameters
+    ----------
+    bridge : Bridge
+        Spans, sections, supports and damping.
+    trains : tuple of Train
+        Trains of the dynamic analysis (usually HSLM-A1..A10).
+    speeds : tuple of float
+        Speed grid [m/s], e.g. 5 km/h steps up to 1.2 × line speed.
+    line_speed : float
+        Maximum line speed at the site V [m/s] (Figure A2.3, Figure 6.9).
+    track : {"slab", "ballasted"}
+        Track type: deck acceleration limit 5.0 or 3.5 m/s².
+    comfort_level : str
+        "very good", "good" or "acceptable" (EN 1990 Table A2.9).
+    f_max : float, optional
+        Mode cut-off frequency [Hz]; default max(30 Hz, 1.5 f1, f3).
+    n_modes : int, optional
+        Number of modes; overrides ``f_max``.
+    alpha : float
+        Classification factor of LM71 for the L/600 check [-].
+    dynamic_factor : {"Phi2", "Phi3"}
+        Φ2 (carefully maintained track) or Φ3 (standard maintenance) on LM71.
+    points_per_span : int
+        Deck output points per span (intervals).
+    refine : bool
+        Refine the speed grid around resonances.
+    acceleration_limit : float, optional
+        Overrides the deck acceleration limit [m/s²].
+    figure_a23 : FigureA23Table
+        Figure A2.3 curves (editable; 250–350 km/h curves are provisional by default).
+    span_factors : SpanFactors
+        Figure A2.3 span factors.
+    settings : SweepSettings
+        Numerics of the moving-force sweep.
+    """
+
+    bridge: Bridge
+    trains: tuple[Train, ...]
+    speeds: tuple[float, ...]
+    line_speed: float
+    track: TrackType = "slab"
+    comfort_level: str = "very good"
+    f_max: float | None = None
+    n_modes: int | None = None
+    alpha: float = 1.0
+    dynamic_factor: Literal["Phi2", "Phi3"] = "Phi3"
+    points_per_span: int = 10
+    refine: bool = True
+    acceleration_limit: float | None = None
+    figure_a23: FigureA23Table = FIGURE_A2_3_DEFAULT
+    span_factors: SpanFactors = SPAN_FACTORS
+    settings: SweepSettings = field(default_factory=SweepSettings)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "trains", tuple(self.trains))
+        object.__setattr__(self, "speeds", tuple(float(v) for v in self.speeds))
+        if not self.trains:
+            raise ValueError("trains = (): expected at least one train")
+        if not self.speeds or any(not (v > 0 and math.isfinite(v)) for v in self.speeds):
+            raise ValueError(
+                f"speeds = {self.speeds!r}: expected one or more positive speeds [m/s]"
+            )
+        if not (self.line_speed > 0):
+            raise ValueError(f"line_speed = {self.line_speed!r}: expected a positive speed [m/s]")
+        if self.track not in ("slab", "ballasted"):
+            raise ValueError(f"track = {self.track!r}: expected 'slab' or 'ballasted'")
+        if self.dynamic_factor not in ("Phi2", "Phi3"):
+            raise ValueError(f"dynamic_factor = {self.dynamic_factor!r}: expected 'Phi2' or 'Phi3'")
+        b_v(self.comfort_level)  # raises for an unknown level
+
+
+@dataclass(frozen=True)
+class DynamicFactor:
+    """Dynamic increment of one train: φ'_dyn = max y_dyn / y_stat − 1 (EN 1991-2 6.4.6.5).
+
+    Attributes
+    ----------
+    train : str
+    phi_dyn : float
+        Largest ratio over speeds and spans of the span's largest dynamic deflection to its
+        largest static deflection under the same train, minus one [-].
+    speed : float
+        Governing speed [m/s].
+    span : int
+        Governing span (from 1).
+    static_deflection : float
+        Largest static deflection of that span under the train [m].
+    """
+
+    train: str
+    phi_dyn: float
+    speed: float
+    span: int
+    static_deflection: float
+
+
+@dataclass(frozen=True)
+class FrequencyLimitCheck:
+    """First frequency of the bridge against the Figure 6.10 band of one span (information).
+
+    ``within`` is None where the span lies outside the figure's 4–100 m range.
+    """
+
+    span: int
+    L: float
+    n0: float
+    n0_lower: float | None
+    n0_upper: float | None
+    within: bool | None
+
+
+@dataclass(frozen=True, eq=False)
+class EurocodeCheckResult:
+    """Outcome of :func:`run_eurocode_check`.
+
+    Attributes
+    ----------
+    input : EurocodeCheckInput
+    basis : ModalBasis
+        The modes used.
+    sweep : SweepResult
+        Moving-force envelopes.
+    checks : tuple of CheckResult
+        The design checks with their verdicts.
+    dynamic_factors : tuple of DynamicFactor
+        φ'_dyn of each train.
+    lm71_deflection : ndarray, shape (n_points,)
+        Largest static deflection under α·LM71 (no Φ) at the deck points [m].
+    Phi : float
+        The dynamic factor applied to LM71 [-].
+    L_phi : float
+        Determinant length [m].
+    frequency_limits : tuple of FrequencyLimitCheck
+    decision : DynamicAnalysisDecision
+        Whether EN 1991-2 Figure 6.9 asks for a dynamic analysis.
+    warnings : tuple of str
+    """
+
+    input: EurocodeCheckInput
+    basis: ModalBasis
+    sweep: SweepResult
+    checks: tuple[CheckResult, ...]
+    dynamic_factors: tuple[DynamicFactor, ...]
+    lm71_deflection: FloatArray
+    Phi: float
+    L_phi: float
+    frequency_limits: tuple[FrequencyLimitCheck, ...]
+    decision: DynamicAnalysisDecision
+    warnings: tuple[str, ...]
+
+    @property
+    def passed(self) -> bool:
+        """True when every check passes."""
+        return all(c.passed for c in self.checks)
+
+    def checks_frame(self) -> pd.DataFrame:
+        """One row per check (SI units)."""
+        return pd.DataFrame([c.to_dict() for c in self.checks])
+
+
+def _span_maxima(
+    supports: FloatArray, x: FloatArray, values: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """Largest ``values`` (..., n_points) inside each span and where: shapes (..., n_spans)."""
+    n_spans = supports.size - 1
+    vmax = np.empty((*values.shape[:-1], n_spans))
+    xmax = np.empty_like(vmax)
+    for s in range(n_spans):
+        inside = np.flatnonzero((x >= supports[s] - 1e-9) & (x <= supports[s + 1] + 1e-9))
+        sub = values[..., inside]
+        i = np.argmax(np.nan_to_num(sub, nan=-np.inf), axis=-1)
+        vmax[..., s] = np.take_along_axis(sub, i[..., None], axis=-1)[..., 0]
+        xmax[..., s] = x[inside][i]
+    return vmax, xmax
+
+
+def _warnings(inp: EurocodeCheckInput, basis: ModalBasis) -> list[str]:
+    out: list[str] = []
+    v = np.array(inp.speeds)
+    if v.max() < 1.2 * inp.line_speed * (1 - 1e-6):
+        out.append(
+            f"the speed range ends at {v.max() * 3.6:.1f} km/h, below 1.2 × line speed = "
+            f"{1.2 * inp.line_speed * 3.6:.1f} km/h (EN 1991-2 6.4.6.2)"
+        )
+    if v.size >= 2 and np.max(np.diff(np.sort(v))) > kmh_to_ms(5.0) * (1 + 1e-6):
+        out.append("the speed step is larger than 5 km/h; resonance refinement is relied upon")
+    if inp.n_modes is not None and basis.frequencies[-1] < 30.0:
+        out.append(
+            f"n_modes = {inp.n_modes} covers modes up to {basis.frequencies[-1]:.1f} Hz, below "
+            "the 30 Hz asked by EN 1990 A2.4.4.2.1(4)"
+        )
+    return out
+
+
+@single_threaded_blas
+def run_eurocode_check(
+    inp: EurocodeCheckInput,
+    basis: ModalBasis | None = None,
+    progress: ProgressCallback | None = None,
+) -> EurocodeCheckResult:
+    """Run the moving-force design check of one bridge.
+
+    Parameters
+    ----------
+    inp : EurocodeCheckInput
+    basis : ModalBasis, optional
+        Modes already computed for ``inp.bridge`` (computed here otherwise).
+    progress : callable, optional
+        ``progress(done, total)`` in train passages.
+
+    Returns
+    -------
+    EurocodeCheckResult
+    """
+    bridge = inp.bridge
+    if basis is None:
+        basis = compute_modes(bridge, f_max=inp.f_max, n_modes=inp.n_modes)
+    x = deck_points(bridge, inp.points_per_span)
+    result = sweep(
+        basis,
+        inp.trains,
+        inp.speeds,
+        x=x,
+        settings=inp.settings,
+        refine=inp.refine,
+        progress=progress,
+    )
+    mesh = basis.mesh
+    supports = bridge.support_positions
+    spans = bridge.span_lengths
+    # a fine deck grid (the sweep grid is a subset) for static responses and for the
+    # governing passages, so that check values do not depend on the coarse point spacing
+    fine_x = deck_points(bridge, FINE_FACTOR * inp.points_per_span)
+    coarse_in_fine = np.searchsorted(fine_x, x)
+    G = influence_nodal(mesh, fine_x)
+
+    L_phi = (
+        determinant_length(spans.tolist(), continuous=True)
+        if bridge.continuous and bridge.n_spans > 1
+        else float(spans.max())
+    )
+    Phi = Phi2(L_phi) if inp.dynamic_factor == "Phi2" else Phi3(L_phi)
+    lm71_a = lm71_envelope(mesh, fine_x, LoadModel71(alpha=inp.alpha), G=G).max_abs
+    lm71_1 = (
+        lm71_a if inp.alpha == 1.0 else lm71_envelope(mesh, fine_x, LoadModel71(1.0), G=G).max_abs
+    )
+    stat = np.stack(
+        [static_train_envelope(mesh, fine_x, t, G=G).max_abs[coarse_in_fine] for t in inp.trains]
+    )
+
+    dyn_span, dyn_xspan = _span_maxima(supports, x, result.max_displacement)
+    stat_span, _ = _span_maxima(supports, x, stat)
+    factors = []
+    for i, t in enumerate(inp.trains):
+        ratio = dyn_span[i] / stat_span[i][None, :]
+        k, s = nan_argmax(ratio)
+        factors.append(
+            DynamicFactor(
+                t.name,
+                float(ratio[k, s] - 1.0),
+                float(result.speeds[k]),
+                int(s) + 1,
+                float(stat_span[i, s]),
+            )
+        )
+
+    # governing passages again on the fine grid: the largest acceleration of every train
+    fine = MovingForceSolver(basis, fine_x, inp.settings)
+    acc_fine = np.full_like(result.max_acceleration[:, :, :1], np.nan).repeat(fine_x.size, axis=2)
+    for i, t in enumerate(inp.trains):
+        k = nan_argmax(result.max_acceleration[i])[0]
+        _, A = fine.envelopes([t], [result.speeds[k]])
+        acc_fine[i, k] = A[0, 0]
+
+    limit = inp.acceleration_limit if inp.acceleration_limit is not None else gamma_deck(inp.track)
+    bv = b_v(inp.comfort_level)
+    phi_name = "Φ2" if inp.dynamic_factor == "Phi2" else "Φ3"
+    l600_max, l600_x = _span_maxima(supports, fine_x, lm71_a)
+    c_max, c_x = _span_maxima(supports, fine_x, lm71_1)
+    checks: list[CheckResult] = [
+        check_deck_acceleration(
+            result.train_names, result.speeds, fine_x, acc_fine, limit, supports, inp.track
+        )
+    ]
+    checks += check_deflection_l600(spans, l600_max, l600_x, inp.alpha, Phi, phi_name)
+    warnings = _warnings(inp, basis)
+    try:
+        checks += check_comfort_lm71(
+            spans,
+            c_max,
+            c_x,
+            Phi,
+            phi_name,
+            inp.line_speed,
+            bridge.continuous,
+            bv,
+            inp.figure_a23,
+            inp.span_factors,
+        )
+        coarse = check_comfort_dynamic(
+            result.train_names,
+            result.speeds,
+            dyn_span,
+            dyn_xspan,
+            spans,
+            inp.line_speed,
+            bridge.continuous,
+            bv,
+            inp.figure_a23,
+            inp.span_factors,
+        )
+        for c in coarse:
+            # the governing passage of each span on the fine grid
+            if c.train is None or c.speed is None or c.span is None:
+                continue
+            t = inp.trains[result.train_names.index(c.train)]
+            U, _ = fine.envelopes([t], [c.speed])
+            inside = (fine_x >= supports[c.span - 1] - 1e-9) & (fine_x <= supports[c.span] + 1e-9)
+            j = int(np.argmax(np.where(inside, U[0, 0], -np.inf)))
+            checks.append(
+                CheckResult.make(
+                    c.name,
+                    c.clause,
+                    float(U[0, 0, j]),
+                    c.limit,
+                    c.unit,
+                    train=c.train,
+                    speed=c.speed,
+                    position=float(fine_x[j]),
+                    span=c.span,
+                    provisional=c.provisional,
+                    note=c.note,
+                )
+            )
+    except ValueError as exc:
+        warnings.append(f"comfort deflection not checked: {exc}")
+
+    n0 = float(basis.frequencies[0])
+    flims = []
+    for s, L in enumerate(spans):
+        if 4.0 <= L <= 100.0:
+            lo, hi = n0_lower(float(L)), n0_upper(float(L))
+            flims.append(FrequencyLimitCheck(s + 1, float(L), n0, lo, hi, lo <= n0 <= hi))
+        else:
+            flims.append(FrequencyLimitCheck(s + 1, float(L), n0, None, None, None))
+    simple = bridge.n_spans == 1 and all(math.isinf(sp.k_vertical) for sp in bridge.supports)
+    decision = dynamic_analysis_required(
+        inp.line_speed,
+        float(spans.max()),
+        n0,
+        continuous=bridge.continuous and bridge.n_spans > 1,
+        simple_structure=simple,
+    )
+    if any(c.provisional for c in checks):
+        warnings.append(
+            "a comfort-deflection limit uses a PROVISIONAL Figure A2.3 curve (above 220 km/h); "
+            "replace the curves with values from EN 1990 Figure A2.3 before relying on it"
+        )
+    for w in warnings:
+        log.info(w)
+    return EurocodeCheckResult(
+        input=inp,
+        basis=basis,
+        sweep=result,
+        checks=tuple(checks),
+        dynamic_factors=tuple(factors),
+        lm71_deflection=lm71_a,
+        Phi=float(Phi),
+        L_phi=float(L_phi),
+        frequency_limits=tuple(flims),
+        decision=decision,
+        warnings=tuple(warnings),
+    )

@@ -1,0 +1,650 @@
+"""Moving-force modal analysis: many trains over many speeds, fast and exact per mode.
+
+Each axle is a constant vertical force moving at speed ``v``. Mode ``j`` obeys
+
+    q_j'' + 2 zeta_j omega_j q_j' + omega_j² q_j = F_j(t),  F_j(t) = sum_k P_k phi_j(v t - a_k)
+
+The modal force and its rate of change are sampled at front-axle positions ``s_n = n dx``:
+functions of position only, so one table serves every speed of a speed band. Between samples
+the load is the cubic Hermite interpolant of those values, and the response of a damped mode
+to a cubic load has an exact one-step recurrence (:func:`hold_matrices`). The compiled loop
+(:mod:`solver.moving_force._kernel`) runs that recurrence for every train and speed and keeps only
+the maxima at the deck points.
+
+The deck displacement is ``sum_j phi_j(x) q_j`` plus, by default, the static residual of the
+truncated modes (mode-acceleration method), so that displacements converge with few modes;
+the deck acceleration is ``sum_j phi_j(x) q_j''`` over the retained modes, as the Eurocode
+asks (modes up to the cut-off frequency). Maxima over time are taken on the samples and
+refined by a bounded parabolic fit through the three samples around the peak.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import scipy.signal as sig
+import scipy.sparse.linalg as spla
+from numpy.typing import ArrayLike, NDArray
+
+from solver.model.bridge import Bridge
+from solver.model.trains import Train
+from solver.moving_force._kernel import envelope_band
+from solver.moving_force._train_load import front_positions_count, loaded_fields
+from solver.moving_force.modal import ModalBasis
+
+__all__ = [
+    "MovingForceSolver",
+    "PassageHistory",
+    "SweepResult",
+    "SweepSettings",
+    "deck_points",
+    "hold_matrices",
+    "resonance_refinement_speeds",
+    "sweep",
+]
+
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+log = logging.getLogger(__name__)
+
+ProgressCallback = Callable[[int, int], None]
+"""Called as ``progress(done, total)`` with the number of passages computed so far."""
+
+
+@dataclass(frozen=True)
+class SweepSettings:
+    """Numerical settings of the moving-force sweep.
+
+    Parameters
+    ----------
+    samples_per_period : float
+        Time samples per period of the highest retained mode, at every speed [-].
+    speed_band_ratio : float
+        Speeds within this ratio share one spatial load step (one modal-load table) [-].
+    max_tail_periods : float
+        Longest free vibration followed after the last axle has left, in periods of mode 1;
+        the tail normally ends earlier, as soon as the decaying modal amplitudes cannot raise
+        any maximum [-].
+    static_correction : bool
+        Add the static residual of the truncated modes to the displacement.
+    peak_refinement : bool
+        Refine maxima between time samples by a bounded parabolic fit.
+    """
+
+    samples_per_period: float = 12.0
+    speed_band_ratio: float = 1.5
+    max_tail_periods: float = 10.0
+    static_correction: bool = True
+    peak_refinement: bool = True
+
+    def __post_init__(self) -> None:
+        if not (self.samples_per_period >= 4):
+            raise ValueError(f"samples_per_period = {self.samples_per_period!r}: expected >= 4 [-]")
+        if not (self.speed_band_ratio >= 1):
+            raise ValueError(f"speed_band_ratio = {self.speed_band_ratio!r}: expected >= 1 [-]")
+        if not (self.max_tail_periods >= 0):
+            raise ValueError(f"max_tail_periods = {self.max_tail_periods!r}: expected >= 0 [-]")
+
+
+def deck_points(bridge: Bridge, per_span: int = 10) -> FloatArray:
+    """Evenly spaced deck output points, ``per_span`` intervals per span, supports included [m]."""
+    if per_span < 2:
+        raise ValueError(f"per_span = {per_span!r}: expected an integer >= 2")
+    s = bridge.support_positions
+    pts = [np.linspace(s[i], s[i + 1], per_span + 1) for i in range(bridge.n_spans)]
+    return np.unique(np.round(np.concatenate(pts), 9))
+
+
+@dataclass(frozen=True, eq=False)
+class SweepResult:
+    """Envelopes of a moving-force sweep.
+
+    Attributes
+    ----------
+    train_names : tuple of str
+        Trains, in the order of the first array axis.
+    speeds : ndarray, shape (n_speeds,)
+        Speeds, ascending [m/s].
+    x : ndarray, shape (n_points,)
+        Deck output points [m].
+    max_displacement : ndarray, shape (n_trains, n_speeds, n_points)
+        Maximum absolute vertical deck displacement over the passage [m].
+    max_acceleration : ndarray, shape (n_trains, n_speeds, n_points)
+        Maximum absolute vertical deck acceleration over the passage [m/s²].
+    frequencies : ndarray, shape (n_modes,)
+        Frequencies of the modes used [Hz].
+    refined : ndarray of bool, shape (n_speeds,)
+        True for speeds added by the resonance refinement.
+    computed : ndarray of bool, shape (n_trains, n_speeds)
+        True where the train was run at the speed; refined speeds are run only for the
+        train whose peak they refine, and the envelopes are NaN elsewhere.
+    """
+
+    train_names: tuple[str, ...]
+    speeds: FloatArray
+    x: FloatArray
+    max_displacement: FloatArray
+    max_acceleration: FloatArray
+    frequencies: FloatArray
+    refined: NDArray[np.bool_]
+    computed: NDArray[np.bool_]
+
+    def peak(self, quantity: str) -> tuple[int, int, int]:
+        """Indices (train, speed, point) of the largest ``"displacement"`` or ``"acceleration"``."""
+        arr = self.max_displacement if quantity == "displacement" else self.max_acceleration
+        flat = np.where(np.isnan(arr), -np.inf, arr)
+        i, k, p = np.unravel_index(int(np.argmax(flat)), arr.shape)
+        return int(i), int(k), int(p)
+
+    def to_frame(self) -> pd.DataFrame:
+        """One row per train and speed run: maxima over the deck and where (SI units)."""
+        n_tr, n_sp, _ = self.max_displacement.shape
+        iu = np.argmax(np.nan_to_num(self.max_displacement, nan=-np.inf), axis=2)
+        ia = np.argmax(np.nan_to_num(self.max_acceleration, nan=-np.inf), axis=2)
+        frame = pd.DataFrame(
+            {
+                "train": np.repeat(np.array(self.train_names, dtype=object), n_sp),
+                "speed_ms": np.tile(self.speeds, n_tr),
+                "max_deck_displacement_m": np.take_along_axis(
+                    self.max_displacement, iu[..., None], axis=2
+                ).ravel(),
+                "x_displacement_m": self.x[iu].ravel(),
+                "max_deck_acceleration_ms2": np.take_along_axis(
+                    self.max_acceleration, ia[..., None], axis=2
+                ).ravel(),
+                "x_acceleration_m": self.x[ia].ravel(),
+                "refined": np.tile(self.refined, n_tr),
+            }
+        )
+        return frame[self.computed.ravel()].reset_index(drop=True)
+
+
+@dataclass(frozen=True, eq=False)
+class PassageHistory:
+    """Time histories of one train passage (time last).
+
+    Attributes
+    ----------
+    t : ndarray, shape (n_t,)
+        Time from the front axle entering the bridge [s].
+    front : ndarray, shape (n_t,)
+        Front-axle position from the left bridge end [m].
+    x : ndarray, shape (n_points,)
+        Deck points [m].
+    q, q_dot, q_ddot : ndarray, shape (n_modes, n_t)
+        Modal coordinate [kg^1/2 m] and its first and second time derivatives.
+    displacement, acceleration : ndarray, shape (n_points, n_t)
+        Deck displacement [m] (static residual included when enabled) and acceleration [m/s²].
+    """
+
+    t: FloatArray
+    front: FloatArray
+    x: FloatArray
+    q: FloatArray
+    q_dot: FloatArray
+    q_ddot: FloatArray
+    displacement: FloatArray
+    acceleration: FloatArray
+
+
+def _phi_functions(z: NDArray[np.complex128], n: int) -> list[NDArray[np.complex128]]:
+    """``φ_1(z) … φ_n(z)`` of exponential integrators, ``φ_j(z) = Σ_m z^m / (m + j)!``.
+
+    ``φ_0 = e^z`` and ``φ_{j+1}(z) = (φ_j(z) − 1/j!) / z``; the recurrence loses digits for
+    small ``|z|``, so there the series is summed instead (30 terms: below 1e-30 for
+    ``|z| < 1``).
+    """
+    small = np.abs(z) < 1.0
+    zs = np.where(small, z, 0.0)
+    zl = np.where(small, 1.0, z)
+    out: list[NDArray[np.complex128]] = []
+    rec = np.exp(zl)
+    for j in range(1, n + 1):
+        rec = (rec - 1.0 / math.factorial(j - 1)) / zl
+        ser = np.zeros_like(z)
+        for m in range(29, -1, -1):  # Horner: Σ z^m / (m + j)!
+            ser = ser * zs + 1.0 / math.factorial(m + j)
+        out.append(np.where(small, ser, rec))
+    return out
+
+
+def hold_matrices(
+    omega: FloatArray, zeta: FloatArray, h: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """Exact one-step recurrence of damped unit-mass modes under a cubic Hermite load.
+
+    With the state ``s = [q, q']`` and the load over the step given by its end values and end
+    slopes (``F_n, h F'_n, F_{n+1}, h F'_{n+1}``, cubic Hermite in between),
+
+        s_{n+1} = Phi s_n + W[0] F_n + W[1] h F'_n + W[2] F_{n+1} + W[3] h F'_{n+1}
+
+    holds exactly. In closed form (no matrix exponential): with the poles
+    ``λ = −ζω + iω_d``, ``ω_d = ω √(1 − ζ²)``, the impulse response is ``g(t) = Im e^{λt} /
+    ω_d``; ``Phi = [[g' + 2ζω g, g], [−ω² g, g']](h)``, and the responses to the polynomial
+    inputs ``τ^k / k!`` are ``J_k = ∫_0^h [g, g'](s) (h − s)^k / k! ds = Im([1, λ] h^{k+1}
+    φ_{k+1}(λh)) / ω_d`` with the φ-functions of exponential integrators
+    (:func:`_phi_functions`). tests/test_moving_force.py compares it with Van Loan's matrix
+    exponential of the augmented state matrix.
+
+    Parameters
+    ----------
+    omega, zeta : ndarray, shape (n_modes,)
+        Circular frequency [rad/s] (> 0) and damping ratio [-] (0 ≤ ζ < 1) of each mode.
+    h : ndarray, shape (n_speeds,)
+        Time step of each speed [s].
+
+    Returns
+    -------
+    Phi : ndarray, shape (n_speeds, n_modes, 2, 2)
+    W : ndarray, shape (n_speeds, n_modes, 4, 2)
+    """
+    w = np.asarray(omega, dtype=np.float64)[None, :]
+    zt = np.asarray(zeta, dtype=np.float64)[None, :]
+    hb = np.asarray(h, dtype=np.float64)[:, None]
+    wd = w * np.sqrt(1.0 - zt * zt)
+    lam = -zt * w + 1j * wd
+    z = np.asarray(lam * hb, dtype=np.complex128)
+    e = np.exp(z)
+    g, gd = e.imag / wd, (lam * e).imag / wd
+    n_s, n_m = hb.shape[0], w.shape[1]
+    Phi = np.empty((n_s, n_m, 2, 2))
+    Phi[..., 0, 0] = gd + 2.0 * zt * w * g
+    Phi[..., 0, 1] = g
+    Phi[..., 1, 0] = -(w**2) * g
+    Phi[..., 1, 1] = gd
+    phis = _phi_functions(z, 4)
+    J = []
+    for k in range(4):
+        c = hb ** (k + 1) * phis[k]
+        J.append(np.stack((c.imag / wd, (lam * c).imag / wd), axis=-1))  # (n_s, n_m, 2)
+    hh = hb[..., None]
+    # F(τ) = c0 + c1 τ + c2 τ² + c3 τ³ from the Hermite data; response J0 c0 + J1 c1
+    # + 2 J2 c2 + 6 J3 c3 with c0 = F_n, c1 = F'_n, c2 = (3 (F1 - F0)/h - 2 F'_0 - F'_1)/h
+    # and c3 = (2 (F0 - F1)/h + F'_0 + F'_1)/h²
+    j0, j1, j2, j3 = J[0], J[1] / hh, 2.0 * J[2] / hh**2, 6.0 * J[3] / hh**3
+    W = np.stack(
+        (
+            j0 - 3.0 * j2 + 2.0 * j3,  # F_n
+            j1 - 2.0 * j2 + j3,  # h F'_n
+            3.0 * j2 - 2.0 * j3,  # F_{n+1}
+            -j2 + j3,  # h F'_{n+1}
+        ),
+        axis=-2,
+    )
+    return np.ascontiguousarray(Phi), np.ascontiguousarray(W)
+
+
+def _iir(Phi: FloatArray, w_now: FloatArray, w_next: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Numerators (for q and q') of one input with weights on its current and next sample.
+
+    ``Phi`` shape (n_modes, 2, 2); ``w_now``, ``w_next`` shape (n_modes, 2). Returns two arrays
+    of shape (n_modes, 3); the common denominator is ``[1, -tr(Phi), det(Phi)]``.
+    """
+    p11, p12, p21, p22 = Phi[:, 0, 0], Phi[:, 0, 1], Phi[:, 1, 0], Phi[:, 1, 1]
+    g0, g1 = w_now, w_next
+    b_q = np.stack(
+        (g1[:, 0], g0[:, 0] - p22 * g1[:, 0] + p12 * g1[:, 1], -p22 * g0[:, 0] + p12 * g0[:, 1]),
+        axis=1,
+    )
+    b_qd = np.stack(
+        (g1[:, 1], p21 * g1[:, 0] + g0[:, 1] - p11 * g1[:, 1], p21 * g0[:, 0] - p11 * g0[:, 1]),
+        axis=1,
+    )
+    return b_q, b_qd
+
+
+@dataclass(frozen=True)
+class _Band:
+    speeds: FloatArray
+    index: IntArray
+    dx: float
+
+
+def _speed_bands(speeds: FloatArray, h_max: float, ratio: float) -> list[_Band]:
+    """Group speeds into bands of ratio <= ``ratio``; the slowest speed sets the band's step."""
+    order = np.argsort(speeds)
+    bands: list[_Band] = []
+    start = 0
+    while start < len(order):
+        v0 = speeds[order[start]]
+        stop = start
+        while stop < len(order) and speeds[order[stop]] <= ratio * v0 * (1 + 1e-12):
+            stop += 1
+        idx = order[start:stop]
+        bands.append(_Band(speeds[idx], idx.astype(np.int64), float(v0 * h_max)))
+        start = stop
+    return bands
+
+
+@dataclass(frozen=True, eq=False)
+class _Tables:
+    F: FloatArray  # (n_trains, n_modes, n_steps) modal loads
+    S: FloatArray  # (n_trains, n_modes, n_steps) dx × d(modal load)/d(position)
+    R: FloatArray | None  # (n_trains, n_points, n_steps) static residual
+    n_on: int
+
+
+class MovingForceSolver:
+    """Moving-force response of one bridge (its modes computed once) to many trains and speeds.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        Modes of the bridge (frequencies, shapes, damping).
+    x : array_like, shape (n_points,), optional
+        Deck output points [m]; default :func:`deck_points` (10 intervals per span).
+    settings : SweepSettings
+        Numerical settings.
+    """
+
+    def __init__(
+        self, basis: ModalBasis, x: ArrayLike | None = None, settings: SweepSettings | None = None
+    ) -> None:
+        self.basis = basis
+        self.settings = settings or SweepSettings()
+        self.x = deck_points(basis.bridge) if x is None else np.asarray(x, dtype=float)
+        mesh = basis.mesh
+        self._phi_x = np.ascontiguousarray(basis.shape(self.x))  # (n_points, n_modes)
+        self._omega = basis.omega
+        self._zeta = basis.damping
+        self._h_max = 1.0 / (float(basis.frequencies.max()) * self.settings.samples_per_period)
+        self._peak_bound = 1.0 / math.cos(math.pi / self.settings.samples_per_period) - 1.0
+        self._residual: FloatArray | None = None
+        if self.settings.static_correction:
+            # influence lines of the output points minus their modal part (Maxwell reciprocity)
+            N_p = mesh.interpolation_matrix(self.x)  # (n_points, n_dof)
+            lu = spla.splu(mesh.K.tocsc())
+            G = mesh.expand(lu.solve(np.asarray(N_p[:, mesh.free_dofs].T.toarray())))
+            modal = basis.nodal_shapes @ (self._phi_x / self._omega**2).T
+            self._residual = G - modal  # (n_dof, n_points)
+
+    def _tables(self, trains: Sequence[Train], dx: float) -> _Tables:
+        L = self.basis.bridge.length
+        n_on = max(front_positions_count(t, L, dx) for t in trains)
+        shapes = self.basis.nodal_shapes
+        n_modes = shapes.shape[1]
+        nodal = shapes if self._residual is None else np.hstack((shapes, self._residual))
+        table = np.empty((len(trains), nodal.shape[1], n_on))
+        S = np.empty((len(trains), n_modes, n_on))
+        for i, t in enumerate(trains):
+            table[i] = loaded_fields(self.basis.mesh, t, dx, n_on, nodal)
+            S[i] = dx * loaded_fields(self.basis.mesh, t, dx, n_on, shapes, derivative=1)
+        R = None if self._residual is None else table[:, n_modes:]
+        return _Tables(table[:, :n_modes], S, R, n_on)
+
+    def _cap_steps(self, v: float, dx: float) -> int:
+        t_tail = self.settings.max_tail_periods / float(self.basis.frequencies[0])
+        return math.ceil(t_tail * v / dx)
+
+    def envelopes(
+        self,
+        trains: Sequence[Train],
+        speeds: ArrayLike,
+        progress: ProgressCallback | None = None,
+    ) -> tuple[FloatArray, FloatArray]:
+        """Max |displacement| and max |acceleration| per train, speed and deck point.
+
+        Parameters
+        ----------
+        trains : sequence of Train
+        speeds : array_like, shape (n_speeds,)
+            Train speeds [m/s], all > 0.
+        progress : callable, optional
+            ``progress(done, total)`` in passages, after each speed band.
+
+        Returns
+        -------
+        max_displacement, max_acceleration : ndarray, shape (n_trains, n_speeds, n_points)
+            [m] and [m/s²].
+        """
+        v = np.asarray(speeds, dtype=float)
+        if v.size == 0 or np.any(~np.isfinite(v)) or np.any(v <= 0):
+            raise ValueError(f"speeds = {v!r}: expected one or more positive speeds [m/s]")
+        if not trains:
+            raise ValueError("trains = []: expected at least one train")
+        n_tr, n_p = len(trains), len(self.x)
+        Umax = np.zeros((n_tr, v.size, n_p))
+        Amax = np.zeros((n_tr, v.size, n_p))
+        done = 0
+        for band in _speed_bands(v, self._h_max, self.settings.speed_band_ratio):
+            tab = self._tables(trains, band.dx)
+            Phi, W = hold_matrices(self._omega, self._zeta, band.dx / band.speeds)
+            n_cap = np.array(
+                [tab.n_on + self._cap_steps(float(s), band.dx) for s in band.speeds],
+                dtype=np.int64,
+            )
+            out_u = np.empty((n_tr, band.speeds.size, n_p))
+            out_a = np.empty((n_tr, band.speeds.size, n_p))
+            envelope_band(
+                np.ascontiguousarray(tab.F.transpose(0, 2, 1)),
+                np.ascontiguousarray(tab.S.transpose(0, 2, 1)),
+                np.ascontiguousarray(tab.R.transpose(0, 2, 1))
+                if tab.R is not None
+                else np.zeros((1, 1, 1)),
+                tab.n_on,
+                n_cap,
+                Phi,
+                W,
+                self._omega,
+                self._zeta,
+                self._phi_x,
+                tab.R is not None,
+                self.settings.peak_refinement,
+                self._peak_bound,
+                out_u,
+                out_a,
+            )
+            Umax[:, band.index] = out_u
+            Amax[:, band.index] = out_a
+            done += n_tr * band.speeds.size
+            if progress is not None:
+                progress(done, n_tr * v.size)
+        return Umax, Amax
+
+    def history(self, train: Train, speed: float, tail_periods: float = 2.0) -> PassageHistory:
+        """Time histories of one passage at ``speed`` [m/s], with ``tail_periods`` periods of
+        mode 1 of free vibration after the last axle has left.
+
+        Evaluated with :func:`scipy.signal.lfilter` from the same recurrence as the compiled
+        sweep, and so an independent check of it.
+        """
+        if not (speed > 0):
+            raise ValueError(f"speed = {speed!r}: expected a positive speed [m/s]")
+        dx = float(speed) * self._h_max
+        tab = self._tables([train], dx)
+        n_tail = math.ceil(tail_periods / float(self.basis.frequencies[0]) * speed / dx)
+        n_t = tab.n_on + n_tail
+        pad = ((0, 0), (0, n_tail))
+        F = np.pad(tab.F[0], pad)
+        S = np.pad(tab.S[0], pad)
+        Phi, W = (arr[0] for arr in hold_matrices(self._omega, self._zeta, np.array([dx / speed])))
+        bq_f, bqd_f = _iir(Phi, W[:, 0], W[:, 2])
+        bq_s, bqd_s = _iir(Phi, W[:, 1], W[:, 3])
+        q = np.empty((self.basis.n_modes, n_t))
+        qd = np.empty_like(q)
+        steps = np.arange(n_t)
+        for j in range(self.basis.n_modes):
+            a = np.array([1.0, -(Phi[j, 0, 0] + Phi[j, 1, 1]), np.linalg.det(Phi[j])])
+            q[j] = sig.lfilter(bq_f[j], a, F[j]) + sig.lfilter(bq_s[j], a, S[j])
+            qd[j] = sig.lfilter(bqd_f[j], a, F[j]) + sig.lfilter(bqd_s[j], a, S[j])
+            # The transfer function treats sample 0 as the end of a step from rest before
+            # the train arrives, i.e. it starts from s0 = W2 F_0 + W3 S_0 instead of rest;
+            # remove the free response Phi^n s0 of that state (exact, by eigen-decomposition).
+            s0 = W[j, 2] * F[j, 0] + W[j, 3] * S[j, 0]
+            lam, V = np.linalg.eig(Phi[j])
+            c = np.linalg.solve(V, s0.astype(complex))
+            free = np.real(V @ (c[:, None] * lam[:, None] ** steps[None, :]))
+            q[j] -= free[0]
+            qd[j] -= free[1]
+        qdd = F - (2.0 * self._zeta * self._omega)[:, None] * qd - (self._omega**2)[:, None] * q
+        u = self._phi_x @ q
+        if tab.R is not None:
+            u = u + np.pad(tab.R[0], pad)
+        return PassageHistory(
+            t=(dx / float(speed)) * np.arange(n_t, dtype=np.float64),
+            front=dx * np.arange(n_t, dtype=np.float64),
+            x=self.x,
+            q=q,
+            q_dot=qd,
+            q_ddot=qdd,
+            displacement=u,
+            acceleration=self._phi_x @ qdd,
+        )
+
+
+def resonance_refinement_speeds(
+    speeds: FloatArray,
+    response: FloatArray,
+    candidates: FloatArray,
+    step: float,
+    n_fine: int = 5,
+    significance: float = 0.5,
+) -> FloatArray:
+    """Extra speeds near resonance peaks of one train's response curves.
+
+    Parameters
+    ----------
+    speeds : ndarray, shape (n_speeds,)
+        Coarse speeds, ascending [m/s].
+    response : ndarray, shape (n_series, n_speeds)
+        Response curves of the train on the coarse speeds (e.g. its largest deck
+        acceleration and displacement).
+    candidates : ndarray, shape (n_candidates,)
+        Theoretical resonance speeds ``f1 D / i`` [m/s].
+    step : float
+        Coarse speed step [m/s]; the fine step is ``step / n_fine``.
+    n_fine : int
+        Fine speeds per coarse step.
+    significance : float
+        Only local maxima of at least this fraction of the curve's maximum are refined [-].
+
+    Returns
+    -------
+    ndarray
+        New speeds within one coarse step of each significant local maximum and of each
+        candidate, strictly inside the coarse range, not already present, ascending [m/s].
+    """
+    centres: list[float] = []
+    for r in np.atleast_2d(response):
+        top = float(np.max(r))
+        if len(r) >= 3 and top > 0:
+            mid = r[1:-1]
+            peaks = (mid >= r[:-2]) & (mid >= r[2:]) & (mid >= significance * top)
+            centres.extend(speeds[np.flatnonzero(peaks) + 1].tolist())
+    centres.extend(np.asarray(candidates, dtype=float).tolist())
+    if not centres:
+        return np.empty(0)
+    fine = step / n_fine
+    offsets = fine * np.arange(-n_fine + 1, n_fine)
+    extra = (np.asarray(centres)[:, None] + offsets[None, :]).ravel()
+    lo, hi = float(speeds.min()), float(speeds.max())
+    extra = np.unique(np.round(extra[(extra > lo) & (extra < hi)], 9))
+    if extra.size == 0:
+        return extra
+    dist = np.min(np.abs(extra[:, None] - speeds[None, :]), axis=1)
+    return np.asarray(extra[dist > 1e-3 * fine])
+
+
+def sweep(
+    basis: ModalBasis,
+    trains: Sequence[Train],
+    speeds: ArrayLike,
+    x: ArrayLike | None = None,
+    settings: SweepSettings | None = None,
+    refine: bool = True,
+    progress: ProgressCallback | None = None,
+) -> SweepResult:
+    """Moving-force envelopes of every train at every speed, refined around resonances.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        Modes of the bridge, computed once.
+    trains : sequence of Train
+        Trains to run (e.g. HSLM-A1..A10).
+    speeds : array_like, shape (n_speeds,)
+        Speed grid [m/s] (e.g. 5 km/h steps up to 1.2 × line speed).
+    x : array_like, optional
+        Deck output points [m]; default 10 intervals per span.
+    settings : SweepSettings, optional
+        Numerical settings.
+    refine : bool
+        For each train, add speeds at one fifth of the smallest step within one step of
+        every significant local maximum (>= 50 % of the curve's maximum) of its acceleration
+        and displacement curves, and of its first-mode resonance speeds ``f1 D / i``
+        (i = 1..4) when it has a regular coach length. Refined speeds are run for that
+        train only (the other trains are NaN there; see ``SweepResult.computed``).
+    progress : callable, optional
+        ``progress(done, total)`` in passages; the total grows when refinement adds speeds.
+
+    Returns
+    -------
+    SweepResult
+    """
+    if not trains:
+        raise ValueError("trains = []: expected at least one train")
+    solver = MovingForceSolver(basis, x, settings)
+    v = np.unique(np.asarray(speeds, dtype=float))
+    if v.size == 0:
+        raise ValueError("speeds = []: expected at least one speed [m/s]")
+    n_tr = len(trains)
+    n_first = n_tr * v.size
+
+    def report(offset: int, total: int) -> ProgressCallback:
+        def cb(done: int, _total: int) -> None:
+            if progress is not None:
+                progress(offset + done, total)
+
+        return cb
+
+    Umax, Amax = solver.envelopes(trains, v, report(0, n_first))
+    extras: list[FloatArray] = [np.empty(0)] * n_tr
+    if refine and v.size >= 3:
+        step = float(np.min(np.diff(v)))
+        f1 = float(basis.frequencies[0])
+        for i, t in enumerate(trains):
+            cands = (
+                f1 * t.coach_length / np.arange(1, 5) if t.coach_length is not None else np.empty(0)
+            )
+            curves = np.stack((Amax[i].max(axis=1), Umax[i].max(axis=1)))
+            extras[i] = resonance_refinement_speeds(v, curves, cands, step)
+    n_total = n_first + sum(e.size for e in extras)
+    all_v = np.unique(np.concatenate([v, *extras]))
+    col = {float(s): k for k, s in enumerate(all_v)}
+    shape = (n_tr, all_v.size, len(solver.x))
+    U_all = np.full(shape, np.nan)
+    A_all = np.full(shape, np.nan)
+    computed = np.zeros((n_tr, all_v.size), dtype=bool)
+    coarse_cols = np.array([col[float(s)] for s in v])
+    U_all[:, coarse_cols] = Umax
+    A_all[:, coarse_cols] = Amax
+    computed[:, coarse_cols] = True
+    done = n_first
+    for i, t in enumerate(trains):
+        if extras[i].size == 0:
+            continue
+        U2, A2 = solver.envelopes([t], extras[i], report(done, n_total))
+        cols = np.array([col[float(s)] for s in extras[i]])
+        U_all[i, cols] = U2[0]
+        A_all[i, cols] = A2[0]
+        computed[i, cols] = True
+        done += extras[i].size
+    refined = np.ones(all_v.size, dtype=bool)
+    refined[coarse_cols] = False
+    return SweepResult(
+        train_names=tuple(t.name for t in trains),
+        speeds=all_v,
+        x=solver.x,
+        max_displacement=U_all,
+        max_acceleration=A_all,
+        frequencies=basis.frequencies.copy(),
+        refined=refined,
+        computed=computed,
+    )

@@ -1,0 +1,128 @@
+"""The ``ttbi`` command: tables, JSON, exit codes and clear messages for bad input."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from ttbi_excel.cli.main import main
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+SMALL = """
+[project]
+name = "small"
+[bridge]
+spans = [20.0]
+EI = 2.4317e10
+mass = 15000
+damping = 0.01
+[analysis]
+trains = ["HSLM-A1", "HSLM-A4"]
+speed_kmh = { min = 280, max = 340, step = 10 }
+line_speed_kmh = 280
+"""
+
+
+@pytest.fixture
+def small_case(tmp_path: Path) -> Path:
+    p = tmp_path / "small.toml"
+    p.write_text(SMALL)
+    return p
+
+
+def test_check_json_contract(
+    small_case: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The documented JSON fields (docs/cli.md) are present with SI values."""
+    out = tmp_path / "res"
+    code = main(["check", str(small_case), "--json", "-q", "-o", str(out)])
+    assert code == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["frequencies_hz"][0] == pytest.approx(5.0, rel=1e-4)
+    names = {c["name"] for c in data["checks"]}
+    assert {"deck acceleration", "deflection L/600 (LM71)"} <= names
+    for c in data["checks"]:
+        assert {"name", "value", "limit", "utilisation", "passed", "governing"} <= set(c)
+        assert {"train", "speed_kmh", "position_m"} <= set(c["governing"])
+        assert c["passed"] == (c["value"] <= c["limit"])
+    rec = data["envelope"][0]
+    assert {"train", "speed_kmh", "max_deck_acceleration", "max_deck_displacement"} <= set(rec)
+    assert {r["train"] for r in data["envelope"]} == {"HSLM-A1", "HSLM-A4"}
+    # the envelope holds displacements in m: a 20 m bridge deflects millimetres
+    assert 1e-4 < max(r["max_deck_displacement"] for r in data["envelope"]) < 0.1
+    acc = next(c for c in data["checks"] if c["name"] == "deck acceleration")
+    assert acc["value"] >= max(r["max_deck_acceleration"] for r in data["envelope"]) - 1e-9
+    for name in ("checks", "envelope", "deck_envelope", "dynamic_factors", "modes"):
+        assert (out / f"{name}.csv").exists()
+    env = pd.read_csv(out / "envelope.csv")
+    assert {"speed_kmh", "max_deck_acceleration_ms2", "max_deck_displacement_mm"} <= set(env)
+
+
+def test_check_prints_tables(
+    small_case: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code = main(["check", str(small_case), "-q", "-o", str(tmp_path / "r")])
+    text = capsys.readouterr().out
+    assert code == 0
+    assert "deck acceleration" in text and "Overall" in text
+    assert "m/s²" in text and "mm" in text
+
+
+def test_strict_exit_code(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """--strict returns 1 when a check fails (this light bridge fails the acceleration)."""
+    p = tmp_path / "light.toml"
+    p.write_text(SMALL.replace("mass = 15000", "mass = 5000").replace("EI = 2.4317e10", "EI = 8e9"))
+    assert main(["check", str(p), "-q", "--strict", "-o", str(tmp_path / "r")]) == 1
+
+
+def test_modes_json(small_case: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code = main(["modes", str(small_case), "--json", "-o", str(tmp_path / "m")])
+    data = json.loads(capsys.readouterr().out)
+    assert code == 0
+    assert len(data["frequencies_hz"]) == 3  # 5, 20, 45 Hz: up to max(30, 1.5 f1, f3)
+    shapes = pd.read_csv(tmp_path / "m" / "mode_shapes.csv")
+    assert list(shapes.columns) == ["x_m", "mode_1", "mode_2", "mode_3"]
+
+
+@pytest.mark.parametrize(
+    ("bad", "field"),
+    [
+        ("spans = [20.0]", "spans = [-20.0]"),
+        ("EI = 2.4317e10", "EI = 0"),
+        ("mass = 15000", "mass = -3"),
+        ('trains = ["HSLM-A1", "HSLM-A4"]', 'trains = ["HSLM-Z"]'),
+        ("speed_kmh = { min = 280, max = 340, step = 10 }", "speed_kmh = { min = 340, max = 280 }"),
+        ("line_speed_kmh = 280", "line_speed_kmh = 280\nspeeed = 1"),
+    ],
+)
+def test_bad_input_message(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], bad: str, field: str
+) -> None:
+    """Each bad input gives exit code 2 and a message naming the field, without traceback."""
+    p = tmp_path / "bad.toml"
+    p.write_text(SMALL.replace(bad, field))
+    code = main(["check", str(p), "-q", "-o", str(tmp_path / "r")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert "Traceback" not in err
+    key = field.split("=")[0].strip().split("\n")[-1]
+    assert key.split()[0] in err or "speeed" in err
+    assert "expected" in err
+
+
+def test_missing_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code = main(["check", str(tmp_path / "nope.toml")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert "nope.toml" in err and "Traceback" not in err
+
+
+def test_shipped_example_runs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """The README's main job."""
+    code = main(["check", str(EXAMPLES / "slab_bridge_20m.toml"), "-q", "-o", str(tmp_path / "r")])
+    assert code == 0
+    assert "Overall  : PASS" in capsys.readouterr().out

@@ -1,0 +1,130 @@
+"""The workbook commands of ``ttbi``: template, run, report (CSV, Markdown, PDF errors),
+excel build-addin / install — outputs and exit codes (0 done, 1 a check fails with
+--strict, 2 input or usage problems)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from openpyxl import load_workbook
+
+from ttbi_excel.cli.main import main
+from ttbi_excel.excel import report
+from ttbi_excel.excel import schema as sc
+from ttbi_excel.excel.examples import EXAMPLES, build_example, fill_inputs
+
+FAST = {"in_speed_step": 20.0}
+FAST_TRAINS = {"in_trains": [["HSLM-A1"], ["HSLM-A4"]]}
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The 20 m slab example with two trains and a coarse speed grid (fast)."""
+    port = build_example(EXAMPLES[0])
+    fill_inputs(port, FAST, FAST_TRAINS)
+    return port.save(tmp_path_factory.mktemp("cli") / "small.xlsx")
+
+
+@pytest.fixture(scope="module")
+def results(small: Path) -> Path:
+    """``ttbi run small.xlsx --strict``: every check passes, exit 0, the default name."""
+    assert main(["run", str(small), "-q", "--strict"]) == 0
+    out = small.with_name("small_results.xlsx")
+    assert out.is_file()
+    return out
+
+
+def test_template(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "t.xlsx"
+    assert main(["template", str(out)]) == 0
+    assert sc.TEMPLATE_VERSION in capsys.readouterr().out
+    wb = load_workbook(out)
+    assert wb.sheetnames == list(sc.SHEETS)
+    assert main(["template", str(out)]) == 2  # exists
+    assert "--force" in capsys.readouterr().err
+    assert main(["template", str(out), "--force"]) == 0
+    assert main(["template", str(tmp_path / "t.xls")]) == 2
+
+
+def test_run_prints_the_checks(small: Path, tmp_path: Path,
+                               capsys: pytest.CaptureFixture[str]) -> None:
+    """The checks on stdout, -o OUT, a results workbook whose status says PASS."""
+    out = tmp_path / "again.xlsx"
+    assert main(["run", str(small), "-q", "-o", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "deck acceleration" in text and "PASS" in text
+    assert f"Results  : {out}" in text
+    wb = load_workbook(out)
+    assert wb[sc.SHEET_MESSAGES][sc.STATUS.local].value.startswith("OK — PASS")
+
+
+def test_run_strict_fails_a_failing_bridge(tmp_path: Path) -> None:
+    """--strict: exit 1 when a check fails (a light direct section); 0 is in ``results``."""
+    port = build_example(EXAMPLES[0])
+    row = [None] * len(sc.SPANS.columns)
+    row[sc.SPANS.index("length")] = 20.0
+    row[sc.SPANS.index("type")] = "direct"
+    row[sc.SPANS.index("EI")] = 8.0   # GN·m²
+    row[sc.SPANS.index("mass")] = 5.0  # t/m
+    fill_inputs(port, FAST, {**FAST_TRAINS, "in_spans": [row]})
+    light = port.save(tmp_path / "light.xlsx")
+    assert main(["run", str(light), "-q", "--strict", "-o", str(tmp_path / "b.xlsx")]) == 1
+    wb = load_workbook(tmp_path / "b.xlsx")
+    assert "FAIL" in wb[sc.SHEET_MESSAGES][sc.STATUS.local].value
+
+
+def test_run_missing_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["run", str(tmp_path / "nope.xlsx")]) == 2
+    assert "no such file" in capsys.readouterr().err
+
+
+def test_report_csv_and_markdown(results: Path, tmp_path: Path,
+                                 capsys: pytest.CaptureFixture[str]) -> None:
+    """CSV files and one Markdown file of the report tables, read back from the workbook."""
+    csv_dir, md = tmp_path / "csv", tmp_path / "r.md"
+    assert main(["report", str(results), "--csv", str(csv_dir), "--md", str(md)]) == 0
+    names = {p.stem for p in csv_dir.glob("*.csv")}
+    assert names == {"summary", "checks", "dynamic_factors", "frequency_limits", "modes",
+                     "deck_envelope", "envelope"}
+    checks = pd.read_csv(csv_dir / "checks.csv")
+    assert list(checks.columns) == list(sc.CHECKS.headers)
+    assert set(checks["Result"]) <= {"PASS", "FAIL"} and len(checks) >= 4
+    env = pd.read_csv(csv_dir / "envelope.csv")
+    assert set(env["train"]) == {"HSLM-A1", "HSLM-A4"}
+    text = md.read_text(encoding="utf-8")
+    assert text.startswith("# Slab bridge 20 m, double track")
+    assert "## Design checks" in text and "| deck acceleration |" in text
+
+
+def test_report_without_results(small: Path, tmp_path: Path,
+                                capsys: pytest.CaptureFixture[str]) -> None:
+    """An input workbook that never ran: exit 2, 'run it first'."""
+    assert main(["report", str(small), "--csv", str(tmp_path / "c")]) == 2
+    assert "run it first" in capsys.readouterr().err
+
+
+def test_report_pdf_without_libreoffice(results: Path, tmp_path: Path,
+                                        monkeypatch: pytest.MonkeyPatch,
+                                        capsys: pytest.CaptureFixture[str]) -> None:
+    """No LibreOffice: exit 2 with what to install (the PDF itself: test_excel_libreoffice)."""
+    monkeypatch.setattr(report, "find_soffice", lambda: None)
+    assert main(["report", str(results), "--pdf", str(tmp_path / "r.pdf")]) == 2
+    assert "libreoffice-calc-nogui" in capsys.readouterr().err
+    assert main(["report", str(results), "--pdf", "--sheets", "Nope"]) == 2
+
+
+def test_excel_build_addin(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["excel", "build-addin", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert (tmp_path / "ttbi_excel.excel.addin.xlam").is_file()
+    assert "import ttbi_excel.excel.addin;ttbi_excel.excel.addin.main()" in out
+    assert main(["excel", "build-addin", str(tmp_path / "other.xlam")]) == 2
+    assert "must be named" in capsys.readouterr().err
+
+
+def test_excel_install_off_windows(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["excel", "install"]) == 2
+    err = capsys.readouterr().err
+    assert "Windows" in err and "build-addin" in err

@@ -1,0 +1,198 @@
+"""The shipped example workbooks run headless, and every result sheet holds what the solver
+gives when called directly on the converted inputs.
+
+Reference: ``solver.moving_force.check.run_eurocode_check`` on ``convert_inputs(...).case.check``
+(a second, independent call; the workbook must show its numbers unchanged), and for the
+20 m slab bridge the case file ``examples/slab_bridge_20m.toml`` describing the same bridge.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import pytest
+from openpyxl import load_workbook
+from openpyxl.workbook.workbook import Workbook
+
+from solver.moving_force.check import EurocodeCheckResult, run_eurocode_check
+from solver.units import ms_to_kmh
+from ttbi_excel.excel import schema as sc
+from ttbi_excel.excel import writer as wr
+from ttbi_excel.excel.app import RunOutcome, run_file
+from ttbi_excel.excel.examples import EXAMPLES, EXAMPLES_DIR
+from ttbi_excel.excel.ports import OpenpyxlPort
+from ttbi_excel.io import tables as rt
+from ttbi_excel.io.casefile import load_case
+
+FILES = [e.file for e in EXAMPLES]
+
+
+@dataclass
+class Run:
+    outcome: RunOutcome
+    direct: EurocodeCheckResult
+    wb: Workbook
+    port: OpenpyxlPort
+    input_unchanged: bool
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Run]:
+    tmp = tmp_path_factory.mktemp("examples")
+    out: dict[str, Run] = {}
+    for name in FILES:
+        src = EXAMPLES_DIR / name
+        before = src.read_bytes()
+        outcome, saved = run_file(src, tmp / name.replace(".xlsx", "_results.xlsx"))
+        assert outcome.ok and saved is not None, outcome.messages
+        case = outcome.conversion.case
+        assert case is not None
+        direct = run_eurocode_check(case.check)
+        wb = load_workbook(saved)
+        out[name] = Run(outcome, direct, wb, OpenpyxlPort(wb, saved.name),
+                        src.read_bytes() == before)
+    return out
+
+
+def _rows(run: Run, block: sc.ResultBlock) -> list[list[Any]]:
+    ref = block.ref
+    rows = run.port.read(ref.sheet, ref.local)
+    return [r for r in rows if any(v is not None for v in r)]
+
+
+def _same(a: Any, b: Any) -> bool:
+    if isinstance(b, float) and math.isnan(b):
+        return a is None
+    if isinstance(b, float | int | np.floating) and not isinstance(b, bool):
+        return a is not None and math.isclose(float(a), float(b), rel_tol=1e-12, abs_tol=1e-12)
+    return bool(a == b)
+
+
+@pytest.mark.parametrize("name", FILES)
+def test_summary_matches_the_solver(runs: dict[str, Run], name: str) -> None:
+    """Each check: value, limit, utilisation, PASS/FAIL, provisional, governing train,
+    speed and position as the solver computes them directly."""
+    run = runs[name]
+    rows = _rows(run, sc.CHECKS)
+    table = rt.checks_table(run.direct)
+    assert len(rows) == len(table) >= 4
+    for got, want in zip(rows, table.to_dict("records"), strict=True):
+        expect = [want["check"], want["span"], want["value"], want["limit"], want["unit"],
+                  want["utilisation"], want["result"], "yes" if want["provisional"] else None,
+                  want["train"], want["speed_kmh"], want["position_m"], want["clause"]]
+        for g, w in zip(got[:12], expect, strict=True):
+            assert _same(g, w), (name, got, expect)
+    verdicts = {r[6] for r in rows}
+    assert verdicts <= {"PASS", "FAIL"}
+    assert run.outcome.passed == run.direct.passed
+
+
+@pytest.mark.parametrize("name", FILES)
+def test_other_summary_tables_match(runs: dict[str, Run], name: str) -> None:
+    """φ'dyn per train, Figure 6.10 frequency band, modes."""
+    run, d = runs[name], runs[name].direct
+    phi = _rows(run, sc.DYNAMIC_FACTORS)
+    assert [r[0] for r in phi] == [f.train for f in d.dynamic_factors]
+    for r, f in zip(phi, d.dynamic_factors, strict=True):
+        assert _same(r[1], f.phi_dyn) and _same(r[2], ms_to_kmh(f.speed))
+    freq = _rows(run, sc.FREQUENCY_LIMITS)
+    assert [r[0] for r in freq] == [f.span for f in d.frequency_limits]
+    for r, f in zip(freq, d.frequency_limits, strict=True):
+        assert _same(r[2], f.n0) and _same(r[3], f.n0_lower) and _same(r[4], f.n0_upper)
+    modes = _rows(run, sc.MODES)
+    assert len(modes) == d.basis.n_modes
+    for r, f, z in zip(modes, d.basis.frequencies, d.basis.damping, strict=True):
+        assert _same(r[1], f) and _same(r[3], 100 * z)
+
+
+@pytest.mark.parametrize("name", FILES)
+def test_envelopes_match(runs: dict[str, Run], name: str) -> None:
+    """Per train: every speed run, and its largest deck acceleration and displacement."""
+    run, sw = runs[name], runs[name].direct.sweep
+    names = run.port.read(sc.ENV_TRAINS.sheet, sc.ENV_TRAINS.ref.local)[0]
+    data = _rows(run, sc.ENVELOPE)
+    for i, train in enumerate(sw.train_names):
+        assert names[3 * i] == train
+        ks = np.flatnonzero(sw.computed[i])
+        col = [r[3 * i: 3 * i + 3] for r in data if r[3 * i] is not None]
+        assert len(col) == ks.size
+        acc = np.nanmax(sw.max_acceleration[i, ks], axis=1)
+        dis = np.nanmax(sw.max_displacement[i, ks], axis=1) * 1e3
+        assert np.allclose([c[0] for c in col], sw.speeds[ks] * 3.6, rtol=1e-12)
+        assert np.allclose([c[1] for c in col], acc, rtol=1e-12)
+        assert np.allclose([c[2] for c in col], dis, rtol=1e-12)
+    acc_check = next(c for c in run.direct.checks if c.name == "deck acceleration")
+    line = _rows(run, sc.ACC_LIMIT_LINE)
+    assert [r[1] for r in line] == [acc_check.limit, acc_check.limit]
+    assert len(_rows(run, sc.DISP_LIMIT_LINE)) > 0
+
+
+def test_inputs_byte_identical(runs: dict[str, Run]) -> None:
+    """ttbi run never writes the input workbook."""
+    assert all(r.input_unchanged for r in runs.values())
+
+
+def test_log_sheet(runs: dict[str, Run]) -> None:
+    """Log: run time, versions, seeds, warnings and an echo of every input read."""
+    run = runs[FILES[0]]
+    rows = _rows(run, sc.LOG)
+    items = {(r[0], r[1]): r[2] for r in rows}
+    assert items[("Run", "run time")] > 0
+    for pkg in ("ttbi", "python", "numpy", "scipy", "openpyxl", "xlwings", "template"):
+        assert ("Versions", pkg) in items
+    assert ("Seeds", "moving force") in items and ("Seeds", "interaction profiles") in items
+    assert any(r[0] == "Message" and "PROVISIONAL" in str(r[2]) for r in rows)
+    echoed = {str(r[1]).split(" ")[0] for r in rows if r[0] == "Input"}
+    for f in sc.INPUT_FIELDS:
+        if f.default is not None:
+            assert f"{f.sheet}!{f.ref.local}" in echoed, f.name
+    case_lines = [r[0] for r in _rows(run, sc.CASE_TEXT)]
+    assert "[bridge]" in case_lines
+
+
+def test_report_sheet(runs: dict[str, Run]) -> None:
+    """The printable Report: title, facts, checks, header with project, date and version."""
+    run = runs[FILES[1]]
+    case = run.outcome.conversion.case
+    assert case is not None
+    title = _rows(run, sc.REPORT_TITLE)
+    assert case.name in title[0][0]
+    checks = _rows(run, sc.REPORT_CHECKS)
+    assert [r[0] for r in checks] == [c.name for c in run.direct.checks]
+    header = run.wb[sc.SHEET_REPORT].oddHeader
+    assert case.name in header.left.text
+    assert "ttbi" in header.right.text and header.right.text[:4].isdigit()
+    assert run.wb.properties.title == f"ttbi results — {case.name}"
+
+
+def test_slab_example_is_the_case_file_bridge(runs: dict[str, Run]) -> None:
+    """examples/slab_bridge_20m.xlsx describes the bridge of slab_bridge_20m.toml: both
+    convert to the same solver input."""
+    case = runs["slab_bridge_20m.xlsx"].outcome.conversion.case
+    assert case is not None
+    a, b = case.check, load_case(EXAMPLES_DIR / "slab_bridge_20m.toml").check
+    assert a.bridge.spans == b.bridge.spans and a.bridge.damping == b.bridge.damping
+    assert a.bridge.continuous == b.bridge.continuous
+    assert a.speeds == b.speeds and a.line_speed == b.line_speed
+    assert [t.name for t in a.trains] == [t.name for t in b.trains]
+    assert (a.track, a.comfort_level) == (b.track, b.comfort_level)
+
+
+def test_interaction_not_requested(runs: dict[str, Run]) -> None:
+    """Moving-force method: the Interaction sheet says 'not requested' and holds no index,
+    the Summary lists no interaction check and says so, the Log keeps the (unused) seed.
+    Runs with the interaction analysis: tests/test_excel_interaction.py."""
+    run = runs[FILES[0]]
+    status = run.port.read(sc.INTERACTION_STATUS.sheet, sc.INTERACTION_STATUS.local)[0][0]
+    assert status == wr.INTERACTION_NOT_REQUESTED
+    assert _rows(run, sc.INTERACTION) == []
+    assert wr.interaction_blocks(run.outcome.conversion) == (wr.INTERACTION_NOT_REQUESTED, [])
+    assert [r[0] for r in _rows(run, sc.CHECKS)] == [c.name for c in run.direct.checks]
+    info = {r[0]: r[1] for r in _rows(run, sc.SUMMARY_INFO)}
+    assert info["Verdict (interaction)"] == wr.INTERACTION_NOT_REQUESTED
+    assert run.outcome.interaction is None
+    log = {(r[0], r[1]): r[3] for r in _rows(run, sc.LOG)}
+    assert "not used" in log[("Seeds", "interaction profiles")]

@@ -1,0 +1,177 @@
+"""LibreOffice headless as the oracle for the workbooks ttbi writes: it opens the template
+and a results workbook, recalculates every formula (openpyxl never does) to the values
+Python wrote, and renders the Report sheet to a PDF.
+
+Skipped when ``soffice`` is missing, unless ``REQUIRE_LIBREOFFICE=1`` (CI sets it): then a
+missing LibreOffice fails. References: the values Python wrote into the same workbook
+(status, check results, speeds, limits, frequencies) and the closed-form first frequency.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import shutil
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pytest
+from openpyxl import load_workbook
+from openpyxl.workbook.workbook import Workbook
+
+from ttbi_excel.excel import report
+from ttbi_excel.excel import schema as sc
+from ttbi_excel.excel.app import RunOutcome, run_file
+from ttbi_excel.excel.examples import EXAMPLES, build_example, fill_inputs
+from ttbi_excel.excel.template import DEFAULT_PATH
+
+REQUIRED = os.environ.get("REQUIRE_LIBREOFFICE") == "1"
+SOFFICE = report.find_soffice()
+
+pytestmark = [
+    pytest.mark.libreoffice,
+    pytest.mark.skipif(SOFFICE is None and not REQUIRED,
+                       reason="LibreOffice (soffice) not installed; CI sets REQUIRE_LIBREOFFICE=1"),
+]
+
+L_SPAN, EI_GNM2, MASS_TPM = 20.0, 100.62, 36.6
+ERRORS = ("#NAME?", "#REF!", "#VALUE!", "#DIV/0!", "#N/A", "#NUM!", "Err:")
+
+
+@dataclass
+class Oracle:
+    template: Workbook         # LibreOffice's recalculated copy, values only
+    template_formulas: Workbook
+    results: Workbook
+    results_formulas: Workbook
+    outcome: RunOutcome
+    results_path: Path
+    profile: Path
+
+
+@pytest.fixture(scope="module")
+def oracle(tmp_path_factory: pytest.TempPathFactory) -> Oracle:
+    if SOFFICE is None:
+        pytest.fail("REQUIRE_LIBREOFFICE=1 but LibreOffice (soffice) is not on PATH; "
+                    "install libreoffice-calc-nogui (.ci/run does)")
+    tmp = tmp_path_factory.mktemp("lo")
+    # a results workbook: one direct span (so the f1 preview applies), two trains
+    port = build_example(EXAMPLES[0])
+    row: list[Any] = [None] * len(sc.SPANS.columns)
+    for key, v in (("length", L_SPAN), ("type", "direct"), ("EI", EI_GNM2),
+                   ("mass", MASS_TPM)):
+        row[sc.SPANS.index(key)] = v
+    fill_inputs(port, {"in_speed_step": 10.0},
+                {"in_spans": [row], "in_trains": [["HSLM-A1"], ["HSLM-A6"]]})
+    src = port.save(tmp / "direct.xlsx")
+    outcome, saved = run_file(src, tmp / "direct_results.xlsx")
+    assert outcome.ok and saved is not None
+    template = tmp / "ttbi_template.xlsx"
+    shutil.copy(DEFAULT_PATH, template)
+    profile = tmp / "profile"
+    recalc = report.convert([template, saved], "xlsx:Calc MS Excel 2007 XML", tmp / "recalc",
+                            profile)
+    return Oracle(load_workbook(recalc[0], data_only=True), load_workbook(template),
+                  load_workbook(recalc[1], data_only=True), load_workbook(saved), outcome,
+                  saved, profile)
+
+
+def _formula_cells(wb: Workbook) -> list[tuple[str, str]]:
+    return [(ws.title, c.coordinate) for ws in wb.worksheets for row in ws.iter_rows()
+            for c in row if c.data_type == "f"]
+
+
+@pytest.mark.parametrize("which", ["template", "results"])
+def test_every_formula_recalculates_without_error(oracle: Oracle, which: str) -> None:
+    """LibreOffice computes every formula of the file (defined names, FLOOR, COUNTIF …)
+    without an error value; the file keeps its names and validations through it."""
+    formulas = getattr(oracle, f"{which}_formulas")
+    values = getattr(oracle, which)
+    cells = _formula_cells(formulas)
+    assert len(cells) > 20
+    bad = [(s, c, values[s][c].value) for s, c in cells
+           if isinstance(values[s][c].value, str) and values[s][c].value.startswith(ERRORS)]
+    assert bad == []
+    assert set(sc.defined_names()) <= set(values.defined_names)
+    for name in sc.INPUT_SHEETS:
+        assert len(values[name].data_validations.dataValidation) >= \
+            len(formulas[name].data_validations.dataValidation) > 0
+
+
+def _at(wb: Workbook, name: str) -> Any:
+    ref = sc.defined_names()[name]
+    return wb[ref.sheet][ref.local].value
+
+
+def _preview(wb: Workbook, field: str) -> Any:
+    f = sc.input_field(field)
+    return wb[f.sheet].cell(f.row, sc.PREVIEW_COL).value
+
+
+def test_template_formulas(oracle: Oracle) -> None:
+    """A fresh template: previews from the defaults, no verdict yet, the train list."""
+    t = oracle.template
+    assert t[sc.SHEET_START]["C4"].value == sc.STATUS_NOT_RUN
+    assert _at(t, sc.OVERALL_NAME) in (None, "")
+    assert _preview(t, "in_acc_limit") == 5  # slab track default
+    assert _preview(t, "in_lim_carbody") == 1  # very good comfort
+    assert _preview(t, "in_speed_max") in (None, "")  # no line speed yet
+    lists = [t[sc.SHEET_LISTS].cell(2 + i, 1).value for i in range(len(sc.HSLM_CHOICES))]
+    assert lists == list(sc.HSLM_CHOICES)
+
+
+def test_results_formulas_equal_what_python_wrote(oracle: Oracle) -> None:
+    """A results workbook: the overall verdict, the status echo, the speed grid, the limits
+    and the first frequency that the formulas compute equal Python's values."""
+    r, out = oracle.results, oracle.outcome
+    result = out.result
+    assert result is not None
+    assert _at(r, sc.OVERALL_NAME) == ("PASS" if result.passed else "FAIL")
+    assert r[sc.SHEET_START]["C4"].value == out.status_text == _at(r, sc.STATUS_NAME)
+    assert r[sc.SHEET_SUMMARY]["E3"].value in (None, "")  # results belong to these inputs
+    sw = result.sweep
+    coarse = [v * 3.6 for v, refined in zip(sw.speeds, sw.refined, strict=True) if not refined]
+    assert _preview(r, "in_speed_max") == pytest.approx(max(coarse), rel=1e-12)
+    assert _preview(r, "in_speed_step") == len(coarse)
+    acc = next(c for c in result.checks if c.name == "deck acceleration")
+    assert _preview(r, "in_acc_limit") == pytest.approx(acc.limit, rel=1e-12)
+    # f1 preview of the direct span = the frequency Python wrote on the Modes sheet
+    spans = sc.SPANS.ref
+    f1_preview = r[spans.sheet].cell(spans.row, spans.last_col + 2).value
+    modes = sc.MODES.ref
+    f1_python = r[modes.sheet].cell(modes.row, modes.col + 1).value
+    exact = math.pi / (2 * L_SPAN**2) * math.sqrt(EI_GNM2 * 1e9 / (MASS_TPM * 1e3))
+    assert f1_python == pytest.approx(result.basis.frequencies[0], rel=1e-12)
+    assert f1_preview == pytest.approx(exact, rel=1e-12)
+    assert f1_preview == pytest.approx(f1_python, rel=1e-6)  # FE vs closed form, 20 elements
+    assert r[spans.sheet].cell(spans.row, spans.last_col + 1).value == L_SPAN
+
+
+def _pages(pdf: Path) -> int:
+    if shutil.which("pdfinfo"):
+        info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True,
+                              check=True).stdout
+        m = re.search(r"^Pages:\s+(\d+)", info, re.MULTILINE)
+        assert m is not None
+        return int(m.group(1))
+    return len(re.findall(rb"/Type\s*/Page[^s]", pdf.read_bytes()))
+
+
+def test_report_renders_to_pdf(oracle: Oracle, tmp_path: Path) -> None:
+    """The Report sheet alone renders to a PDF of at least one page (two: the charts are
+    split by the page break), headed by the project; the workbook is not changed."""
+    before = oracle.results_path.read_bytes()
+    pdf = report.export_pdf(oracle.results_path, tmp_path / "report.pdf",
+                            profile=oracle.profile)
+    assert pdf.read_bytes().startswith(b"%PDF")
+    n = _pages(pdf)
+    assert 1 <= n <= 3
+    if shutil.which("pdftotext"):
+        text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True,
+                              check=True).stdout
+        assert "Dynamic design check" in text and "Slab bridge 20 m" in text
+        assert "Summary" not in text.split("\n")[0]  # no other sheet printed first
+    assert oracle.results_path.read_bytes() == before

@@ -1,0 +1,241 @@
+"""The workbook template: committed file current, and everything issue 4 item 1 asks for is
+really in the file (read back with openpyxl): defined names, units, defaults, descriptions,
+data validation, number formats, protection, charts, conditional formats, page setup.
+
+Reference: :mod:`ttbi_excel.excel.schema` (the contract) — each assertion compares the written
+file against it, never against the builder's own code.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pytest
+from openpyxl import load_workbook
+from openpyxl.utils.cell import range_boundaries
+from openpyxl.workbook.workbook import Workbook
+
+from ttbi_excel.excel import schema as sc
+from ttbi_excel.excel._refs import Ref, cell
+from ttbi_excel.excel.examples import EXAMPLES, EXAMPLES_DIR, build_example
+from ttbi_excel.excel.ports import OpenpyxlPort
+from ttbi_excel.excel.reader import read_inputs
+from ttbi_excel.excel.template import DEFAULT_PATH, fingerprint, write_template
+
+
+@pytest.fixture(scope="module")
+def fresh(tmp_path_factory: pytest.TempPathFactory) -> Workbook:
+    """A fresh build, saved and loaded back as any reader sees it."""
+    path = write_template(tmp_path_factory.mktemp("template") / "t.xlsx")
+    return load_workbook(path)
+
+
+@pytest.fixture(scope="module")
+def committed() -> Workbook:
+    return load_workbook(DEFAULT_PATH)
+
+
+def test_committed_template_is_current(committed: Workbook, fresh: Workbook) -> None:
+    """templates/ttbi_template.xlsx equals a fresh build in content (openpyxl writes zip
+    timestamps, so bytes are not compared). Fix: ``python -m ttbi_excel.excel.template``."""
+    assert fingerprint(committed) == fingerprint(fresh), (
+        "templates/ttbi_template.xlsx is stale: run `python -m ttbi_excel.excel.template`"
+    )
+
+
+@pytest.mark.parametrize("ex", EXAMPLES, ids=[e.file for e in EXAMPLES])
+def test_committed_examples_are_current(ex: Any, tmp_path: Path) -> None:
+    """Each examples/*.xlsx equals a fresh build. Fix: ``python -m ttbi_excel.excel.examples``."""
+    path = build_example(ex).save(tmp_path / ex.file)
+    assert fingerprint(load_workbook(EXAMPLES_DIR / ex.file)) == fingerprint(
+        load_workbook(path)
+    ), f"examples/{ex.file} is stale: run `python -m ttbi_excel.excel.examples`"
+
+
+def test_sheets_and_first_sheet_explains_the_workflow(fresh: Workbook) -> None:
+    assert fresh.sheetnames == list(sc.SHEETS)
+    assert fresh.sheetnames[0] == sc.SHEET_START
+    ws = fresh[sc.SHEET_START]
+    text = "\n".join(str(c.value) for row in ws.iter_rows() for c in row if c.value)
+    for sheet in (*sc.INPUT_SHEETS, sc.SHEET_MESSAGES, sc.SHEET_SUMMARY, sc.SHEET_REPORT):
+        assert sheet in text
+    assert "ttbi run" in text and "Run" in text and "Workflow" in text
+    assert ws[sc.VERSION_CELL.local].value == sc.TEMPLATE_VERSION
+    assert fresh[sc.SHEET_LISTS].sheet_state == "hidden"
+
+
+def test_every_defined_name_is_present(fresh: Workbook) -> None:
+    """Exactly the schema's names, each referring to its range."""
+    want = {n: r.absolute for n, r in sc.defined_names().items()}
+    got = {n: str(d.attr_text) for n, d in fresh.defined_names.items()}
+    assert got == want
+    inputs = {f.name for f in sc.INPUT_FIELDS} | {t.name for t in sc.INPUT_TABLES}
+    assert inputs <= set(got)
+
+
+def _validations(ws: Any, coord: str) -> list[Any]:
+    return [dv for dv in ws.data_validations.dataValidation if coord in dv.sqref]
+
+
+@pytest.mark.parametrize("f", sc.INPUT_FIELDS, ids=[f.name for f in sc.INPUT_FIELDS])
+def test_input_field(fresh: Workbook, f: sc.InputField) -> None:
+    """Every input cell: unlocked, default value, number format, unit, default text and
+    description next to it, and a data validation of its kind with a prompt."""
+    ws = fresh[f.sheet]
+    c = ws[f.ref.local]
+    assert c.protection.locked is False
+    assert c.value == f.default
+    assert c.number_format == ("@" if f.kind == "text" else f.number_format)
+    assert ws.cell(f.row, 2).value == f.label
+    assert ws.cell(f.row, 4).value == (f.unit or "–")
+    assert ws.cell(f.row, 5).value == f.default_text and f.default_text
+    assert ws.cell(f.row, 6).value == f.description and f.description
+    (dv,) = _validations(ws, f.ref.local)
+    kind = {"number": "decimal", "integer": "whole", "text": "textLength",
+            "choice": "list", "yesno": "list"}[f.kind]
+    assert dv.type == kind
+    assert dv.showErrorMessage and dv.error and dv.prompt
+    if f.kind in ("choice", "yesno"):
+        assert dv.formula1 == '"' + ",".join(f.choices) + '"'
+    if f.kind in ("number", "integer") and f.minimum is not None:
+        assert float(dv.formula1) == f.minimum
+
+
+@pytest.mark.parametrize("t", sc.INPUT_TABLES, ids=[t.name for t in sc.INPUT_TABLES])
+def test_input_table(fresh: Workbook, t: sc.InputTable) -> None:
+    """Every table column: header with its description as a comment, unit row, default
+    row, body cells unlocked with the column's number format and one data validation."""
+    ws = fresh[t.sheet]
+    ref = t.ref
+    for j, col in enumerate(t.columns):
+        cc = ref.col + j
+        head = ws.cell(t.top + 2, cc)
+        assert head.value == col.header
+        assert head.comment is not None and col.description in head.comment.text
+        assert ws.cell(t.top + 3, cc).value == (col.unit or "–")
+        assert ws.cell(t.top + 4, cc).value == col.default_text
+        body = f"{cell(ref.row, cc)}:{cell(ref.last_row, cc)}"
+        for r in (ref.row, ref.last_row):
+            c = ws.cell(r, cc)
+            assert c.protection.locked is False
+            assert c.number_format == ("@" if col.kind == "text" else col.number_format)
+        dvs = [dv for dv in ws.data_validations.dataValidation if body in str(dv.sqref)]
+        assert len(dvs) == 1, (t.name, col.key)
+        assert dvs[0].prompt
+    for i, row in enumerate(t.default_rows):
+        assert [ws.cell(ref.row + i, ref.col + j).value for j in range(len(row))] == list(row)
+
+
+def test_figure_a23_table_holds_the_solver_defaults(fresh: Workbook) -> None:
+    """The editable Figure A2.3 table starts as ttbi's built-in curves (provisional marked)."""
+    from solver.eurocode.en1990_a2 import FIGURE_A2_3_DEFAULT
+
+    n = sum(len(c.L) for c in FIGURE_A2_3_DEFAULT.curves)
+    assert len(sc.FIGURE_A2_3.default_rows) == n
+    prov = {r[0] for r in sc.FIGURE_A2_3.default_rows if r[3] == sc.YES}
+    assert prov and all(v > 220 for v in prov)
+
+
+def test_protection(fresh: Workbook) -> None:
+    """Input sheets protected (labels, units and preview formulas locked); result sheets
+    unprotected so the live Excel path can write them."""
+    for name in (sc.SHEET_START, *sc.INPUT_SHEETS):
+        assert fresh[name].protection.sheet is True, name
+    for name in (sc.SHEET_MESSAGES, *sc.RESULT_SHEETS):
+        assert fresh[name].protection.sheet is False, name
+    for f in sc.INPUT_FIELDS[:5]:
+        ws = fresh[f.sheet]
+        assert ws.cell(f.row, 2).protection.locked is True  # label
+        assert ws.cell(f.row, 4).protection.locked is True  # unit
+    for p in sc.PREVIEWS:
+        c = fresh[p.sheet].cell(p.row, sc.PREVIEW_COL)
+        assert c.data_type == "f" and c.protection.locked is True
+
+
+def test_result_blocks_and_formats(fresh: Workbook) -> None:
+    """Result blocks: headers above the body and the column number formats."""
+    for b in sc.RESULT_BLOCKS:
+        ws = fresh[b.sheet]
+        if b.header:
+            assert [ws.cell(b.row - 1, b.col + j).value for j in range(b.n_cols)] == \
+                list(b.headers), b.name
+        for j in range(b.n_cols):
+            fmt = b.format_of(j)
+            if fmt != "General":
+                assert ws.cell(b.row, b.col + j).number_format == fmt
+                assert ws.cell(b.row + b.n_rows - 1, b.col + j).number_format == fmt
+
+
+def _chart_ref(text: str) -> Ref:
+    sheet, rng = text.split("!")
+    c0, r0, c1, r1 = range_boundaries(rng.replace("$", ""))
+    assert c0 and r0 and c1 and r1
+    return Ref(sheet.strip("'"), r0, c0, r1, c1)
+
+
+def _colour(fill: Any) -> str:
+    rgb = fill.srgbClr
+    return str(rgb if isinstance(rgb, str) else rgb.val)
+
+
+def test_native_charts_with_limit_lines(fresh: Workbook) -> None:
+    """Every chart of the schema is in the file, draws from its result blocks, has both
+    axes and, against speed, a dashed red limit line as its last series."""
+    blocks = {b.name: b for b in sc.RESULT_BLOCKS}
+    for sheet in set(c.sheet for c in sc.CHARTS):
+        specs = [c for c in sc.CHARTS if c.sheet == sheet]
+        charts = fresh[sheet]._charts
+        assert len(charts) == len(specs), sheet
+        for ch, spec in zip(charts, specs, strict=True):
+            assert ch.x_axis.delete is False and ch.y_axis.delete is False
+            assert len(ch.series) == len(spec.series)
+            for s, (_, xb, xj, yb, yj, colour) in zip(ch.series, spec.series, strict=True):
+                x, y = _chart_ref(s.xVal.numRef.f), _chart_ref(s.yVal.numRef.f)
+                assert x == blocks[xb].ref.sub(0, xj, blocks[xb].n_rows, 1)
+                assert y == blocks[yb].ref.sub(0, yj, blocks[yb].n_rows, 1)
+                assert _colour(s.graphicalProperties.line.solidFill) == colour
+            if spec.dashed_last:
+                last = ch.series[-1].graphicalProperties.line
+                assert last.prstDash == "dash" and _colour(last.solidFill) == sc.LIMIT_COLOUR
+    by_sheet = {c.sheet for c in sc.CHARTS}
+    assert {sc.SHEET_ENVELOPES, sc.SHEET_MODES, sc.SHEET_INTERACTION, sc.SHEET_REPORT} <= by_sheet
+
+
+def test_pass_fail_colours(fresh: Workbook) -> None:
+    """PASS green, FAIL red on the Summary results, the overall cell and the Report."""
+    for sheet in (sc.SHEET_SUMMARY, sc.SHEET_REPORT):
+        rules = [(str(r.sqref), rule.formula[0], rule.dxf.fill.fgColor.rgb)
+                 for r in fresh[sheet].conditional_formatting for rule in r.rules]
+        assert any(f == '"PASS"' and fill.endswith("C6EFCE") for _, f, fill in rules)
+        assert any(f == '"FAIL"' and fill.endswith("FFC7CE") for _, f, fill in rules)
+    overall = fresh[sc.SHEET_SUMMARY][sc.OVERALL_FORMULA.local]
+    assert overall.data_type == "f" and "FAIL" in overall.value
+
+
+def test_report_page_setup(fresh: Workbook) -> None:
+    """The Report prints on A4 portrait, fit to width, with repeated title rows, a page
+    break before the second chart, a header and a page-numbered footer."""
+    ws = fresh[sc.SHEET_REPORT]
+    assert ws.page_setup.orientation == "portrait"
+    assert int(ws.page_setup.paperSize) == int(ws.PAPERSIZE_A4)
+    assert ws.sheet_properties.pageSetUpPr.fitToPage is True
+    assert ws.page_setup.fitToWidth == 1 and ws.page_setup.fitToHeight == 0
+    assert ws.print_title_rows == "$1:$3"
+    assert [b.id for b in ws.row_breaks.brk] == [sc.REPORT_PAGE_BREAK]
+    assert ws.print_area == f"'Report'!$A$1:$L${sc.REPORT_NOTES.ref.last_row}"
+    assert ws.oddHeader.left.text and ws.oddHeader.right.text == "&D"
+    assert ws.oddFooter.right.text == "Page &P of &N"
+    for name in (sc.SHEET_MESSAGES, sc.SHEET_SUMMARY, sc.SHEET_ENVELOPES, sc.SHEET_MODES,
+                 sc.SHEET_INTERACTION, sc.SHEET_LOG):
+        assert fresh[name].print_area, name
+
+
+def test_template_reads_back_to_its_defaults(fresh: Workbook) -> None:
+    """The reader finds every input of a fresh template (no structural problem) with the
+    schema's defaults."""
+    inp = read_inputs(OpenpyxlPort(fresh, "t.xlsx"))
+    assert inp.problems == [] and inp.template_version == sc.TEMPLATE_VERSION
+    for f in sc.INPUT_FIELDS:
+        assert inp.fields[f.name].value == f.default
+    assert set(inp.tables) == {t.name for t in sc.INPUT_TABLES}

@@ -1,0 +1,186 @@
+"""Case files: the shipped examples read, bad input is reported field by field."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from solver.eurocode.en1991_2 import zeta_table_6_6
+from solver.model.sections import report_section
+from ttbi_excel.io.casefile import load_case, parse_case
+from ttbi_excel.io.errors import InputError
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+def base() -> dict:
+    return {
+        "bridge": {"spans": [20.0, 20.0], "EI": 30e9, "mass": 15000, "damping": 0.01},
+        "analysis": {"trains": ["HSLM-A1"], "speed_kmh": {"min": 150, "max": 200, "step": 10}},
+    }
+
+
+def problems(data: dict) -> list[str]:
+    with pytest.raises(InputError) as err:
+        parse_case(data, "case.toml")
+    return [str(p) for p in err.value.problems]
+
+
+CASE_EXAMPLES = sorted(p for p in EXAMPLES.glob("*.toml") if not p.stem.endswith("study"))
+"""The case files among the examples (``*study.toml`` are study files, docs/studies.md)."""
+
+
+@pytest.mark.parametrize("path", CASE_EXAMPLES, ids=lambda p: p.name)
+def test_examples_read(path: Path) -> None:
+    case = load_case(path)
+    assert case.check.trains
+    assert case.check.speeds
+
+
+def test_issue_example_fields() -> None:
+    """The example of the case-file documentation, converted to SI."""
+    data = {
+        "bridge": {
+            "spans": [20.0, 20.0],
+            "EI": 30e9,
+            "mass": 15000,
+            "damping": "EN1991-2",
+            "material": "prestressed",
+        },
+        "analysis": {
+            "trains": ["HSLM-A1", "HSLM-A10"],
+            "speed_kmh": {"min": 150, "max": 420, "step": 2.5},
+            "track": "slab",
+            "f_max": 30.0,
+            "n_modes": 3,
+        },
+    }
+    case = parse_case(data)
+    c = case.check
+    assert [t.name for t in c.trains] == ["HSLM-A1", "HSLM-A10"]
+    assert c.speeds[0] == pytest.approx(150 / 3.6)
+    assert c.speeds[-1] == pytest.approx(420 / 3.6)
+    assert len(c.speeds) == 109  # 150, 152.5, …, 420
+    assert c.line_speed == pytest.approx(420 / 3.6 / 1.2)
+    assert c.n_modes == 3
+    assert c.f_max == 30.0
+    assert c.bridge.damping == pytest.approx(zeta_table_6_6("prestressed", 20.0))
+    assert c.bridge.span_lengths.tolist() == [20.0, 20.0]
+    assert any("line speed not given" in n for n in case.notes)
+
+
+def test_all_ten_trains_and_defaults() -> None:
+    d = base()
+    d["analysis"]["trains"] = "HSLM-A"
+    d["analysis"]["line_speed_kmh"] = 300
+    d["analysis"]["speed_kmh"] = {}
+    c = parse_case(d).check
+    assert len(c.trains) == 10
+    assert c.speeds[0] == pytest.approx(144 / 3.6)  # 40 m/s default lower end
+    assert c.speeds[-1] == pytest.approx(360 / 3.6)  # 1.2 × line speed
+    assert c.track == "slab"
+
+
+def test_section_from_dimensions() -> None:
+    """A slab section gives the section module's EI and mass (track mass by track type)."""
+    d = base()
+    del d["bridge"]["EI"], d["bridge"]["mass"]
+    d["bridge"]["section"] = {"type": "slab", "height": 1.2, "tracks": 2}
+    d["analysis"]["track"] = "ballasted"
+    span = parse_case(d).check.bridge.spans[0].segments[0]
+    from solver.model.sections import BALLASTED_TRACK_MASS_PER_TRACK, TrackMass
+
+    ref = report_section("slab", 1.2, 2)
+    props = type(ref)(**{**ref.__dict__, "track": TrackMass(BALLASTED_TRACK_MASS_PER_TRACK, 2)})
+    assert pytest.approx(props.properties().EI) == span.EI
+    assert span.mass == pytest.approx(props.properties().mass)
+
+
+def test_segments_and_supports() -> None:
+    d = base()
+    d["bridge"]["segments"] = [
+        {"span": 1, "length": 5.0, "EI": 40e9, "mass": 16000},
+        {"span": 1, "length": 15.0, "EI": 30e9, "mass": 15000},
+    ]
+    d["bridge"]["supports"] = {"k_vertical": ["rigid", 2e9, "rigid"], "k_rotation": 0}
+    b = parse_case(d).check.bridge
+    assert [s.length for s in b.spans[0].segments] == [5.0, 15.0]
+    assert b.supports[1].k_vertical == 2e9
+    assert math.isinf(b.supports[0].k_vertical)
+
+
+def test_user_train_in_kN() -> None:
+    d = base()
+    d["train"] = [{"name": "Test", "positions": [0, 3, 20, 23], "loads_kN": [200] * 4}]
+    d["analysis"]["trains"] = ["Test", "HSLM-A2"]
+    c = parse_case(d).check
+    assert c.trains[0].name == "Test"
+    assert c.trains[0].loads.tolist() == [200e3] * 4
+
+
+@pytest.mark.parametrize(
+    ("path", "value", "where", "shown"),
+    [
+        (("bridge", "spans"), [20.0, -5.0], "[bridge] spans[1]", "-5.0"),
+        (("bridge", "spans"), [], "[bridge] spans", "[]"),
+        (("bridge", "EI"), 0.0, "[bridge] EI", "0.0"),
+        (("bridge", "mass"), [15000, -1], "[bridge] mass[1]", "-1"),
+        (("bridge", "mass"), "heavy", "[bridge] mass", "'heavy'"),
+        (("analysis", "trains"), ["HSLM-A11"], "[analysis] trains[0]", "'HSLM-A11'"),
+        (("analysis", "speed_kmh"), {"min": 300, "max": 200}, "[analysis] speed_kmh", "300"),
+        (
+            ("analysis", "speed_kmh"),
+            {"min": 150, "max": 200, "step": 0},
+            "[analysis] speed_kmh step",
+            "0",
+        ),
+        (("analysis", "track"), "concrete", "[analysis] track", "'concrete'"),
+        (("bridge", "damping"), 5.0, "[bridge] damping", "5.0"),
+    ],
+)
+def test_bad_value_named(path: tuple[str, str], value: object, where: str, shown: str) -> None:
+    """The message names the field, shows the value found and what is expected."""
+    d = base()
+    d[path[0]][path[1]] = value
+    found = [p for p in problems(d) if p.startswith(where + ":")]
+    assert found, problems(d)
+    assert shown in found[0]
+    assert "expected" in found[0]
+
+
+def test_unknown_key_named() -> None:
+    d = base()
+    d["bridge"]["spam"] = 1
+    d["analysis"]["speed"] = 300
+    found = problems(d)
+    assert any(p.startswith("[bridge] spam:") for p in found)
+    assert any(p.startswith("[analysis] speed:") and "speed_kmh" in p for p in found)
+
+
+def test_all_problems_listed_at_once() -> None:
+    d = base()
+    d["bridge"]["spans"] = [20.0, -1.0]
+    d["analysis"]["trains"] = ["HSLM-X"]
+    d["analysis"]["speed_kmh"] = {"min": 300, "max": 100}
+    d["analysis"]["track"] = "gravel"
+    found = problems(d)
+    assert len(found) >= 4, found
+
+
+def test_toml_syntax_error(tmp_path: Path) -> None:
+    p = tmp_path / "broken.toml"
+    p.write_text("[bridge\nspans = [20]\n")
+    with pytest.raises(InputError) as err:
+        load_case(p)
+    assert "TOML" in str(err.value)
+
+
+def test_interaction_that_is_not_a_table_is_an_input_problem() -> None:
+    data = {
+        "bridge": {"spans": [20.0], "EI": 1e10, "mass": 1e4, "damping": 0.01},
+        "analysis": {"line_speed_kmh": 300},
+        "interaction": 5,
+    }
+    assert "[interaction]: 5 — expected a table" in problems(data)

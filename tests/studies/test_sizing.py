@@ -1,0 +1,67 @@
+"""Design sizing (report 3.1.1): the stiff-side search, the Figure 6.10 band, and the trend
+with span.
+
+References
+----------
+* The report's procedure: the shallowest section that meets the EN 1990 A2 limits, with
+  the section 5 % shallower failing (KTH report §3.1.1).
+* EN 1991-2 Figure 6.10 band (:func:`solver.eurocode.en1991_2.n0_lower`), a closed form.
+* An independent check: every evaluated height of the search is rechecked by
+  :func:`solver.moving_force.check.run_eurocode_check` in the tests of tests/test_parametric.py.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from solver.eurocode.en1991_2 import n0_lower
+from solver.studies.parametric import BridgeVariant, EurocodeOptions
+from solver.studies.sizing import BAND_FLOOR, SizingOptions, size_section
+from solver.units import kmh_to_ms
+
+COARSE = tuple(kmh_to_ms(v) for v in range(145, 390, 10))
+"""145–385 km/h in 10 km/h steps: coarse, but the sweep refines around resonances."""
+
+EUROCODE = EurocodeOptions(speeds=COARSE)
+QUICK = {"tolerance": 0.02, "scan_ratio": 1.2}
+"""A coarser search than the default (2 % bracket): enough to order the spans."""
+
+
+def _size(kind: str, span: float, **options: object):  # type: ignore[no-untyped-def]
+    v = BridgeVariant(kind, span, 1, tracks=2)
+    check = EUROCODE.check_input(v.bridge(1.0), EUROCODE.trains, v.track)
+    return size_section(v.bridge, check, SizingOptions(**{**QUICK, **options}))  # type: ignore[arg-type]
+
+
+def test_a_40_m_slab_is_not_sized_below_the_frequency_band() -> None:
+    """The 40 m double-track slab once came out at 1.546 m, thinner than the 30 m one, with
+    n0 = 1.57 Hz below the Figure 6.10 lower limit of 2.66 Hz (every resonance under the
+    speed range). By default n0 ≥ n0,lower is a criterion: the result lies in the band and
+    every height evaluated above it passes (nothing was jumped over); the low-frequency
+    section is returned only when asked for, with a warning naming the band."""
+    res = _size("slab", 40.0)
+    band = res.frequency_band
+    assert band.within is True and band.n0_lower == pytest.approx(n0_lower(40.0))
+    assert res.n0 >= n0_lower(40.0) * (1 - 1e-9)
+    assert res.governing.name == BAND_FLOOR
+    assert all(s.passed for s in res.history if s.height >= res.height)
+    assert not res.shallower.passed
+    low = _size("slab", 40.0, search="lowest", below_band=True, height_min=0.8)
+    assert low.height < 0.7 * res.height
+    assert low.frequency_band.within is False and low.n0 < n0_lower(40.0)
+    assert any("below the EN 1991-2 Figure 6.10 band" in w for w in low.warnings)
+
+
+@pytest.mark.parametrize("kind", ["slab", "beam", "composite"])
+def test_sized_heights_do_not_decrease_with_span(kind: str) -> None:
+    """Invariance an engineer relies on: a longer span needs at least as deep a section
+    (10–50 m in 10 m steps, each section type, HSLM-A1..A10 up to 1.2 × 320 km/h). Between
+    these spans a light section can dip a little where the span cancels a train's
+    resonance (composite 25 → 30 m: −6 %, docs/studies.md); the governing criterion of every
+    result is acceleration, deflection or the band floor, never a section below the band."""
+    heights = []
+    for span in (10.0, 20.0, 30.0, 40.0, 50.0):
+        res = _size(kind, span, height_min=0.3)
+        assert res.frequency_band.within is not False or res.n0 > res.frequency_band.n0_lower  # type: ignore[operator]
+        heights.append(res.height)
+    assert heights == sorted(heights), heights

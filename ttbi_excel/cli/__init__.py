@@ -1,0 +1,1 @@
+"""The ``ttbi`` command: one module per group of subcommands."""

@@ -1,0 +1,268 @@
+"""Report output of a results workbook: PDF through LibreOffice, CSV and Markdown tables.
+
+- :func:`export_pdf` renders chosen sheets (default: the Report sheet) to PDF with
+  LibreOffice headless, using a private ``-env:UserInstallation`` profile so that it never
+  clashes with a running office or a parallel test. The workbook itself is not changed:
+  a temporary copy with the other sheets hidden is converted.
+- :func:`report_tables` reads the result blocks back from a results workbook (through a
+  port, so it works on any workbook ttbi has written) into DataFrames;
+  :func:`export_markdown` writes them, :func:`ttbi_excel.io.tables.export_csv` the CSV.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+
+import pandas as pd
+from openpyxl import load_workbook
+
+from ttbi_excel.excel import schema as sc
+from ttbi_excel.excel._refs import parse_ref
+from ttbi_excel.excel.ports import WorkbookPort, save_atomic
+
+SOFFICE_NAMES = ("soffice", "libreoffice")
+
+
+class LibreOfficeError(RuntimeError):
+    """LibreOffice is missing or a conversion failed."""
+
+
+def find_soffice() -> str | None:
+    """Path of the LibreOffice executable (``$TTBI_SOFFICE``, else ``soffice`` or
+    ``libreoffice`` on PATH), or None when it is not installed."""
+    env = os.environ.get("TTBI_SOFFICE")
+    if env:
+        return shutil.which(env)
+    for name in SOFFICE_NAMES:
+        path = shutil.which(name)
+        if path:
+            return path
+    return None
+
+
+def convert(
+    files: Sequence[Path],
+    target: str,
+    outdir: Path,
+    profile: Path | None = None,
+    timeout: float = 180.0,
+) -> list[Path]:
+    """Convert files with one LibreOffice headless call.
+
+    Parameters
+    ----------
+    files : sequence of Path
+        Input documents (batched: one process for all).
+    target : str
+        ``--convert-to`` argument, e.g. ``"pdf"`` or ``"xlsx:Calc MS Excel 2007 XML"``.
+    outdir : Path
+    profile : Path, optional
+        LibreOffice user profile directory (a temporary one by default).
+    timeout : float
+        Seconds before the conversion is abandoned.
+
+    Returns
+    -------
+    list of Path
+        The converted files, in the order of ``files``.
+    """
+    soffice = find_soffice()
+    if soffice is None:
+        raise LibreOfficeError(
+            "LibreOffice (soffice) not found: install it (Debian: apt-get install "
+            "libreoffice-calc-nogui) or open the workbook in Excel and print the Report sheet"
+        )
+    outdir.mkdir(parents=True, exist_ok=True)
+    ext = target.split(":")[0]
+    with tempfile.TemporaryDirectory(prefix="ttbi-lo-") as tmp:
+        prof = profile if profile is not None else Path(tmp) / "profile"
+        cmd = [
+            soffice,
+            f"-env:UserInstallation={prof.resolve().as_uri()}",
+            "--headless",
+            "--norestore",
+            "--nologo",
+            "--convert-to",
+            target,
+            "--outdir",
+            str(outdir),
+            *(str(f) for f in files),
+        ]
+        try:
+            proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
+                                  check=False)
+        except subprocess.TimeoutExpired as exc:
+            raise LibreOfficeError(f"LibreOffice timed out after {timeout:g} s") from exc
+    out = [outdir / f"{Path(f).stem}.{ext}" for f in files]
+    missing = [p for p in out if not p.exists()]
+    if proc.returncode != 0 or missing:
+        raise LibreOfficeError(
+            f"LibreOffice conversion failed (exit {proc.returncode}): "
+            f"{(proc.stderr or proc.stdout).strip()[-500:]}"
+        )
+    return out
+
+
+def export_pdf(
+    workbook: str | Path,
+    pdf: str | Path | None = None,
+    sheets: Sequence[str] = (sc.SHEET_REPORT,),
+    profile: Path | None = None,
+) -> Path:
+    """Render sheets of a workbook to PDF with LibreOffice (the workbook is not changed).
+
+    Parameters
+    ----------
+    workbook : path
+        A results workbook.
+    pdf : path, optional
+        Output file; default: the workbook's name with ``.pdf``.
+    sheets : sequence of str
+        Sheets to print, in tab order (default: the Report sheet).
+    profile : Path, optional
+        LibreOffice profile directory.
+
+    Returns
+    -------
+    Path
+        The PDF.
+    """
+    src = Path(workbook)
+    dst = Path(pdf) if pdf is not None else src.with_suffix(".pdf")
+    wb = load_workbook(src)
+    unknown = [s for s in sheets if s not in wb.sheetnames]
+    if unknown:
+        raise ValueError(f"sheets {unknown!r}: expected sheets of the workbook {wb.sheetnames}")
+    for ws in wb.worksheets:
+        if ws.title in sheets:
+            ws.sheet_state = "visible"
+        else:
+            # LibreOffice prints a hidden sheet that has a print area: drop it too
+            ws.sheet_state = "hidden"
+            ws.print_area = None
+    wb.active = wb.sheetnames.index(sheets[0])
+    with tempfile.TemporaryDirectory(prefix="ttbi-pdf-") as tmp:
+        copy = Path(tmp) / src.name
+        save_atomic(wb, copy)
+        (out,) = convert([copy], "pdf", Path(tmp) / "out", profile)
+        out = out.with_name(f"{copy.stem}.pdf")
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(str(out), dst)
+    return dst
+
+
+# ----------------------------------------------------------------------------- tables
+REPORT_TABLES: dict[str, sc.ResultBlock] = {
+    "checks": sc.CHECKS,
+    "dynamic_factors": sc.DYNAMIC_FACTORS,
+    "frequency_limits": sc.FREQUENCY_LIMITS,
+    "modes": sc.MODES,
+    "deck_envelope": sc.DECK_ENVELOPE,
+}
+"""Report tables read from single blocks: file stem → block."""
+
+
+def _block_frame(port: WorkbookPort, block: sc.ResultBlock) -> pd.DataFrame:
+    ref = parse_ref(port.defined_names()[block.name])
+    if ref is None:
+        raise ValueError(f"defined name {block.name} is broken")
+    rows = port.read(ref.sheet, ref.local)
+    rows = [r for r in rows if any(v is not None and v != "" for v in r)]
+    return pd.DataFrame(rows, columns=list(block.headers))
+
+
+def report_tables(port: WorkbookPort) -> dict[str, pd.DataFrame]:
+    """The report tables of a results workbook (as written by the last run).
+
+    Returns
+    -------
+    dict
+        ``summary`` (item, value), ``checks``, ``dynamic_factors``, ``frequency_limits``,
+        ``modes``, ``deck_envelope`` and ``envelope`` (long format: train, speed [km/h],
+        deck acceleration [m/s²], deck displacement [mm]); ``interaction`` (the indices
+        against speed of the Interaction sheet, units in the headers) when the interaction
+        analysis ran.
+
+    Raises
+    ------
+    ValueError
+        When the workbook holds no results (never run, or the last run had input problems
+        and wrote nothing).
+    """
+    tables: dict[str, pd.DataFrame] = {}
+    info = _block_frame(port, sc.SUMMARY_INFO)
+    tables["summary"] = info.rename(columns={"Item": "item", "Value": "value"})
+    for stem, block in REPORT_TABLES.items():
+        tables[stem] = _block_frame(port, block)
+    if tables["checks"].empty:
+        raise ValueError(f"{port.label}: no results in the workbook (run it first: ttbi run)")
+    names = parse_ref(port.defined_names()[sc.ENV_TRAINS.name])
+    env = parse_ref(port.defined_names()[sc.ENVELOPE.name])
+    if names is None or env is None:
+        raise ValueError("defined names of the envelope blocks are broken")
+    train_row = port.read(names.sheet, names.local)[0]
+    data = port.read(env.sheet, env.local)
+    recs = []
+    for i in range(0, len(train_row), 3):
+        train = train_row[i]
+        if train is None or train == "":
+            continue
+        for r in data:
+            if r[i] is None:
+                continue
+            recs.append({"train": train, "speed_kmh": r[i],
+                         "max_deck_acceleration_ms2": r[i + 1],
+                         "max_deck_displacement_mm": r[i + 2]})
+    tables["envelope"] = pd.DataFrame(recs)
+    inter = _block_frame(port, sc.INTERACTION)
+    if not inter.empty:  # the interaction analysis ran
+        tables["interaction"] = inter
+    return tables
+
+
+def _md_cell(v: object) -> str:
+    if v is None or (isinstance(v, float) and v != v):
+        return ""
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    return str(v).replace("|", "\\|").replace("\n", " ")
+
+
+def markdown_table(df: pd.DataFrame) -> str:
+    """A GitHub-flavoured Markdown table of a DataFrame."""
+    head = "| " + " | ".join(str(c) for c in df.columns) + " |"
+    sep = "|" + "|".join(" --- " for _ in df.columns) + "|"
+    body = ["| " + " | ".join(_md_cell(v) for v in row) + " |"
+            for row in df.itertuples(index=False)]
+    return "\n".join([head, sep, *body])
+
+
+MARKDOWN_SECTIONS = (
+    ("summary", "Summary"),
+    ("checks", "Design checks"),
+    ("dynamic_factors", "Dynamic increment φ'dyn"),
+    ("frequency_limits", "First frequency against EN 1991-2 Figure 6.10"),
+    ("modes", "Modes"),
+    ("interaction", "Interaction: running safety and comfort against speed"),
+)
+
+
+def export_markdown(tables: dict[str, pd.DataFrame], path: str | Path,
+                    title: str = "ttbi design check") -> Path:
+    """Write the report tables (without the long envelopes) as one Markdown file."""
+    parts = [f"# {title}", ""]
+    for key, heading in MARKDOWN_SECTIONS:
+        if key in tables:
+            df = tables[key]
+            if key == "checks":
+                df = df.drop(columns=["Note"])
+            parts += [f"## {heading}", "", markdown_table(df), ""]
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    p.write_text("\n".join(parts), encoding="utf-8")
+    return p

@@ -1,0 +1,214 @@
+"""Result tables in engineering units, shared by the CLI, CSV/JSON export and the workbook.
+
+Everything the engineer reads is converted here, once: speeds in km/h, displacements in mm,
+accelerations in m/s², frequencies in Hz, damping in %.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from solver.moving_force.check import EurocodeCheckResult
+from solver.moving_force.modal import ModalBasis
+from solver.units import ms_to_kmh
+
+
+def _speed(v: float | None) -> float | None:
+    return None if v is None or (isinstance(v, float) and math.isnan(v)) else round(ms_to_kmh(v), 6)
+
+
+def modes_table(basis: ModalBasis) -> pd.DataFrame:
+    """Mode number, frequency [Hz], circular frequency [rad/s], damping [%]."""
+    return pd.DataFrame(
+        {
+            "mode": np.arange(1, basis.n_modes + 1),
+            "frequency_hz": basis.frequencies,
+            "omega_rad_s": basis.omega,
+            "damping_percent": 100.0 * basis.damping,
+        }
+    )
+
+
+def mode_shapes_table(basis: ModalBasis, per_span: int = 20) -> pd.DataFrame:
+    """Mass-normalised mode shapes at deck points [kg^-1/2], one column per mode."""
+    b = basis.bridge
+    s = b.support_positions
+    x = np.unique(
+        np.concatenate([np.linspace(s[i], s[i + 1], per_span + 1) for i in range(b.n_spans)])
+    )
+    phi = basis.shape(x)
+    data: dict[str, Any] = {"x_m": x}
+    for j in range(basis.n_modes):
+        data[f"mode_{j + 1}"] = phi[:, j]
+    return pd.DataFrame(data)
+
+
+def checks_table(result: EurocodeCheckResult) -> pd.DataFrame:
+    """One row per check; value and limit in mm for deflections, m/s² for acceleration."""
+    rows = []
+    for c in result.checks:
+        scale, unit = (1e3, "mm") if c.unit == "m" else (1.0, c.unit)
+        rows.append(
+            {
+                "check": c.name,
+                "span": c.span,
+                "value": c.value * scale,
+                "limit": c.limit * scale,
+                "unit": unit,
+                "utilisation": c.utilisation,
+                "result": "PASS" if c.passed else "FAIL",
+                "train": c.train,
+                "speed_kmh": _speed(c.speed),
+                "position_m": c.position,
+                "clause": c.clause,
+                "provisional": c.provisional,
+                "note": c.note,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def envelope_table(result: EurocodeCheckResult) -> pd.DataFrame:
+    """Per train and speed run: largest deck acceleration [m/s²] and displacement [mm]."""
+    f = result.sweep.to_frame()
+    return pd.DataFrame(
+        {
+            "train": f["train"],
+            "speed_kmh": f["speed_ms"] * 3.6,
+            "refined": f["refined"],
+            "max_deck_acceleration_ms2": f["max_deck_acceleration_ms2"],
+            "x_acceleration_m": f["x_acceleration_m"],
+            "max_deck_displacement_mm": f["max_deck_displacement_m"] * 1e3,
+            "x_displacement_m": f["x_displacement_m"],
+        }
+    )
+
+
+def deck_envelope_table(result: EurocodeCheckResult) -> pd.DataFrame:
+    """Per train and deck point: largest acceleration and displacement over all speeds."""
+    sw = result.sweep
+    rows = []
+    acc = np.nan_to_num(sw.max_acceleration, nan=-np.inf)
+    dis = np.nan_to_num(sw.max_displacement, nan=-np.inf)
+    for i, name in enumerate(sw.train_names):
+        ka = np.argmax(acc[i], axis=0)
+        ku = np.argmax(dis[i], axis=0)
+        for p, x in enumerate(sw.x):
+            rows.append(
+                {
+                    "train": name,
+                    "x_m": x,
+                    "max_deck_acceleration_ms2": acc[i, ka[p], p],
+                    "speed_acceleration_kmh": sw.speeds[ka[p]] * 3.6,
+                    "max_deck_displacement_mm": dis[i, ku[p], p] * 1e3,
+                    "speed_displacement_kmh": sw.speeds[ku[p]] * 3.6,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def dynamic_factors_table(result: EurocodeCheckResult) -> pd.DataFrame:
+    """φ'_dyn per train with the governing speed and span."""
+    return pd.DataFrame(
+        [
+            {
+                "train": d.train,
+                "phi_dyn": d.phi_dyn,
+                "speed_kmh": ms_to_kmh(d.speed),
+                "span": d.span,
+                "static_deflection_mm": d.static_deflection * 1e3,
+            }
+            for d in result.dynamic_factors
+        ]
+    )
+
+
+def result_json(result: EurocodeCheckResult) -> dict[str, Any]:
+    """Machine-readable results (documented in ``docs/cli.md``); values in SI, speeds in km/h."""
+    sw = result.sweep
+    frame = sw.to_frame()
+    inp = result.input
+    return {
+        "frequencies_hz": [float(f) for f in result.basis.frequencies],
+        "damping_ratio": [float(z) for z in result.basis.damping],
+        "all_passed": result.passed,
+        "checks": [
+            {
+                "name": c.name,
+                "clause": c.clause,
+                "value": c.value,
+                "limit": c.limit,
+                "unit": c.unit,
+                "utilisation": c.utilisation,
+                "passed": c.passed,
+                "provisional": c.provisional,
+                "governing": {
+                    "train": c.train,
+                    "speed_kmh": _speed(c.speed),
+                    "position_m": c.position,
+                    "span": c.span,
+                },
+                "note": c.note,
+            }
+            for c in result.checks
+        ],
+        "envelope": [
+            {
+                "train": str(r["train"]),
+                "speed_kmh": round(float(r["speed_ms"]) * 3.6, 6),
+                "max_deck_acceleration": float(r["max_deck_acceleration_ms2"]),
+                "max_deck_displacement": float(r["max_deck_displacement_m"]),
+                "x_acceleration_m": float(r["x_acceleration_m"]),
+                "x_displacement_m": float(r["x_displacement_m"]),
+                "refined": bool(r["refined"]),
+            }
+            for r in frame.to_dict("records")
+        ],
+        "dynamic_factors": [
+            {
+                "train": d.train,
+                "phi_dyn": d.phi_dyn,
+                "speed_kmh": ms_to_kmh(d.speed),
+                "span": d.span,
+            }
+            for d in result.dynamic_factors
+        ],
+        "dynamic_analysis_required": {
+            "required": result.decision.required,
+            "reason": result.decision.reason,
+            "clause": result.decision.clause,
+        },
+        "frequency_limits": [
+            {
+                "span": f.span,
+                "L_m": f.L,
+                "n0_hz": f.n0,
+                "n0_lower_hz": f.n0_lower,
+                "n0_upper_hz": f.n0_upper,
+                "within": f.within,
+            }
+            for f in result.frequency_limits
+        ],
+        "Phi": result.Phi,
+        "L_phi_m": result.L_phi,
+        "line_speed_kmh": ms_to_kmh(inp.line_speed),
+        "track": inp.track,
+        "warnings": list(result.warnings),
+    }
+
+
+def export_csv(tables: dict[str, pd.DataFrame], directory: str | Path) -> list[Path]:
+    """Write each table to ``DIR/<name>.csv`` (6 significant digits); return the paths."""
+    d = Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    out = []
+    for name, df in tables.items():
+        p = d / f"{name}.csv"
+        df.to_csv(p, index=False, float_format="%.6g")
+        out.append(p)
+    return out
