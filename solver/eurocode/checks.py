@@ -8,7 +8,8 @@ clause it checks, and returns :class:`CheckResult` objects. The functions do no 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from collections.abc import Iterable
+from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -28,14 +29,38 @@ CLAUSE_ACCELERATION = "EN 1990 A2.4.4.2.1(4)P"
 CLAUSE_L600 = "EN 1990 A2.4.4.2.3(1)"
 
 
+ROLES = ("limit", "comparison", "information")
+"""What a check is for: ``"limit"`` decides the verdict; ``"comparison"`` is shown with its
+PASS/FAIL but never enters a verdict (e.g. the Japanese unfiltered wheel unloading);
+``"information"`` has no verdict of its own."""
+
+
+@dataclass(frozen=True)
+class CheckKind:
+    """What is checked: a stable ``key`` (code finds a check by it), the ``name`` shown to
+    people, the clause and the role (:data:`ROLES`)."""
+
+    key: str
+    name: str
+    clause: str
+    role: str = "limit"
+
+    def __post_init__(self) -> None:
+        if self.role not in ROLES:
+            raise ValueError(f"role = {self.role!r}: expected one of {', '.join(ROLES)}")
+
+
 @dataclass(frozen=True)
 class CheckResult:
     """One design check.
 
     Attributes
     ----------
+    key : str
+        Stable identity of the check, e.g. ``"deck_acceleration"`` (:class:`CheckKind`); code
+        finds a check by its key, never by its name.
     name : str
-        What is checked, e.g. ``"deck acceleration"``.
+        What is checked, for people, e.g. ``"deck acceleration"``.
     clause : str
         The clause of the standard.
     value : float
@@ -48,6 +73,9 @@ class CheckResult:
         ``value / limit`` [-].
     passed : bool
         ``value <= limit``.
+    role : str
+        ``"limit"``, ``"comparison"`` or ``"information"`` (:data:`ROLES`): only limits decide
+        a verdict.
     train : str or None
         Governing train (or load model).
     speed : float or None
@@ -62,6 +90,7 @@ class CheckResult:
         How the value and the limit were obtained.
     """
 
+    key: str
     name: str
     clause: str
     value: float
@@ -69,6 +98,7 @@ class CheckResult:
     unit: str
     utilisation: float
     passed: bool
+    role: str = "limit"
     train: str | None = None
     speed: float | None = None
     position: float | None = None
@@ -77,18 +107,63 @@ class CheckResult:
     note: str = ""
 
     @classmethod
-    def make(
-        cls, name: str, clause: str, value: float, limit: float, unit: str, **kw: Any
-    ) -> CheckResult:
-        """Build a result, deriving the utilisation and the verdict from value and limit."""
+    def of(cls, kind: CheckKind, value: float, limit: float, unit: str, **kw: Any) -> CheckResult:
+        """A result of ``kind``, deriving the utilisation and the verdict from value and limit."""
         util = value / limit if limit > 0 else math.inf
         return cls(
-            name, clause, float(value), float(limit), unit, float(util), bool(value <= limit), **kw
+            kind.key,
+            kind.name,
+            kind.clause,
+            float(value),
+            float(limit),
+            unit,
+            float(util),
+            bool(value <= limit),
+            kind.role,
+            **kw,
         )
+
+    def with_value(self, value: float, **kw: Any) -> CheckResult:
+        """The same check with another governing ``value`` (and e.g. ``position``)."""
+        util = value / self.limit if self.limit > 0 else math.inf
+        return replace(
+            self,
+            value=float(value),
+            utilisation=float(util),
+            passed=bool(value <= self.limit),
+            **kw,
+        )
+
+    def with_limit(self, limit: float) -> CheckResult:
+        """The same check against another ``limit`` (e.g. a user's)."""
+        util = self.value / limit if limit > 0 else math.inf
+        return replace(
+            self, limit=float(limit), utilisation=float(util), passed=bool(self.value <= limit)
+        )
+
+    @property
+    def decides(self) -> bool:
+        """True for a limit, the only role that enters a verdict."""
+        return self.role == "limit"
 
     def to_dict(self) -> dict[str, Any]:
         """Plain mapping of the fields (SI units)."""
         return asdict(self)
+
+
+def verdict(checks: Iterable[CheckResult]) -> bool:
+    """True when every check that decides (:attr:`CheckResult.decides`) passes."""
+    return all(c.passed for c in checks if c.decides)
+
+
+DECK_ACCELERATION = CheckKind("deck_acceleration", "deck acceleration", CLAUSE_ACCELERATION)
+DEFLECTION_L600 = CheckKind("deflection_l600", "deflection L/600 (LM71)", CLAUSE_L600)
+COMFORT_LM71 = CheckKind("comfort_deflection_lm71", "deflection for comfort (LM71)", CLAUSE_COMFORT)
+COMFORT_HSLM = CheckKind(
+    "comfort_deflection_hslm", "deflection for comfort (HSLM dynamic)", CLAUSE_COMFORT
+)
+MOVING_FORCE_CHECKS = (DECK_ACCELERATION, DEFLECTION_L600, COMFORT_LM71, COMFORT_HSLM)
+"""The checks of :func:`solver.moving_force.check.run_eurocode_check`."""
 
 
 def nan_argmax(a: FloatArray) -> tuple[int, ...]:
@@ -123,9 +198,8 @@ def check_deck_acceleration(
         3.5 m/s² ballasted, 5.0 m/s² direct-fastened (slab) track, or a user value.
     """
     i, k, p = nan_argmax(max_acceleration)
-    return CheckResult.make(
-        "deck acceleration",
-        CLAUSE_ACCELERATION,
+    return CheckResult.of(
+        DECK_ACCELERATION,
         float(max_acceleration[i, k, p]),
         limit,
         "m/s²",
@@ -157,9 +231,8 @@ def check_deflection_l600(
     out = []
     for s, (L, d, xm) in enumerate(zip(span_lengths, span_max, span_xmax, strict=True)):
         out.append(
-            CheckResult.make(
-                "deflection L/600 (LM71)",
-                CLAUSE_L600,
+            CheckResult.of(
+                DEFLECTION_L600,
                 float(d * Phi),
                 delta_limit_l600(float(L)),
                 "m",
@@ -199,9 +272,8 @@ def check_comfort_lm71(
     for s, (L, d, xm) in enumerate(zip(span_lengths, span_max, span_xmax, strict=True)):
         lim = delta_limit_comfort(float(L), line_speed, n, continuous, b_v, table, factors)
         out.append(
-            CheckResult.make(
-                "deflection for comfort (LM71)",
-                CLAUSE_COMFORT,
+            CheckResult.of(
+                COMFORT_LM71,
                 float(d * Phi),
                 lim.delta_max,
                 "m",
@@ -262,9 +334,8 @@ def check_comfort_dynamic(
         lim = limits[k]
         value = float(span_max[i, use[k], s])
         out.append(
-            CheckResult.make(
-                "deflection for comfort (HSLM dynamic)",
-                CLAUSE_COMFORT,
+            CheckResult.of(
+                COMFORT_HSLM,
                 value,
                 float(lim.delta_max),
                 "m",

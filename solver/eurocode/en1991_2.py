@@ -37,6 +37,7 @@ __all__ = [
     "FIGURE_6_9_CRITERIA",
     "K_TABLE_6_2",
     "LM71_PROVENANCE",
+    "MAXIMUM_SPEED_FACTOR",
     "N0_DEFLECTION_COEFFICIENT",
     "N0_LIMITS_PROVENANCE",
     "N0_L_MAX",
@@ -55,6 +56,7 @@ __all__ = [
     "delta_zeta",
     "determinant_length",
     "dynamic_analysis_required",
+    "maximum_design_speed",
     "n0_lower",
     "n0_simply_supported_from_deflection",
     "n0_upper",
@@ -548,6 +550,23 @@ class LoadModel71:
 # =========================================================================== n0 limits
 
 CLAUSE_FIGURE_6_10 = "EN 1991-2 6.4.4, Figure 6.10"
+
+MAXIMUM_SPEED_FACTOR = 1.2
+"""The speeds of a dynamic analysis reach this factor times the maximum line speed at the
+site (EN 1991-2 6.4.6.2(1)) [-]."""
+
+
+def maximum_design_speed(line_speed: float) -> float:
+    """Largest speed of the dynamic analysis, ``1.2 × V`` (EN 1991-2 6.4.6.2(1)) [m/s].
+
+    Parameters
+    ----------
+    line_speed : float
+        Maximum line speed at the site V [m/s] (or km/h: the factor keeps the unit).
+    """
+    positive("line_speed", line_speed, "m/s")
+    return MAXIMUM_SPEED_FACTOR * float(line_speed)
+
 
 N0_L_MIN = 4.0
 """Lower end of the span range of EN 1991-2 Figure 6.10 [m] (believed range 4–100 m)."""

@@ -28,23 +28,27 @@ import scipy.signal as sig
 from numpy.typing import ArrayLike, NDArray
 
 from solver._validate import non_negative, positive
-from solver.eurocode.checks import CheckResult
+from solver.eurocode.checks import CheckKind, CheckResult
 from solver.eurocode.en1990_a2 import COMFORT_LEVELS, COMFORT_LEVELS_PROVENANCE, b_v
 from solver.provenance import UNVERIFIED_SINGLE, Provenance
 
 __all__ = [
+    "CAR_BODY_ACCELERATION",
     "CLAUSE_COMFORT_ACCELERATION",
     "CLAUSE_CONTACT_LOSS",
     "CLAUSE_DELTA_Q_FILTERED",
     "CLAUSE_DELTA_Q_UNFILTERED",
     "COMFORT_LEVELS",
     "COMFORT_LEVELS_PROVENANCE",
+    "CONTACT_LOSS",
     "CONTACT_LOSS_LIMIT",
     "CONTACT_LOSS_LIMIT_PROVENANCE",
+    "DELTA_Q_FILTERED",
     "DELTA_Q_LIMIT_FILTERED",
     "DELTA_Q_LIMIT_FILTERED_PROVENANCE",
     "DELTA_Q_LIMIT_UNFILTERED",
     "DELTA_Q_LIMIT_UNFILTERED_PROVENANCE",
+    "DELTA_Q_UNFILTERED",
     "FILTER_CUTOFF",
     "FILTER_END_TOLERANCE",
     "FILTER_ORDER",
@@ -108,6 +112,22 @@ CLAUSE_DELTA_Q_FILTERED = "EN 14363 ΔQ/Q0 (KTH report §2.6)"
 CLAUSE_DELTA_Q_UNFILTERED = "RTRI 2007 ΔQ/Q0 (KTH report §2.6)"
 CLAUSE_CONTACT_LOSS = "Ishida and Matsuo 1999 (KTH report §2.6)"
 CLAUSE_COMFORT_ACCELERATION = "EN 1990 A2.4.4.3.1, Table A2.9"
+
+DELTA_Q_FILTERED = CheckKind(
+    "delta_q_filtered", "filtered wheel unloading ΔQ/Q0", CLAUSE_DELTA_Q_FILTERED
+)
+CONTACT_LOSS = CheckKind("contact_loss_duration", "duration of contact loss", CLAUSE_CONTACT_LOSS)
+CAR_BODY_ACCELERATION = CheckKind(
+    "car_body_acceleration", "car-body acceleration", CLAUSE_COMFORT_ACCELERATION
+)
+DELTA_Q_UNFILTERED = CheckKind(
+    "delta_q_unfiltered",
+    "unfiltered wheel unloading ΔQ/Q0 (comparison)",
+    CLAUSE_DELTA_Q_UNFILTERED,
+    role="comparison",
+)
+"""The running-safety and comfort checks of a passage or a study (KTH report §2.6, §2.7); the
+unfiltered wheel unloading is the report's comparison, never part of a verdict."""
 
 # ============================================================================ filter
 
@@ -668,18 +688,16 @@ class RunningSafetyIndices:
             "forward–backward"
         )
         out = [
-            CheckResult.make(
-                "filtered wheel unloading ΔQ/Q0",
-                CLAUSE_DELTA_Q_FILTERED,
+            CheckResult.of(
+                DELTA_Q_FILTERED,
                 self.delta_q_filtered,
                 DELTA_Q_LIMIT_FILTERED,
                 "-",
                 note=f"{self.at_delta_q_filtered.describe()}; wheel–rail force low-pass filtered "
                 f"({filt})",
             ),
-            CheckResult.make(
-                "duration of contact loss",
-                CLAUSE_CONTACT_LOSS,
+            CheckResult.of(
+                CONTACT_LOSS,
                 self.contact_loss_duration,
                 CONTACT_LOSS_LIMIT,
                 "s",
@@ -688,9 +706,8 @@ class RunningSafetyIndices:
         ]
         if include_comparisons:
             out.append(
-                CheckResult.make(
-                    "unfiltered wheel unloading ΔQ/Q0 (comparison)",
-                    CLAUSE_DELTA_Q_UNFILTERED,
+                CheckResult.of(
+                    DELTA_Q_UNFILTERED,
                     self.delta_q_unfiltered,
                     DELTA_Q_LIMIT_UNFILTERED,
                     "-",
@@ -700,9 +717,8 @@ class RunningSafetyIndices:
             )
         if self.car_body_acceleration is not None and self.at_car_body_acceleration is not None:
             out.append(
-                CheckResult.make(
-                    "car-body acceleration",
-                    CLAUSE_COMFORT_ACCELERATION,
+                CheckResult.of(
+                    CAR_BODY_ACCELERATION,
                     self.car_body_acceleration,
                     b_v(comfort_level),
                     "m/s²",

@@ -31,13 +31,13 @@ from solver.eurocode.checks import CheckResult
 from solver.eurocode.en1990_a2 import b_v
 from solver.executors import LocalExecutor
 from solver.interaction.indices import (
-    CLAUSE_COMFORT_ACCELERATION,
-    CLAUSE_CONTACT_LOSS,
-    CLAUSE_DELTA_Q_FILTERED,
-    CLAUSE_DELTA_Q_UNFILTERED,
+    CAR_BODY_ACCELERATION,
+    CONTACT_LOSS,
     CONTACT_LOSS_LIMIT,
+    DELTA_Q_FILTERED,
     DELTA_Q_LIMIT_FILTERED,
     DELTA_Q_LIMIT_UNFILTERED,
+    DELTA_Q_UNFILTERED,
     CarBodyAcceleration,
     RunningSafetyIndices,
     TimeWindow,
@@ -75,7 +75,6 @@ __all__ = [
     "PassageWindows",
     "bridge_model",
     "check_track_length",
-    "critical_hslm_train",
     "default_study_speeds",
     "default_track_length",
     "minimum_track_length",
@@ -371,25 +370,6 @@ class InteractionStudy:
         return hslm_a_vehicle(self.train) if isinstance(self.train, int) else self.train
 
 
-def critical_hslm_train(check: object) -> int:
-    """HSLM-A number of the train with the largest deck acceleration in a moving-force
-    check (:class:`solver.moving_force.check.EurocodeCheckResult`); ValueError if it ran none."""
-    sweep = check.sweep  # type: ignore[attr-defined]
-    best, best_acc = 0, -math.inf
-    for i, name in enumerate(sweep.train_names):
-        key = str(name).upper().replace(" ", "")
-        if key.startswith("HSLM-A") and key[6:].isdigit():
-            acc = float(np.nanmax(sweep.max_acceleration[i]))
-            if acc > best_acc:
-                best, best_acc = int(key[6:]), acc
-    if best == 0:
-        raise ValueError(
-            "interaction.train = 'critical': the moving-force check ran no HSLM-A train; "
-            "name the train (e.g. 'HSLM-A1')"
-        )
-    return best
-
-
 def profile_target(bridge: Bridge, x_bridge: float) -> float:
     """Where the profile's largest deviation is placed: mid-span of the only span, of the
     first of two, of the middle of three (report 3.1.3) [m, track coordinate]."""
@@ -454,43 +434,19 @@ class InteractionStudyResult:
             df = df[df["speed_kmh"] <= ms_to_kmh(max_speed) + 1e-9]
         train = self.study.vehicle().name
         out: list[CheckResult] = []
-        for col, name, clause, limit, unit in (
-            (
-                "delta_q_filtered",
-                "filtered wheel unloading ΔQ/Q0",
-                CLAUSE_DELTA_Q_FILTERED,
-                DELTA_Q_LIMIT_FILTERED,
-                "-",
-            ),
-            (
-                "contact_loss_duration",
-                "duration of contact loss",
-                CLAUSE_CONTACT_LOSS,
-                CONTACT_LOSS_LIMIT,
-                "s",
-            ),
-            (
-                "car_body_acceleration",
-                "car-body acceleration",
-                CLAUSE_COMFORT_ACCELERATION,
-                b_v(comfort_level),
-                "m/s²",
-            ),
-            (
-                "delta_q_unfiltered",
-                "unfiltered wheel unloading ΔQ/Q0 (comparison)",
-                CLAUSE_DELTA_Q_UNFILTERED,
-                DELTA_Q_LIMIT_UNFILTERED,
-                "-",
-            ),
+        for kind, limit, unit in (
+            (DELTA_Q_FILTERED, DELTA_Q_LIMIT_FILTERED, "-"),
+            (CONTACT_LOSS, CONTACT_LOSS_LIMIT, "s"),
+            (CAR_BODY_ACCELERATION, b_v(comfort_level), "m/s²"),
+            (DELTA_Q_UNFILTERED, DELTA_Q_LIMIT_UNFILTERED, "-"),
         ):
             if df.empty:
                 continue
+            col = kind.key
             row = df.iloc[int(np.argmax(df[col].to_numpy()))]
             out.append(
-                CheckResult.make(
-                    name,
-                    clause,
+                CheckResult.of(
+                    kind,
                     float(row[col]),
                     limit,
                     unit,
@@ -498,7 +454,7 @@ class InteractionStudyResult:
                     speed=kmh_to_ms(float(row["speed_kmh"])),
                     note=f"maximum over {self.study.n_realisations} realisations "
                     f"({row['quality']} quality, seed {row['seed']}), central carriages"
-                    + (COMFORT_DAMPING_NOTE if col == "car_body_acceleration" else ""),
+                    + (COMFORT_DAMPING_NOTE if kind is CAR_BODY_ACCELERATION else ""),
                 )
             )
         return out

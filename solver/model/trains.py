@@ -45,6 +45,7 @@ __all__ = [
     "Train",
     "hslm_a",
     "hslm_a_all",
+    "hslm_a_number",
     "hslm_b",
     "hslm_b_for_span",
     "hslm_selection_rule",
@@ -550,6 +551,15 @@ def train_names(table: Mapping[int, HSLMAParameters] = HSLM_A_TABLE) -> tuple[st
 
 def _key(name: str) -> str:
     return "".join(ch for ch in name.upper() if ch not in "-_ ")
+
+
+def hslm_a_number(name: str) -> int | None:
+    """The number of one HSLM-A train from its name (``"HSLM-A7"`` → 7; case and hyphen as
+    in :func:`trains_by_name`), None for any other name (``"HSLM-A"``, a user train)."""
+    key = _key(name) if isinstance(name, str) else ""
+    if key.startswith("HSLMA") and key[5:].isdigit() and 1 <= int(key[5:]) <= 10:
+        return int(key[5:])
+    return None
 
 
 def trains_by_name(

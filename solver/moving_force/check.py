@@ -18,12 +18,15 @@ from numpy.typing import NDArray
 
 from solver._threads import single_threaded_blas
 from solver.eurocode.checks import (
+    COMFORT_HSLM,
+    DECK_ACCELERATION,
     CheckResult,
     check_comfort_dynamic,
     check_comfort_lm71,
     check_deck_acceleration,
     check_deflection_l600,
     nan_argmax,
+    verdict,
 )
 from solver.eurocode.en1990_a2 import (
     FIGURE_A2_3_DEFAULT,
@@ -40,6 +43,7 @@ from solver.eurocode.en1991_2 import (
     Phi3,
     determinant_length,
     dynamic_analysis_required,
+    maximum_design_speed,
     n0_lower,
     n0_upper,
 )
@@ -234,8 +238,32 @@ class EurocodeCheckResult:
 
     @property
     def passed(self) -> bool:
-        """True when every check passes."""
-        return all(c.passed for c in self.checks)
+        """True when every check that decides passes (:func:`solver.eurocode.checks.verdict`)."""
+        return verdict(self.checks)
+
+    def train_utilisations(self) -> list[tuple[str, str, float]]:
+        """``(train, check key, utilisation)`` of every train for the deck acceleration (its
+        largest acceleration over speeds and points against the limit) and the HSLM comfort
+        deflection (its largest dynamic deflection in each span against that span's limit),
+        on the sweep's grid of deck points."""
+        sw = self.sweep
+        out: list[tuple[str, str, float]] = []
+        acc = next((c for c in self.checks if c.key == DECK_ACCELERATION.key), None)
+        comfort = {c.span: c.limit for c in self.checks if c.key == COMFORT_HSLM.key}
+        supports = self.input.bridge.support_positions
+        span_max, _ = _span_maxima(supports, sw.x, sw.max_displacement)
+        for i, name in enumerate(sw.train_names):
+            if acc is not None:
+                a = float(np.nanmax(sw.max_acceleration[i]))
+                out.append((str(name), DECK_ACCELERATION.key, a / acc.limit))
+            if comfort:
+                u = max(
+                    float(np.nanmax(span_max[i, :, s - 1])) / lim
+                    for s, lim in comfort.items()
+                    if s is not None
+                )
+                out.append((str(name), COMFORT_HSLM.key, u))
+        return out
 
     def checks_frame(self) -> pd.DataFrame:
         """One row per check (SI units)."""
@@ -261,10 +289,10 @@ def _span_maxima(
 def _warnings(inp: EurocodeCheckInput, basis: ModalBasis) -> list[str]:
     out: list[str] = []
     v = np.array(inp.speeds)
-    if v.max() < 1.2 * inp.line_speed * (1 - 1e-6):
+    if v.max() < maximum_design_speed(inp.line_speed) * (1 - 1e-6):
         out.append(
             f"the speed range ends at {v.max() * 3.6:.1f} km/h, below 1.2 × line speed = "
-            f"{1.2 * inp.line_speed * 3.6:.1f} km/h (EN 1991-2 6.4.6.2)"
+            f"{maximum_design_speed(inp.line_speed) * 3.6:.1f} km/h (EN 1991-2 6.4.6.2)"
         )
     if v.size >= 2 and np.max(np.diff(np.sort(v))) > kmh_to_ms(5.0) * (1 + 1e-6):
         out.append("the speed step is larger than 5 km/h; resonance refinement is relied upon")
@@ -401,21 +429,7 @@ def run_eurocode_check(
             U, _ = fine.envelopes([t], [c.speed])
             inside = (fine_x >= supports[c.span - 1] - 1e-9) & (fine_x <= supports[c.span] + 1e-9)
             j = int(np.argmax(np.where(inside, U[0, 0], -np.inf)))
-            checks.append(
-                CheckResult.make(
-                    c.name,
-                    c.clause,
-                    float(U[0, 0, j]),
-                    c.limit,
-                    c.unit,
-                    train=c.train,
-                    speed=c.speed,
-                    position=float(fine_x[j]),
-                    span=c.span,
-                    provisional=c.provisional,
-                    note=c.note,
-                )
-            )
+            checks.append(c.with_value(float(U[0, 0, j]), position=float(fine_x[j])))
     except ValueError as exc:
         warnings.append(f"comfort deflection not checked: {exc}")
 

@@ -125,7 +125,10 @@ def _eigen(mesh: BridgeMesh, k: int) -> tuple[FloatArray, FloatArray]:
     if k >= n - 1 or n <= 60:
         w2, v = sla.eigh(mesh.K.toarray(), mesh.M.toarray(), subset_by_index=(0, min(k, n) - 1))
         return np.asarray(w2), np.asarray(v)
-    w2, v = spla.eigsh(mesh.K, k=k, M=mesh.M, sigma=0.0, which="LM")
+    # a fixed start vector: ARPACK starts from a random one, and the modes must not differ in
+    # their last digits from one run to the next
+    v0 = np.linspace(1.0, 2.0, n)
+    w2, v = spla.eigsh(mesh.K, k=k, M=mesh.M, sigma=0.0, which="LM", v0=v0)
     order = np.argsort(w2)
     return np.asarray(w2[order]), np.asarray(v[:, order])
 
@@ -173,12 +176,15 @@ def compute_modes(
             freqs = np.sqrt(np.abs(w2)) / (2 * np.pi)
         keep = max(int(np.searchsorted(freqs, cutoff, side="right")), 1)
         w2, vecs = w2[:keep], vecs[:, :keep]
-    # mass-normalise and fix the sign: the largest displacement component is positive
+    # mass-normalise and fix the sign: the first displacement component (from the left end)
+    # that reaches the largest magnitude to within 1e-6 is positive; "first" decides between
+    # the equal peaks of a symmetric or antisymmetric mode, which round-off would otherwise
     mnorm = np.sqrt(np.einsum("ij,ij->j", vecs, mesh.M @ vecs))
     vecs = vecs / mnorm
     full = mesh.expand(vecs)
-    w = full[0::2]
-    sign = np.sign(w[np.argmax(np.abs(w), axis=0), np.arange(w.shape[1])])
+    w = np.abs(full[0::2])
+    first = np.argmax(w >= (1.0 - 1e-6) * w.max(axis=0), axis=0)
+    sign = np.sign(full[0::2][first, np.arange(w.shape[1])])
     full = full * np.where(sign == 0, 1.0, sign)
     freqs = np.sqrt(np.abs(w2)) / (2 * np.pi)
     log.debug("computed %d modes up to %.2f Hz", len(freqs), freqs[-1])

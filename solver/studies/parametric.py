@@ -48,7 +48,15 @@ import numpy as np
 import pandas as pd
 
 from solver._threads import one_thread
-from solver.eurocode.checks import CheckResult
+from solver.design import rules
+from solver.design.rules import DECIDING_CHECKS
+from solver.eurocode.checks import (
+    COMFORT_HSLM,
+    COMFORT_LM71,
+    DECK_ACCELERATION,
+    DEFLECTION_L600,
+    CheckResult,
+)
 from solver.eurocode.en1990_a2 import b_v
 from solver.eurocode.en1991_2 import zeta_table_6_6
 from solver.executors import LocalExecutor
@@ -224,9 +232,7 @@ class BridgeVariant:
         """The Table 6.6 material (the report's rule unless given)."""
         if self.material is not None:
             return self.material
-        if self.kind == "composite":
-            return "steel"
-        return "prestressed" if self.span > 30.0 else "reinforced"
+        return rules.damping_material(self.kind == "composite", self.span)
 
     def section(self, height: float | None = None) -> Section:
         """The cross-section (of ``height`` [m] when given, else of the variant's)."""
@@ -650,13 +656,12 @@ def _check_columns(prefix: str, checks: Iterable[CheckResult]) -> dict[str, obje
 
 
 _CHECK_PREFIX = {
-    "deck acceleration": "deck_acceleration",
-    "deflection for comfort (HSLM dynamic)": "comfort_deflection",
-    "deflection for comfort (LM71)": "lm71_comfort_deflection",
-    "deflection L/600 (LM71)": "l600_deflection",
+    DECK_ACCELERATION.key: "deck_acceleration",
+    COMFORT_HSLM.key: "comfort_deflection",
+    COMFORT_LM71.key: "lm71_comfort_deflection",
+    DEFLECTION_L600.key: "l600_deflection",
 }
-GOVERNING_CHECKS = ("deck acceleration", "deflection for comfort (HSLM dynamic)")
-"""The checks whose governing train is the critical train of the interaction stage."""
+"""Column prefix of each moving-force check in the results table (check key → prefix)."""
 
 
 def _run_eurocode(case: StudyCase) -> dict[str, object]:
@@ -665,11 +670,12 @@ def _run_eurocode(case: StudyCase) -> dict[str, object]:
     train = str(case.param["train"])
     res = run_eurocode_check(opt.check_input(bridge, [train], case.variant.track))
     out: dict[str, object] = {"n0_hz": float(res.basis.frequencies[0])}
-    for name, prefix in _CHECK_PREFIX.items():
-        out.update(_check_columns(prefix, [c for c in res.checks if c.name == name]))
+    for key, prefix in _CHECK_PREFIX.items():
+        out.update(_check_columns(prefix, [c for c in res.checks if c.key == key]))
     gov = max(res.checks, key=lambda c: c.utilisation)
     out.update(
         governing_check=gov.name,
+        governing_key=gov.key,
         governing_utilisation=gov.utilisation,
         passed=res.passed,
         provisional=any(c.provisional for c in res.checks),
@@ -693,14 +699,15 @@ def _run_sizing(case: StudyCase) -> dict[str, object]:
         "n0_in_band": "" if band.within is None else ("yes" if band.within else "no"),
         "search": res.search,
         "governing_check": res.governing.name,
+        "governing_key": res.governing.key,
         "governing_utilisation": res.governing.utilisation,
         "governing_train": res.governing.train or "",
         "governing_speed_kmh": math.nan
         if res.governing.speed is None
         else ms_to_kmh(res.governing.speed),
     }
-    for name, prefix in _CHECK_PREFIX.items():
-        out.update(_check_columns(prefix, [c for c in res.checks if c.name == name]))
+    for key, prefix in _CHECK_PREFIX.items():
+        out.update(_check_columns(prefix, [c for c in res.checks if c.key == key]))
     out.update(
         shallower_height_m=res.shallower.height,
         shallower_utilisation=res.shallower.utilisation,
@@ -920,23 +927,15 @@ def _resolve_heights(
 
 
 def critical_train(rows: pd.DataFrame) -> int | None:
-    """HSLM-A number governing the largest-utilised of deck acceleration and comfort
-    deflection among one bridge's Eurocode rows (None if none is an HSLM-A train)."""
-    ok = rows[(rows["status"] == STATUS_DONE) & rows["train"].str.match(r"^HSLM-A\d+$")]
-    if ok.empty:
-        return None
-    best, best_u = None, -math.inf
-    for prefix in ("deck_acceleration", "comfort_deflection"):
-        col = f"{prefix}_utilisation"
-        if col not in ok:
-            continue
-        u = ok[col].to_numpy(dtype=float)
-        if np.all(np.isnan(u)):
-            continue
-        i = int(np.nanargmax(u))
-        if u[i] > best_u:
-            best, best_u = int(str(ok.iloc[i]["train"])[6:]), float(u[i])
-    return best
+    """The critical HSLM-A train (:func:`solver.design.rules.critical_train`) of one
+    bridge's Eurocode rows, one row per train; None if none is an HSLM-A train."""
+    ok = rows[rows["status"] == STATUS_DONE]
+    utilisations = [
+        (str(r["train"]), key, float(r.get(f"{_CHECK_PREFIX[key]}_utilisation", math.nan)))
+        for _, r in ok.iterrows()
+        for key in DECIDING_CHECKS
+    ]
+    return rules.critical_train(utilisations)
 
 
 def _resolve_trains(
@@ -1107,7 +1106,11 @@ def summarise(cases: pd.DataFrame, study: ParametricStudy) -> pd.DataFrame:
     eu = done[done["stage"] == "eurocode"]
     si = done[done["stage"] == "sizing"]
     it = done[done["stage"] == "interaction"]
-    max_speed = ms_to_kmh(1.2 * study.eurocode.line_speed) if study.eurocode else math.inf
+    max_speed = (
+        ms_to_kmh(rules.maximum_design_speed(study.eurocode.line_speed))
+        if study.eurocode
+        else math.inf
+    )
     comfort = b_v(study.eurocode.comfort_level) if study.eurocode else b_v("very good")
     for b in study.bridges:
         base: dict[str, object] = {
@@ -1130,6 +1133,7 @@ def summarise(cases: pd.DataFrame, study: ParametricStudy) -> pd.DataFrame:
             base["n0_hz"] = float(e.iloc[0]["n0_hz"])
             gi = int(np.nanargmax(e["governing_utilisation"].to_numpy(dtype=float)))
             base["governing_check"] = e.iloc[gi]["governing_check"]
+            governing_key = e.iloc[gi]["governing_key"]
             base["utilisation"] = float(e.iloc[gi]["governing_utilisation"])
             crit = critical_train(e)
             base["critical_train"] = "" if crit is None else f"HSLM-A{crit}"
@@ -1144,12 +1148,8 @@ def summarise(cases: pd.DataFrame, study: ParametricStudy) -> pd.DataFrame:
                     base[f"mf_{prefix}_speed_kmh"] = float(e.iloc[k][f"{prefix}_speed_kmh"])
             if crit is not None:
                 crow = e[e["train"] == f"HSLM-A{crit}"].iloc[0]
-                key = (
-                    "deck_acceleration"
-                    if base["governing_check"] == "deck acceleration"
-                    else "comfort_deflection"
-                )
-                base["critical_speed_kmh"] = float(crow.get(f"{key}_speed_kmh", math.nan))
+                prefix = _CHECK_PREFIX.get(governing_key, "comfort_deflection")
+                base["critical_speed_kmh"] = float(crow.get(f"{prefix}_speed_kmh", math.nan))
             base["eurocode_passed"] = bool(e["passed"].astype(bool).all())
         mine = it[(it["bridge_id"] == b.id) & (it["speed_kmh"] <= max_speed + 1e-6)]
         qualities = [q for q in dict.fromkeys(mine["quality"]) if q != "smooth"] or [""]

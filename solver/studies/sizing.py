@@ -36,7 +36,13 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from solver.eurocode.checks import CheckResult
+from solver.eurocode.checks import (
+    COMFORT_HSLM,
+    DECK_ACCELERATION,
+    MOVING_FORCE_CHECKS,
+    CheckKind,
+    CheckResult,
+)
 from solver.eurocode.en1991_2 import CLAUSE_FIGURE_6_10
 from solver.model.bridge import Bridge
 from solver.moving_force.check import (
@@ -58,15 +64,12 @@ __all__ = [
     "size_section",
 ]
 
-CRITERIA = (
-    "deck acceleration",
-    "deflection for comfort (HSLM dynamic)",
-    "deflection for comfort (LM71)",
-    "deflection L/600 (LM71)",
-)
-"""Check names a sizing can be asked to meet (those of :func:`run_eurocode_check`)."""
+CRITERIA = tuple(k.key for k in MOVING_FORCE_CHECKS)
+"""Keys of the checks a sizing can be asked to meet (those of :func:`run_eurocode_check`):
+``deck_acceleration``, ``deflection_l600``, ``comfort_deflection_lm71``,
+``comfort_deflection_hslm``."""
 
-DEFAULT_CRITERIA = ("deck acceleration", "deflection for comfort (HSLM dynamic)")
+DEFAULT_CRITERIA = (DECK_ACCELERATION.key, COMFORT_HSLM.key)
 """The report's criteria: deck acceleration and the HSLM deck deflection for comfort."""
 
 SHALLOWER = 0.95
@@ -88,7 +91,7 @@ class SizingOptions:
     Parameters
     ----------
     criteria : tuple of str
-        Checks to meet (see :data:`CRITERIA`); default the report's two.
+        Keys of the checks to meet (see :data:`CRITERIA`); default the report's two.
     height_min, height_max : float
         Search range [m].
     scan_ratio : float
@@ -122,7 +125,8 @@ class SizingOptions:
         for c in self.criteria:
             if c not in CRITERIA:
                 raise ValueError(
-                    f"sizing.criteria: {c!r} is not a check; expected some of {', '.join(CRITERIA)}"
+                    f"sizing.criteria: {c!r} is not a check key; expected some of "
+                    f"{', '.join(CRITERIA)}"
                 )
         if not (0 < self.height_min < self.height_max and math.isfinite(self.height_max)):
             raise ValueError(
@@ -143,12 +147,14 @@ class SizingOptions:
 
 @dataclass(frozen=True)
 class SizingStep:
-    """One evaluated height: ``height`` [m], largest utilisation of the criteria [-], verdict."""
+    """One evaluated height: ``height`` [m], largest utilisation of the criteria [-], the
+    verdict, and the governing criterion (``governing`` its name, ``governing_key`` its key)."""
 
     height: float
     utilisation: float
     passed: bool
     governing: str
+    governing_key: str = ""
 
 
 @dataclass(frozen=True, eq=False)
@@ -195,7 +201,9 @@ class SizingResult:
         return max(self.check.frequency_limits, key=lambda f: f.L)
 
 
-BAND_FLOOR = "first natural frequency (Figure 6.10 lower limit)"
+BAND_FLOOR = CheckKind(
+    "n0_band_floor", "first natural frequency (Figure 6.10 lower limit)", CLAUSE_FIGURE_6_10
+)
 """The sizing criterion ``n0 ≥ n0,lower`` of the longest span (unless ``below_band``)."""
 
 
@@ -206,9 +214,8 @@ def _band_floor(result: EurocodeCheckResult) -> list[CheckResult]:
     if band.n0_lower is None:
         return []
     return [
-        CheckResult.make(
+        CheckResult.of(
             BAND_FLOOR,
-            CLAUSE_FIGURE_6_10,
             1.0 / band.n0,
             1.0 / band.n0_lower,
             "s",
@@ -220,9 +227,15 @@ def _band_floor(result: EurocodeCheckResult) -> list[CheckResult]:
     ]
 
 
+def _names(keys: tuple[str, ...]) -> str:
+    """The criteria's names for people, e.g. ``"deck acceleration and …"``."""
+    names = {k.key: k.name for k in MOVING_FORCE_CHECKS}
+    return " and ".join(names.get(k, k) for k in keys)
+
+
 def _criteria_checks(result: EurocodeCheckResult, criteria: tuple[str, ...]) -> list[CheckResult]:
-    out = [c for c in result.checks if c.name in criteria]
-    missing = set(criteria) - {c.name for c in out}
+    out = [c for c in result.checks if c.key in criteria]
+    missing = set(criteria) - {c.key for c in out}
     if missing:
         why = "; ".join(result.warnings) or "not computed"
         raise SizingError(f"sizing criterion {sorted(missing)[0]!r} could not be evaluated ({why})")
@@ -261,7 +274,7 @@ def size_section(
         passed = all(c.passed for c in crit)
         gov = max(crit, key=lambda c: c.utilisation)
         evaluated[h] = (res, crit, passed)
-        history.append(SizingStep(h, gov.utilisation, passed, gov.name))
+        history.append(SizingStep(h, gov.utilisation, passed, gov.name, gov.key))
         return passed
 
     warnings: list[str] = []
@@ -325,7 +338,7 @@ def _search_down(
     if not evaluate(h):
         raise SizingError(
             f"no section height between {opt.height_min:g} m and {opt.height_max:g} m meets "
-            f"{' and '.join(opt.criteria)}: the deepest, {opt.height_max:g} m, has "
+            f"{_names(opt.criteria)}: the deepest, {opt.height_max:g} m, has "
             f"{history[-1].governing} at {history[-1].utilisation:.2f} × its limit; raise "
             "height_max"
         )
@@ -383,7 +396,7 @@ def _search_up(
             best = min(history, key=lambda s: s.utilisation)
             raise SizingError(
                 f"no section height between {opt.height_min:g} m and {opt.height_max:g} m meets "
-                f"{' and '.join(opt.criteria)}: the best, {best.height:.3f} m, has "
+                f"{_names(opt.criteria)}: the best, {best.height:.3f} m, has "
                 f"{best.governing} at {best.utilisation:.2f} × its limit"
             )
         # far from the limit (utilisation above 2) the scan takes double steps

@@ -124,7 +124,7 @@ def test_envelopes_match(runs: dict[str, Run], name: str) -> None:
         assert np.allclose([c[0] for c in col], sw.speeds[ks] * 3.6, rtol=1e-12)
         assert np.allclose([c[1] for c in col], acc, rtol=1e-12)
         assert np.allclose([c[2] for c in col], dis, rtol=1e-12)
-    acc_check = next(c for c in run.direct.checks if c.name == "deck acceleration")
+    acc_check = next(c for c in run.direct.checks if c.key == "deck_acceleration")
     line = _rows(run, sc.ACC_LIMIT_LINE)
     assert [r[1] for r in line] == [acc_check.limit, acc_check.limit]
     assert len(_rows(run, sc.DISP_LIMIT_LINE)) > 0

@@ -25,12 +25,9 @@ from typing import Any
 import pytest
 from openpyxl import load_workbook
 
+from solver.design.rules import critical_hslm_train
 from solver.eurocode.en1990_a2 import COMFORT_LEVELS
-from solver.interaction.study import (
-    InteractionStudyResult,
-    critical_hslm_train,
-    run_interaction_study,
-)
+from solver.interaction.study import InteractionStudyResult, run_interaction_study
 from solver.moving_force.check import run_eurocode_check
 from solver.units import ms_to_kmh
 from ttbi_excel.excel import report
@@ -170,7 +167,7 @@ def test_interaction_sheet_limits_units_and_charts(small: Study) -> None:
     rows = _rows(small.port, sc.INTERACTION)
     check = small.outcome.result
     assert check is not None
-    deck = next(c.limit for c in check.checks if c.name == "deck acceleration")
+    deck = next(c.limit for c in check.checks if c.key == "deck_acceleration")
     for r in rows:
         assert (r[2], r[4], r[6], r[8], r[10]) == (0.6, 0.8, 15.0, COMFORT_LEVELS["very good"],
                                                    deck)
@@ -216,7 +213,7 @@ def test_summary_gains_the_interaction_checks(small: Study) -> None:
     comparison = [r for r in got if sc.COMPARISON_MARK in r[0]]
     assert len(comparison) == 1 and wr.COMPARISON_NOTE in comparison[0][12]
     assert [r[4] for r in got] == ["-", "ms", "m/s²", "-"]
-    main = [c for c in want if sc.COMPARISON_MARK not in c.name]
+    main = [c for c in want if c.role != "comparison"]
     assert small.outcome.passed == (check.passed and all(c.passed for c in main))
     info = {r[0]: r[1] for r in _rows(small.port, sc.SUMMARY_INFO)}
     assert info["Verdict (interaction)"].startswith("PASS" if all(c.passed for c in main)

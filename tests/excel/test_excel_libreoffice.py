@@ -136,7 +136,7 @@ def test_results_formulas_equal_what_python_wrote(oracle: Oracle) -> None:
     coarse = [v * 3.6 for v, refined in zip(sw.speeds, sw.refined, strict=True) if not refined]
     assert _preview(r, "in_speed_max") == pytest.approx(max(coarse), rel=1e-12)
     assert _preview(r, "in_speed_step") == len(coarse)
-    acc = next(c for c in result.checks if c.name == "deck acceleration")
+    acc = next(c for c in result.checks if c.key == "deck_acceleration")
     assert _preview(r, "in_acc_limit") == pytest.approx(acc.limit, rel=1e-12)
     # f1 preview of the direct span = the frequency Python wrote on the Modes sheet
     spans = sc.SPANS.ref

@@ -18,7 +18,6 @@ from solver.interaction.irregularity import HIGHER_QUALITY, LOWER_QUALITY
 from solver.interaction.passage import InteractionSettings, passage_end, reduce_structure, simulate
 from solver.interaction.study import (
     InteractionStudy,
-    critical_hslm_train,
     passage_indices,
     profile_target,
     run_interaction_study,
@@ -171,16 +170,6 @@ def test_case_file_interaction_section_and_errors() -> None:
     text = str(e.value)
     for field in ("[interaction] train", "qualities[0]", "realisations", "speed_kmh", "whatever"):
         assert field in text
-
-
-def test_critical_train_is_the_one_with_the_largest_acceleration() -> None:
-    """Reference: the moving-force sweep's own envelope (argmax over trains)."""
-    from solver.moving_force.check import run_eurocode_check
-
-    case = parse_case(_case(), "c.toml")
-    res = run_eurocode_check(case.check)
-    best = int(np.nanargmax(np.nanmax(res.sweep.max_acceleration, axis=(1, 2))))
-    assert critical_hslm_train(res) == int(res.sweep.train_names[best][6:])
 
 
 def test_cli_check_with_interaction_json(tmp_path: Path) -> None:

@@ -157,7 +157,7 @@ def test_results_table_is_plain_sqlite_that_pandas_reads(tmp_path):
     v = study.bridges[0]
     assert study.eurocode is not None
     single = run_eurocode_check(study.eurocode.check_input(v.bridge(), ["HSLM-A10"], "slab"))
-    acc = next(c for c in single.checks if c.name == "deck acceleration")
+    acc = next(c for c in single.checks if c.key == "deck_acceleration")
     assert row["deck_acceleration"] == pytest.approx(acc.value, rel=1e-12)
     assert row["n0_hz"] == pytest.approx(single.basis.frequencies[0], rel=1e-12)
 
@@ -357,7 +357,7 @@ def test_sizing_gives_a_passing_section_and_a_5_percent_shallower_one_fails(tmp_
 
     def criteria(height: float):
         r = run_eurocode_check(eurocode.check_input(v.bridge(height), eurocode.trains, "slab"))
-        return [c for c in r.checks if c.name in DEFAULT_CRITERIA]
+        return [c for c in r.checks if c.key in DEFAULT_CRITERIA]
 
     at = criteria(h)
     shallower = criteria(0.95 * h)

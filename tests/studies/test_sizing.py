@@ -43,7 +43,7 @@ def test_a_40_m_slab_is_not_sized_below_the_frequency_band() -> None:
     band = res.frequency_band
     assert band.within is True and band.n0_lower == pytest.approx(n0_lower(40.0))
     assert res.n0 >= n0_lower(40.0) * (1 - 1e-9)
-    assert res.governing.name == BAND_FLOOR
+    assert res.governing.key == BAND_FLOOR.key
     assert all(s.passed for s in res.history if s.height >= res.height)
     assert not res.shallower.passed
     low = _size("slab", 40.0, search="lowest", below_band=True, height_min=0.8)

@@ -27,12 +27,9 @@ from typing import Any, TextIO
 import pandas as pd
 from tqdm import tqdm
 
-from solver.eurocode.checks import CheckResult
-from solver.interaction.study import (
-    InteractionStudyResult,
-    critical_hslm_train,
-    run_interaction_study,
-)
+from solver.design.rules import critical_hslm_train, maximum_design_speed
+from solver.eurocode.checks import CheckResult, verdict
+from solver.interaction.study import InteractionStudyResult, run_interaction_study
 from solver.moving_force.check import EurocodeCheckResult, run_eurocode_check
 from solver.moving_force.modal import ModalBasis, compute_modes
 from solver.units import ms_to_kmh
@@ -276,14 +273,14 @@ def cmd_check(args: argparse.Namespace) -> int:
         print(f"Tables   : {out}/ ({', '.join(p.name for p in written)})")
     passed = result.passed and (
         study is None
-        or all(c.passed for c in _interaction_checks(case, study) if "comparison" not in c.name)
+        or verdict(_interaction_checks(case, study))
     )
     return EXIT_FAIL if args.strict and not passed else EXIT_OK
 
 
 def _interaction_checks(case: Case, study: InteractionStudyResult) -> list[CheckResult]:
     inp = case.check
-    return study.checks(inp.comfort_level, max_speed=1.2 * inp.line_speed)
+    return study.checks(inp.comfort_level, max_speed=maximum_design_speed(inp.line_speed))
 
 
 def _interaction_json(case: Case, study: InteractionStudyResult) -> dict[str, Any]:

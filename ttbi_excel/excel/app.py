@@ -36,7 +36,8 @@ from typing import Literal
 
 import numpy as np
 
-from solver.interaction.study import critical_hslm_train, run_interaction_study
+from solver.design.rules import critical_hslm_train
+from solver.interaction.study import run_interaction_study
 from solver.moving_force.check import EurocodeCheckResult, run_eurocode_check
 from solver.moving_force.sweep import ProgressCallback
 from ttbi_excel.excel import schema as sc

@@ -28,6 +28,7 @@ from dataclasses import dataclass, field, fields, is_dataclass, replace
 from datetime import date, datetime, time
 from typing import Any, Literal
 
+from solver.design.rules import hslm_a_number, maximum_design_speed
 from solver.eurocode.en1990_a2 import COMFORT_LEVELS
 from solver.interaction.study import (
     APPROACH_LENGTH,
@@ -792,12 +793,6 @@ def _where(inp: WorkbookInput, name: str) -> str:
     return f"{ref.sheet}!{ref.local}"
 
 
-def is_hslm_a(name: str) -> bool:
-    """True for the name of one HSLM-A train (``HSLM-A1`` … ``HSLM-A10``)."""
-    key = name.upper().replace(" ", "")
-    return key.startswith("HSLM-A") and key[6:].isdigit() and 1 <= int(key[6:]) <= 10
-
-
 def _interaction_messages(case: Case, it: InteractionSettings, inp: WorkbookInput,
                           method: str) -> list[Message]:
     """What the parsed case says about a requested interaction analysis: the critical train
@@ -808,7 +803,7 @@ def _interaction_messages(case: Case, it: InteractionSettings, inp: WorkbookInpu
     if inter is None:  # the [interaction] table was not built: its inputs were reported
         return out
     chk = case.check
-    if not any(is_hslm_a(train.name) for train in chk.trains):
+    if not any(hslm_a_number(train.name) is not None for train in chk.trains):
         table = inp.tables.get(sc.TRAINS.name)
         where = (table.ref if table is not None else sc.TRAINS.ref).column(0)
         out.append(Message(
@@ -816,7 +811,7 @@ def _interaction_messages(case: Case, it: InteractionSettings, inp: WorkbookInpu
             f"at least one HSLM-A train (HSLM-A, or HSLM-A1 … HSLM-A10) among the trains to "
             f"run: Method = {method!r} ({_where(inp, 'in_method')}) runs the interaction "
             "analysis with the critical HSLM-A train of the moving-force check"))
-    top = 1.2 * ms_to_kmh(chk.line_speed)
+    top = maximum_design_speed(ms_to_kmh(chk.line_speed))
     v = [ms_to_kmh(x) for x in inter.speeds]
     if min(v) > top + 1e-9:
         out.append(Message(
@@ -879,7 +874,7 @@ def interaction_study(conv: Conversion, train: int) -> InteractionStudy:
         Converted inputs without errors, the analysis requested.
     train : int
         HSLM-A number (1..10): the critical train of the moving-force check
-        (:func:`solver.interaction.study.critical_hslm_train`).
+        (:func:`solver.design.rules.critical_hslm_train`).
 
     Returns
     -------

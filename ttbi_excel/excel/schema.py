@@ -25,7 +25,9 @@ from dataclasses import dataclass
 from datetime import datetime
 from typing import Literal
 
+from solver.eurocode.checks import COMFORT_HSLM, COMFORT_LM71, DECK_ACCELERATION, DEFLECTION_L600
 from solver.eurocode.en1990_a2 import FIGURE_A2_3_DEFAULT
+from solver.eurocode.en1991_2 import MAXIMUM_SPEED_FACTOR
 from solver.model.sections import BALLASTED_TRACK_MASS_PER_TRACK, SLAB_TRACK_MASS_PER_TRACK
 from solver.units import ms_to_kmh
 from ttbi_excel.excel._refs import Ref
@@ -1464,7 +1466,7 @@ PREVIEWS: tuple[Preview, ...] = (
         "Highest speed used",
         "km/h",
         "=IF(ISNUMBER({in_speed_max}),{in_speed_max},"
-        'IF(ISNUMBER({in_line_speed}),1.2*{in_line_speed},""))',
+        f'IF(ISNUMBER({{in_line_speed}}),{MAXIMUM_SPEED_FACTOR:g}*{{in_line_speed}},""))',
         "Preview: the highest speed the run will use.",
         "0.0",
     ),
@@ -2128,12 +2130,13 @@ STUDY_INTERACTION_TRAINS = ("critical", *(f"HSLM-A{i}" for i in range(1, 11)))
 STUDY_MATERIALS = ("reinforced", "prestressed", "steel", "composite", "filler beam")
 STUDY_EXECUTORS = ("serial", "local", "dask")
 STUDY_CRITERIA = (
-    ("in_study_size_acc", "deck acceleration", YES),
-    ("in_study_size_comfort", "deflection for comfort (HSLM dynamic)", YES),
-    ("in_study_size_lm71", "deflection for comfort (LM71)", NO),
-    ("in_study_size_l600", "deflection L/600 (LM71)", NO),
+    ("in_study_size_acc", DECK_ACCELERATION, YES),
+    ("in_study_size_comfort", COMFORT_HSLM, YES),
+    ("in_study_size_lm71", COMFORT_LM71, NO),
+    ("in_study_size_l600", DEFLECTION_L600, NO),
 )
-"""Sizing criteria: yes/no field → the study file's check name, and its default."""
+"""Sizing criteria: yes/no field → the check (its key goes to the study file), and its
+default."""
 
 _study_fields, _study_heads, _study_end = _layout(
     SHEET_STUDY,
@@ -2290,7 +2293,7 @@ _study_fields, _study_heads, _study_end = _layout(
             (
                 name,
                 _yesno(
-                    f"Size for: {check}",
+                    f"Size for: {check.name}",
                     default,
                     "yes: the sized section meets this check for every train of the list.",
                     "[sizing] criteria",

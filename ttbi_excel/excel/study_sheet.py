@@ -276,7 +276,7 @@ def study_mapping(sheet: _Sheet) -> dict[str, Any]:
     _put(a, "points_per_span", s("in_study_points_per_span"))
     m["analysis"] = a
     z: dict[str, Any] = {}
-    chosen = [(name, check, s(name)) for name, check, _ in sc.STUDY_CRITERIA]
+    chosen = [(name, check.key, s(name)) for name, check, _ in sc.STUDY_CRITERIA]
     sheet.range_loc("[sizing] criteria", sc.STUDY_CRITERIA[0][0], sc.STUDY_CRITERIA[-1][0])
     if all(v is not None for _, _, v in chosen):
         crit = [check for _, check, v in chosen if v]

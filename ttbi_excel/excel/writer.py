@@ -26,13 +26,14 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from solver.eurocode.checks import CheckResult
+from solver.design.rules import MAXIMUM_SPEED_FACTOR, maximum_design_speed
+from solver.eurocode.checks import DECK_ACCELERATION, CheckResult, verdict
 from solver.eurocode.en1990_a2 import b_v, delta_limit_comfort
 from solver.interaction.indices import (
-    CLAUSE_COMFORT_ACCELERATION,
-    CLAUSE_CONTACT_LOSS,
-    CLAUSE_DELTA_Q_FILTERED,
-    CLAUSE_DELTA_Q_UNFILTERED,
+    CAR_BODY_ACCELERATION,
+    CONTACT_LOSS,
+    DELTA_Q_FILTERED,
+    DELTA_Q_UNFILTERED,
 )
 from solver.interaction.study import InteractionStudyResult
 from solver.moving_force.check import EurocodeCheckResult
@@ -127,17 +128,17 @@ COMPARISON_NOTE = "comparison only: not part of the verdict"
 """Added to the note of a comparison check (the unfiltered wheel unloading)."""
 
 _LIMIT_KEYS = {
-    CLAUSE_DELTA_Q_FILTERED: "unloading",
-    CLAUSE_DELTA_Q_UNFILTERED: "unloading_unfiltered",
-    CLAUSE_CONTACT_LOSS: "contact_loss_s",
-    CLAUSE_COMFORT_ACCELERATION: "carbody_acceleration",
+    DELTA_Q_FILTERED.key: "unloading",
+    DELTA_Q_UNFILTERED.key: "unloading_unfiltered",
+    CONTACT_LOSS.key: "contact_loss_s",
+    CAR_BODY_ACCELERATION.key: "carbody_acceleration",
 }
-"""Clause of an interaction check → its limit in ``InteractionSettings.limits``."""
+"""Key of an interaction check → its limit in ``InteractionSettings.limits``."""
 
 
 def is_comparison(check: CheckResult) -> bool:
     """True for a check shown for comparison only (never part of a verdict)."""
-    return sc.COMPARISON_MARK in check.name
+    return check.role == "comparison"
 
 
 @dataclass(frozen=True)
@@ -157,8 +158,8 @@ class InteractionRun:
 
     @property
     def passed(self) -> bool:
-        """Every check that is not a comparison passes."""
-        return all(c.passed for c in self.checks if not is_comparison(c))
+        """Every check that decides passes (comparisons aside)."""
+        return verdict(self.checks)
 
 
 def interaction_checks(conv: Conversion, study: InteractionStudyResult) -> list[CheckResult]:
@@ -175,12 +176,9 @@ def interaction_checks(conv: Conversion, study: InteractionStudyResult) -> list[
     inp = case.check
     limits = {} if conv.interaction is None else conv.interaction.limits
     out = []
-    for c in study.checks(inp.comfort_level, max_speed=1.2 * inp.line_speed):
-        key = _LIMIT_KEYS.get(c.clause)
-        limit = limits.get(key, c.limit) if key is not None else c.limit
-        out.append(CheckResult.make(c.name, c.clause, c.value, limit, c.unit, train=c.train,
-                                    speed=c.speed, position=c.position, span=c.span,
-                                    provisional=c.provisional, note=c.note))
+    for c in study.checks(inp.comfort_level, max_speed=maximum_design_speed(inp.line_speed)):
+        key = _LIMIT_KEYS.get(c.key)
+        out.append(c.with_limit(limits.get(key, c.limit)) if key is not None else c)
     return out
 
 
@@ -369,14 +367,13 @@ def summary_info_rows(conv: Conversion, result: EurocodeCheckResult, info: RunIn
 
 
 RUNNING_SAFETY = (
-    ("filtered wheel unloading ΔQ/Q0", "unloading", "-", CLAUSE_DELTA_Q_FILTERED),
-    ("duration of contact loss", "contact_loss_s", "ms", CLAUSE_CONTACT_LOSS),
-    ("car-body acceleration", "carbody_acceleration", "m/s²", CLAUSE_COMFORT_ACCELERATION),
-    (f"unfiltered wheel unloading ΔQ/Q0 {sc.COMPARISON_MARK}", "unloading_unfiltered", "-",
-     CLAUSE_DELTA_Q_UNFILTERED),
+    (DELTA_Q_FILTERED, "-"),
+    (CONTACT_LOSS, "ms"),
+    (CAR_BODY_ACCELERATION, "m/s²"),
+    (DELTA_Q_UNFILTERED, "-"),
 )
-"""The interaction checks (name, limit key, workbook unit, clause), for the NOT RUN rows of
-a requested study without a result."""
+"""The interaction checks and their workbook units, for the NOT RUN rows of a requested study
+without a result."""
 
 
 def _interaction_records(conv: Conversion, run: InteractionRun | None) -> list[dict[str, Any]]:
@@ -385,14 +382,15 @@ def _interaction_records(conv: Conversion, run: InteractionRun | None) -> list[d
         return []
     recs: list[dict[str, Any]] = []
     if run is None:
-        for name, key, unit, clause in RUNNING_SAFETY:
-            lim = it.limits.get(key)
+        for kind, unit in RUNNING_SAFETY:
+            lim = it.limits.get(_LIMIT_KEYS[kind.key])
             if lim is not None and unit == "ms":
                 lim *= 1e3
-            recs.append({"check": name, "span": None, "value": None, "limit": lim,
+            recs.append({"check": kind.name, "span": None, "value": None, "limit": lim,
                          "unit": unit, "utilisation": None, "result": "NOT RUN",
                          "provisional": False, "train": None, "speed_kmh": None,
-                         "position_m": None, "clause": clause, "note": INTERACTION_NOT_RUN})
+                         "position_m": None, "clause": kind.clause,
+                         "note": INTERACTION_NOT_RUN})
         return recs
     for c in run.checks:
         scale, unit = (1e3, "ms") if c.unit == "s" else (1.0, c.unit)
@@ -495,7 +493,7 @@ def limit_lines(result: EurocodeCheckResult) -> tuple[Rows, Rows]:
     at each speed up to the line speed (the smallest over the spans)."""
     inp = result.input
     v = np.asarray(result.sweep.speeds)
-    acc = next((c for c in result.checks if c.name == "deck acceleration"), None)
+    acc = next((c for c in result.checks if c.key == DECK_ACCELERATION.key), None)
     acc_rows: Rows = []
     if acc is not None:
         acc_rows = _rows([(ms_to_kmh(float(v.min())), acc.limit),
@@ -625,7 +623,8 @@ def interaction_blocks(conv: Conversion, result: InteractionStudyResult | None =
         ])
     inp = conv.case.check if conv.case is not None else None
     top = "" if inp is None else (
-        f"; checks up to {1.2 * ms_to_kmh(inp.line_speed):.1f} km/h (1.2 × line speed) on the "
+        f"; checks up to {maximum_design_speed(ms_to_kmh(inp.line_speed)):.1f} km/h "
+        f"({MAXIMUM_SPEED_FACTOR:g} × line speed) on the "
         "Summary")
     return f"{_study_text(result, conv)} — worst of the realisations per speed{top}", \
         _rows(rows)
@@ -859,7 +858,7 @@ def result_blocks(conv: Conversion, result: EurocodeCheckResult, info: RunInfo,
     env, env_names, warnings = envelope_rows(result)
     acc_line, disp_line = limit_lines(result)
     modes, shapes = mode_rows(result)
-    deck = next((c.limit for c in result.checks if c.name == "deck acceleration"), None)
+    deck = next((c.limit for c in result.checks if c.key == DECK_ACCELERATION.key), None)
     int_status, int_rows = interaction_blocks(
         conv, None if interaction is None else interaction.study, deck)
     blocks: dict[str, Rows] = {

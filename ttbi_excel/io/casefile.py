@@ -36,6 +36,12 @@ from typing import Any
 
 import numpy as np
 
+from solver.design.rules import (
+    CONCRETE_PRESTRESSED_FROM,
+    damping_material,
+    hslm_a_number,
+    maximum_design_speed,
+)
 from solver.eurocode.en1990_a2 import (
     COMFORT_LEVELS,
     FIGURE_A2_3_DEFAULT,
@@ -558,10 +564,11 @@ class _Reader:
             if kinds and all(k == "composite" for k in kinds):
                 material = "composite"
             elif kinds and all(k == "concrete" for k in kinds):
-                material = "prestressed" if Lmax > 30.0 else "reinforced"
+                material = damping_material(False, Lmax)
                 self.notes.append(
-                    f"damping: concrete taken as {material} (spans > 30 m prestressed, as in the "
-                    "KTH report); set [bridge] material to choose"
+                    f"damping: concrete taken as {material} (spans > "
+                    f"{CONCRETE_PRESTRESSED_FROM:g} m prestressed, as in the KTH report); set "
+                    "[bridge] material to choose"
                 )
             else:
                 self.p.add(
@@ -698,7 +705,7 @@ class _Reader:
             lo = self.number(
                 "[analysis] speed_kmh min", sp.get("min", DEFAULT_SPEED_MIN_KMH), "km/h"
             )
-            default_max = None if line_v is None else 1.2 * line_v
+            default_max = None if line_v is None else maximum_design_speed(line_v)
             hi_raw = sp.get("max", default_max)
             if hi_raw is None:
                 self.p.add(
@@ -747,14 +754,8 @@ class _Reader:
         train: int | None = None
         if isinstance(train_raw, str) and train_raw.strip().lower() == "critical":
             train = None
-        elif (
-            isinstance(train_raw, str)
-            and train_raw.strip().upper().replace(" ", "")[6:].isdigit()
-            and train_raw.strip().upper().startswith("HSLM-A")
-        ):
-            train = int(train_raw.strip().upper()[6:])
-            if not 1 <= train <= 10:
-                self.p.add(f"{w} train", train_raw, "'critical' or 'HSLM-A1' … 'HSLM-A10'")
+        elif isinstance(train_raw, str) and hslm_a_number(train_raw) is not None:
+            train = hslm_a_number(train_raw)
         else:
             self.p.add(f"{w} train", train_raw, "'critical' or 'HSLM-A1' … 'HSLM-A10'")
         sp = t.get("speed_kmh", {"min": 148.0, "max": 400.0, "step": 5.04})

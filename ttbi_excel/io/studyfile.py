@@ -18,7 +18,7 @@ independent cases and runs them (``docs/studies.md``)::
     line_speed_kmh = 320
 
     [sizing]
-    criteria = ["deck acceleration", "deflection for comfort (HSLM dynamic)"]
+    criteria = ["deck_acceleration", "comfort_deflection_hslm"]
 
     [interaction]                   # keys as in a case file
     qualities = ["lower", "higher"]
@@ -40,6 +40,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from solver.eurocode.checks import MOVING_FORCE_CHECKS
 from solver.executors import EXECUTORS
 from solver.interaction.study import APPROACH_LENGTH, minimum_track_length
 from solver.model.trains import train_names, trains_by_name
@@ -56,6 +57,9 @@ from ttbi_excel.io.casefile import _Reader, read_toml
 from ttbi_excel.io.errors import InputError, InputProblem
 
 __all__ = ["RunOptions", "StudyFile", "load_study", "parse_study"]
+
+CRITERION_NAMES = {k.name: k.key for k in MOVING_FORCE_CHECKS}
+"""The name of each sizing criterion → its key (a study file may give either)."""
 
 _KEYS: dict[str, set[str]] = {
     "": {"study", "bridges", "analysis", "sizing", "interaction", "run"},
@@ -278,6 +282,8 @@ class _StudyReader(_Reader):
                 self.notes.append("[sizing] is ignored: every bridge has its heights")
             return None
         crit = s.get("criteria", list(DEFAULT_CRITERIA))
+        # a check by its key, or by the name shown for it (study files written before keys)
+        crit = [CRITERION_NAMES.get(c, c) for c in crit] if isinstance(crit, list) else crit
         crit = [crit] if isinstance(crit, str) else crit
         ok = isinstance(crit, list) and bool(crit) and all(c in CRITERIA for c in crit)
         if not ok:

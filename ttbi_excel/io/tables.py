@@ -56,6 +56,8 @@ def checks_table(result: EurocodeCheckResult) -> pd.DataFrame:
         rows.append(
             {
                 "check": c.name,
+                "key": c.key,
+                "role": c.role,
                 "span": c.span,
                 "value": c.value * scale,
                 "limit": c.limit * scale,
@@ -139,7 +141,9 @@ def result_json(result: EurocodeCheckResult) -> dict[str, Any]:
         "all_passed": result.passed,
         "checks": [
             {
+                "key": c.key,
                 "name": c.name,
+                "role": c.role,
                 "clause": c.clause,
                 "value": c.value,
                 "limit": c.limit,
