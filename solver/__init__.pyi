@@ -1,3 +1,4 @@
+from .design.service import DesignCase, DesignResult, InteractionRequest, run_design
 from .interaction.passage import InteractionSettings, reduce_structure, simulate
 from .interaction.study import InteractionStudy, run_interaction_study
 from .interaction.track import SlabTrack, build_structure
@@ -10,8 +11,11 @@ from .moving_force.modal import compute_modes
 
 __all__ = [
     "Bridge",
+    "DesignCase",
+    "DesignResult",
     "EurocodeCheckInput",
     "EurocodeCheckResult",
+    "InteractionRequest",
     "InteractionSettings",
     "InteractionStudy",
     "SlabTrack",
@@ -22,6 +26,7 @@ __all__ = [
     "hslm_a_vehicle",
     "reduce_structure",
     "report_section",
+    "run_design",
     "run_eurocode_check",
     "run_interaction_study",
     "simulate",

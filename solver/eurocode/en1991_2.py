@@ -751,6 +751,20 @@ class DynamicAnalysisDecision:
     provenance: str = ""
 
 
+def _figure_6_10_position(L: float, n0: float) -> tuple[bool, str]:
+    """Whether n0 [Hz] lies within the Figure 6.10 limits of span L [m], and why in words."""
+    if N0_L_MIN <= L <= N0_L_MAX:
+        lo, hi = n0_lower(L), n0_upper(L)
+        within = lo <= n0 <= hi
+        return within, (
+            f"n0 = {n0:.3g} Hz {'within' if within else 'outside'} [{lo:.3g}, {hi:.3g}] Hz"
+        )
+    return False, (
+        f"L = {L:g} m outside the {N0_L_MIN:g}–{N0_L_MAX:g} m range of Figure 6.10: "
+        "n0 limits not defined"
+    )
+
+
 def dynamic_analysis_required(
     V: float,
     L: float,
@@ -818,17 +832,7 @@ def dynamic_analysis_required(
         return decide(True, f"maximum line speed V = {V:.2f} m/s above {v_lim:.2f} m/s")
     path.append(f"V = {V:.2f} m/s <= v_limit = {v_lim:.2f} m/s")
 
-    if N0_L_MIN <= L <= N0_L_MAX:
-        lo, hi = n0_lower(L), n0_upper(L)
-        within = lo <= n0 <= hi
-        limits = f"n0 = {n0:.3g} Hz {'within' if within else 'outside'} [{lo:.3g}, {hi:.3g}] Hz"
-    else:
-        within = False
-        limits = (
-            f"L = {L:g} m outside the {N0_L_MIN:g}–{N0_L_MAX:g} m range of Figure 6.10: "
-            "n0 limits not defined"
-        )
-
+    within, limits = _figure_6_10_position(L, n0)
     if continuous:
         path.append("continuous bridge")
         path.append(limits)

@@ -37,6 +37,8 @@ from solver.eurocode.en1990_a2 import (
     gamma_deck,
 )
 from solver.eurocode.en1991_2 import (
+    N0_L_MAX,
+    N0_L_MIN,
     DynamicAnalysisDecision,
     LoadModel71,
     Phi2,
@@ -304,6 +306,135 @@ def _warnings(inp: EurocodeCheckInput, basis: ModalBasis) -> list[str]:
     return out
 
 
+def _lm71_factor(bridge: Bridge, inp: EurocodeCheckInput) -> tuple[float, float, str]:
+    """Determinant length L_Φ [m], the dynamic factor Φ2 or Φ3 and its symbol (6.4.5.2)."""
+    spans = bridge.span_lengths
+    L_phi = (
+        determinant_length(spans.tolist(), continuous=True)
+        if bridge.continuous and bridge.n_spans > 1
+        else float(spans.max())
+    )
+    if inp.dynamic_factor == "Phi2":
+        return float(L_phi), float(Phi2(L_phi)), "Φ2"
+    return float(L_phi), float(Phi3(L_phi)), "Φ3"
+
+
+def _dynamic_factors(
+    inp: EurocodeCheckInput,
+    result: SweepResult,
+    dyn_span: FloatArray,
+    stat_span: FloatArray,
+) -> list[DynamicFactor]:
+    """φ'_dyn of every train: its largest ratio of dynamic to static span deflection, − 1."""
+    factors = []
+    for i, t in enumerate(inp.trains):
+        ratio = dyn_span[i] / stat_span[i][None, :]
+        k, s = nan_argmax(ratio)
+        factors.append(
+            DynamicFactor(
+                t.name,
+                float(ratio[k, s] - 1.0),
+                float(result.speeds[k]),
+                int(s) + 1,
+                float(stat_span[i, s]),
+            )
+        )
+    return factors
+
+
+def _governing_accelerations(
+    inp: EurocodeCheckInput, result: SweepResult, fine: MovingForceSolver, n_fine: int
+) -> FloatArray:
+    """Deck accelerations on the fine grid at every train's governing speed (NaN elsewhere)."""
+    acc_fine = np.full((*result.max_acceleration.shape[:2], n_fine), np.nan)
+    for i, t in enumerate(inp.trains):
+        k = nan_argmax(result.max_acceleration[i])[0]
+        _, A = fine.envelopes([t], [result.speeds[k]])
+        acc_fine[i, k] = A[0, 0]
+    return acc_fine
+
+
+def _comfort_checks(
+    inp: EurocodeCheckInput,
+    result: SweepResult,
+    fine: MovingForceSolver,
+    fine_x: FloatArray,
+    lm71_1: FloatArray,
+    dyn_span: FloatArray,
+    dyn_xspan: FloatArray,
+    Phi: float,
+    phi_name: str,
+) -> list[CheckResult]:
+    """The comfort-deflection checks (EN 1990 A2.4.4.3): Φ·LM71 and the dynamic HSLM ones.
+
+    Each dynamic check is evaluated again on the fine grid for its governing passage.
+    Raises ValueError where Figure A2.3 does not cover the bridge.
+    """
+    bridge = inp.bridge
+    supports = bridge.support_positions
+    spans = bridge.span_lengths
+    bv = b_v(inp.comfort_level)
+    c_max, c_x = _span_maxima(supports, fine_x, lm71_1)
+    checks = check_comfort_lm71(
+        spans,
+        c_max,
+        c_x,
+        Phi,
+        phi_name,
+        inp.line_speed,
+        bridge.continuous,
+        bv,
+        inp.figure_a23,
+        inp.span_factors,
+    )
+    coarse = check_comfort_dynamic(
+        result.train_names,
+        result.speeds,
+        dyn_span,
+        dyn_xspan,
+        spans,
+        inp.line_speed,
+        bridge.continuous,
+        bv,
+        inp.figure_a23,
+        inp.span_factors,
+    )
+    for c in coarse:
+        if c.train is None or c.speed is None or c.span is None:
+            continue
+        t = inp.trains[result.train_names.index(c.train)]
+        U, _ = fine.envelopes([t], [c.speed])
+        inside = (fine_x >= supports[c.span - 1] - 1e-9) & (fine_x <= supports[c.span] + 1e-9)
+        j = int(np.argmax(np.where(inside, U[0, 0], -np.inf)))
+        checks.append(c.with_value(float(U[0, 0, j]), position=float(fine_x[j])))
+    return checks
+
+
+def _frequency_limits(bridge: Bridge, n0: float) -> tuple[FrequencyLimitCheck, ...]:
+    """n0 of the bridge against the Figure 6.10 limits of every span (none outside their range)."""
+    flims = []
+    for s, L in enumerate(bridge.span_lengths):
+        if N0_L_MIN <= L <= N0_L_MAX:
+            lo, hi = n0_lower(float(L)), n0_upper(float(L))
+            flims.append(FrequencyLimitCheck(s + 1, float(L), n0, lo, hi, lo <= n0 <= hi))
+        else:
+            flims.append(FrequencyLimitCheck(s + 1, float(L), n0, None, None, None))
+    return tuple(flims)
+
+
+def _analysis_decision(inp: EurocodeCheckInput, n0: float) -> DynamicAnalysisDecision:
+    """Figure 6.9: whether a dynamic analysis is required for this bridge and line speed."""
+    bridge = inp.bridge
+    simple = bridge.n_spans == 1 and all(math.isinf(sp.k_vertical) for sp in bridge.supports)
+    return dynamic_analysis_required(
+        inp.line_speed,
+        float(bridge.span_lengths.max()),
+        n0,
+        continuous=bridge.continuous and bridge.n_spans > 1,
+        simple_structure=simple,
+    )
+
+
 @single_threaded_blas
 def run_eurocode_check(
     inp: EurocodeCheckInput,
@@ -339,19 +470,13 @@ def run_eurocode_check(
     )
     mesh = basis.mesh
     supports = bridge.support_positions
-    spans = bridge.span_lengths
     # a fine deck grid (the sweep grid is a subset) for static responses and for the
     # governing passages, so that check values do not depend on the coarse point spacing
     fine_x = deck_points(bridge, FINE_FACTOR * inp.points_per_span)
     coarse_in_fine = np.searchsorted(fine_x, x)
     G = influence_nodal(mesh, fine_x)
 
-    L_phi = (
-        determinant_length(spans.tolist(), continuous=True)
-        if bridge.continuous and bridge.n_spans > 1
-        else float(spans.max())
-    )
-    Phi = Phi2(L_phi) if inp.dynamic_factor == "Phi2" else Phi3(L_phi)
+    L_phi, Phi, phi_name = _lm71_factor(bridge, inp)
     lm71_a = lm71_envelope(mesh, fine_x, LoadModel71(alpha=inp.alpha), G=G).max_abs
     lm71_1 = (
         lm71_a if inp.alpha == 1.0 else lm71_envelope(mesh, fine_x, LoadModel71(1.0), G=G).max_abs
@@ -359,96 +484,29 @@ def run_eurocode_check(
     stat = np.stack(
         [static_train_envelope(mesh, fine_x, t, G=G).max_abs[coarse_in_fine] for t in inp.trains]
     )
-
     dyn_span, dyn_xspan = _span_maxima(supports, x, result.max_displacement)
     stat_span, _ = _span_maxima(supports, x, stat)
-    factors = []
-    for i, t in enumerate(inp.trains):
-        ratio = dyn_span[i] / stat_span[i][None, :]
-        k, s = nan_argmax(ratio)
-        factors.append(
-            DynamicFactor(
-                t.name,
-                float(ratio[k, s] - 1.0),
-                float(result.speeds[k]),
-                int(s) + 1,
-                float(stat_span[i, s]),
-            )
-        )
+    factors = _dynamic_factors(inp, result, dyn_span, stat_span)
 
-    # governing passages again on the fine grid: the largest acceleration of every train
     fine = MovingForceSolver(basis, fine_x, inp.settings)
-    acc_fine = np.full_like(result.max_acceleration[:, :, :1], np.nan).repeat(fine_x.size, axis=2)
-    for i, t in enumerate(inp.trains):
-        k = nan_argmax(result.max_acceleration[i])[0]
-        _, A = fine.envelopes([t], [result.speeds[k]])
-        acc_fine[i, k] = A[0, 0]
-
+    acc_fine = _governing_accelerations(inp, result, fine, fine_x.size)
     limit = inp.acceleration_limit if inp.acceleration_limit is not None else gamma_deck(inp.track)
-    bv = b_v(inp.comfort_level)
-    phi_name = "Φ2" if inp.dynamic_factor == "Phi2" else "Φ3"
     l600_max, l600_x = _span_maxima(supports, fine_x, lm71_a)
-    c_max, c_x = _span_maxima(supports, fine_x, lm71_1)
     checks: list[CheckResult] = [
         check_deck_acceleration(
             result.train_names, result.speeds, fine_x, acc_fine, limit, supports, inp.track
         )
     ]
-    checks += check_deflection_l600(spans, l600_max, l600_x, inp.alpha, Phi, phi_name)
+    checks += check_deflection_l600(bridge.span_lengths, l600_max, l600_x, inp.alpha, Phi, phi_name)
     warnings = _warnings(inp, basis)
     try:
-        checks += check_comfort_lm71(
-            spans,
-            c_max,
-            c_x,
-            Phi,
-            phi_name,
-            inp.line_speed,
-            bridge.continuous,
-            bv,
-            inp.figure_a23,
-            inp.span_factors,
+        checks += _comfort_checks(
+            inp, result, fine, fine_x, lm71_1, dyn_span, dyn_xspan, Phi, phi_name
         )
-        coarse = check_comfort_dynamic(
-            result.train_names,
-            result.speeds,
-            dyn_span,
-            dyn_xspan,
-            spans,
-            inp.line_speed,
-            bridge.continuous,
-            bv,
-            inp.figure_a23,
-            inp.span_factors,
-        )
-        for c in coarse:
-            # the governing passage of each span on the fine grid
-            if c.train is None or c.speed is None or c.span is None:
-                continue
-            t = inp.trains[result.train_names.index(c.train)]
-            U, _ = fine.envelopes([t], [c.speed])
-            inside = (fine_x >= supports[c.span - 1] - 1e-9) & (fine_x <= supports[c.span] + 1e-9)
-            j = int(np.argmax(np.where(inside, U[0, 0], -np.inf)))
-            checks.append(c.with_value(float(U[0, 0, j]), position=float(fine_x[j])))
     except ValueError as exc:
         warnings.append(f"comfort deflection not checked: {exc}")
 
     n0 = float(basis.frequencies[0])
-    flims = []
-    for s, L in enumerate(spans):
-        if 4.0 <= L <= 100.0:
-            lo, hi = n0_lower(float(L)), n0_upper(float(L))
-            flims.append(FrequencyLimitCheck(s + 1, float(L), n0, lo, hi, lo <= n0 <= hi))
-        else:
-            flims.append(FrequencyLimitCheck(s + 1, float(L), n0, None, None, None))
-    simple = bridge.n_spans == 1 and all(math.isinf(sp.k_vertical) for sp in bridge.supports)
-    decision = dynamic_analysis_required(
-        inp.line_speed,
-        float(spans.max()),
-        n0,
-        continuous=bridge.continuous and bridge.n_spans > 1,
-        simple_structure=simple,
-    )
     if any(c.provisional for c in checks):
         warnings.append(
             "a comfort-deflection limit uses a PROVISIONAL Figure A2.3 curve (above 220 km/h); "
@@ -463,9 +521,9 @@ def run_eurocode_check(
         checks=tuple(checks),
         dynamic_factors=tuple(factors),
         lm71_deflection=lm71_a,
-        Phi=float(Phi),
-        L_phi=float(L_phi),
-        frequency_limits=tuple(flims),
-        decision=decision,
+        Phi=Phi,
+        L_phi=L_phi,
+        frequency_limits=_frequency_limits(bridge, n0),
+        decision=_analysis_decision(inp, n0),
         warnings=tuple(warnings),
     )

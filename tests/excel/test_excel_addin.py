@@ -224,7 +224,7 @@ def test_button_internal_error_is_reported_not_raised(
     def boom(*args: Any, **kwargs: Any) -> Any:
         raise RuntimeError("solver exploded")
 
-    monkeypatch.setattr("ttbi_excel.excel.app.run_eurocode_check", boom)
+    monkeypatch.setattr("solver.design.service.run_eurocode_check", boom)
     log = tmp_path / "ttbi-addin.log"
     monkeypatch.setattr(addin, "LOG_FILE", log)
     book = FakeBook(_example_workbook())

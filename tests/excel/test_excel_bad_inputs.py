@@ -209,7 +209,7 @@ def test_internal_error_leaves_no_file(tmp_path: Path, monkeypatch: pytest.Monke
     def boom(*args: Any, **kwargs: Any) -> Any:
         raise RuntimeError("solver exploded")
 
-    monkeypatch.setattr("ttbi_excel.excel.app.run_eurocode_check", boom)
+    monkeypatch.setattr("solver.design.service.run_eurocode_check", boom)
     src = build_example(EXAMPLES[0]).save(tmp_path / "w.xlsx")
     before = src.read_bytes()
     with pytest.raises(RuntimeError, match="exploded"):

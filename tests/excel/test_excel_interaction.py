@@ -294,7 +294,7 @@ def test_interaction_progress_is_labelled(small: Study, monkeypatch: pytest.Monk
     res = small.outcome.interaction
     assert res is not None
     seen: list[Any] = []
-    monkeypatch.setattr("ttbi_excel.excel.app.run_interaction_study", _fake_study(res.study, seen))
+    monkeypatch.setattr("solver.design.service.run_interaction_study", _fake_study(res.study, seen))
     port = StatusPort(_small_port())
     calls: list[tuple[int, int]] = []
     outcome = run_workbook(port, progress=lambda d, n: calls.append((d, n)))
@@ -311,7 +311,7 @@ def test_method_interaction_only(small: Study, monkeypatch: pytest.MonkeyPatch) 
     res = small.outcome.interaction
     assert res is not None
     seen: list[Any] = []
-    monkeypatch.setattr("ttbi_excel.excel.app.run_interaction_study", _fake_study(res.study, seen))
+    monkeypatch.setattr("solver.design.service.run_interaction_study", _fake_study(res.study, seen))
     port = _small_port(in_method=sc.METHOD_INTERACTION)
     outcome = run_workbook(port)
     assert outcome.ok and outcome.result is not None and outcome.interaction is not None
@@ -329,7 +329,7 @@ def test_limits_sheet_limits_are_used(small: Study, monkeypatch: pytest.MonkeyPa
     lines (value and governing speed unchanged)."""
     res = small.outcome.interaction
     assert res is not None
-    monkeypatch.setattr("ttbi_excel.excel.app.run_interaction_study", _fake_study(res.study, []))
+    monkeypatch.setattr("solver.design.service.run_interaction_study", _fake_study(res.study, []))
     port = _small_port(in_lim_unloading=0.1, in_lim_contact_loss=20.0, in_lim_carbody=0.5)
     outcome = run_workbook(port)
     assert outcome.ok and outcome.interaction is not None
@@ -349,7 +349,7 @@ def test_failed_study_writes_no_result_sheets(small: Study,
     def boom(*args: Any, **kwargs: Any) -> Any:
         raise RuntimeError("study exploded")
 
-    monkeypatch.setattr("ttbi_excel.excel.app.run_interaction_study", boom)
+    monkeypatch.setattr("solver.design.service.run_interaction_study", boom)
     port = _small_port()
     before = {s: [[c.value for c in row] for row in port.wb[s].iter_rows()]
               for s in sc.RESULT_SHEETS}
@@ -394,7 +394,7 @@ def test_bad_interaction_inputs_name_their_cell(
     def never(*args: Any, **kwargs: Any) -> Any:
         raise AssertionError("solved despite input problems")
 
-    monkeypatch.setattr("ttbi_excel.excel.app.run_eurocode_check", never)
+    monkeypatch.setattr("solver.design.service.run_eurocode_check", never)
     port = build_example(EXAMPLES[0])
     fill_inputs(port, {**SMALL, **fields}, tables or TRAINS)
     before = [[c.value for c in row] for row in port.wb[sc.SHEET_SUMMARY].iter_rows()]

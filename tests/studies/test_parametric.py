@@ -27,12 +27,10 @@ from solver.studies.parametric import (
     StudyProgress,
     bridge_grid,
     critical_train,
-    eurocode_cases,
-    interaction_cases,
     load_results,
     run_study,
-    sizing_cases,
 )
+from solver.studies.parametric.cases import eurocode_cases, interaction_cases, sizing_cases
 from solver.studies.sizing import DEFAULT_CRITERIA, SizingOptions
 from solver.studies.store import ResultsStore
 from solver.units import kmh_to_ms

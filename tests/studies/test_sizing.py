@@ -7,7 +7,7 @@ References
   the section 5 % shallower failing (KTH report §3.1.1).
 * EN 1991-2 Figure 6.10 band (:func:`solver.eurocode.en1991_2.n0_lower`), a closed form.
 * An independent check: every evaluated height of the search is rechecked by
-  :func:`solver.moving_force.check.run_eurocode_check` in the tests of tests/test_parametric.py.
+  :func:`solver.moving_force.check.run_eurocode_check` in tests/studies/test_parametric.py.
 """
 
 from __future__ import annotations

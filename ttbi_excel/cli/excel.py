@@ -27,9 +27,7 @@ from tqdm import tqdm
 from solver.units import ms_to_kmh
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.io import tables as rt
-from ttbi_excel.io.errors import InputError, InputProblem
-
-EXIT_OK, EXIT_FAIL, EXIT_INPUT = 0, 1, 2
+from ttbi_excel.io.errors import EXIT_FAIL, EXIT_INPUT, EXIT_OK, InputError, InputProblem
 
 
 class _Bar:

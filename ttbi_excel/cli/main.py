@@ -17,7 +17,6 @@ import argparse
 import json
 import logging
 import sys
-import time
 import traceback
 from collections.abc import Sequence
 from importlib.metadata import PackageNotFoundError, version
@@ -27,17 +26,20 @@ from typing import Any, TextIO
 import pandas as pd
 from tqdm import tqdm
 
-from solver.design.rules import critical_hslm_train, maximum_design_speed
-from solver.eurocode.checks import CheckResult, verdict
-from solver.interaction.study import InteractionStudyResult, run_interaction_study
-from solver.moving_force.check import EurocodeCheckResult, run_eurocode_check
+from solver.design.service import DesignResult, InteractionInputError, run_design
+from solver.moving_force.check import EurocodeCheckResult
 from solver.moving_force.modal import ModalBasis, compute_modes
 from solver.units import ms_to_kmh
 from ttbi_excel.io import tables as rt
 from ttbi_excel.io.casefile import Case, load_case
-from ttbi_excel.io.errors import InputError, InputProblem
-
-EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+from ttbi_excel.io.errors import (
+    EXIT_FAIL,
+    EXIT_INPUT,
+    EXIT_INTERNAL,
+    EXIT_OK,
+    InputError,
+    InputProblem,
+)
 
 
 def ttbi_version() -> str:
@@ -218,15 +220,27 @@ def _print_check(case: Case, result: EurocodeCheckResult, elapsed: float) -> Non
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    """``ttbi check``: the moving-force HSLM design check of a case."""
+    """``ttbi check``: the moving-force HSLM design check of a case (and its interaction
+    study when the case asks for one), through the design service."""
     case = load_case(args.case)
     progress = _Progress(enabled=not args.quiet)
-    t0 = time.perf_counter()
+    bars: list[_Progress] = []
+
+    def interaction_bar(train: int) -> _Progress:
+        progress.close()
+        bars.append(_Progress(enabled=not args.quiet, desc=f"interaction HSLM-A{train}"))
+        return bars[-1]
+
     try:
-        result = run_eurocode_check(case.check, progress=progress)
+        design = run_design(case.design(), progress=progress, interaction_progress=interaction_bar)
+    except InteractionInputError as exc:
+        problem = InputProblem("[interaction]", "(study)", str(exc))
+        raise InputError(case.source, [problem]) from None
     finally:
         progress.close()
-    elapsed = time.perf_counter() - t0
+        for bar in bars:
+            bar.close()
+    result, study = design.check, design.interaction
     out = _out_dir(Path(args.case), args.out)
     tables = {
         "checks": rt.checks_table(result),
@@ -235,21 +249,7 @@ def cmd_check(args: argparse.Namespace) -> int:
         "dynamic_factors": rt.dynamic_factors_table(result),
         "modes": rt.modes_table(result.basis),
     }
-    study = None
-    if case.interaction is not None:
-        ic = case.interaction
-        train = ic.train if ic.train is not None else critical_hslm_train(result)
-        try:
-            study_input = ic.study(case.check.bridge, train)
-        except ValueError as exc:
-            raise InputError(
-                case.source, [InputProblem("[interaction]", "(study)", str(exc))]
-            ) from None
-        bar = _Progress(enabled=not args.quiet, desc=f"interaction HSLM-A{train}")
-        try:
-            study = run_interaction_study(study_input, progress=bar)
-        finally:
-            bar.close()
+    if study is not None:
         tables["interaction_passages"] = study.passages
         tables["interaction_envelope"] = study.envelope()
     written = rt.export_csv(tables, out)
@@ -259,45 +259,40 @@ def cmd_check(args: argparse.Namespace) -> int:
             "case": case.source,
             "name": case.name,
             **rt.result_json(result),
-            "interaction": None if study is None else _interaction_json(case, study),
+            "interaction": None if study is None else _interaction_json(design),
             "notes": list(case.notes),
-            "run_time_s": elapsed,
+            "run_time_s": design.elapsed,
             "tables": [str(p) for p in written],
         }
         json.dump(payload, sys.stdout, indent=2)
         print()
     else:
-        _print_check(case, result, elapsed)
+        _print_check(case, result, design.elapsed)
         if study is not None:
-            _print_interaction(case, study)
+            _print_interaction(design)
         print(f"Tables   : {out}/ ({', '.join(p.name for p in written)})")
-    passed = result.passed and (
-        study is None
-        or verdict(_interaction_checks(case, study))
-    )
-    return EXIT_FAIL if args.strict and not passed else EXIT_OK
+    return EXIT_FAIL if args.strict and not design.passed else EXIT_OK
 
 
-def _interaction_checks(case: Case, study: InteractionStudyResult) -> list[CheckResult]:
-    inp = case.check
-    return study.checks(inp.comfort_level, max_speed=maximum_design_speed(inp.line_speed))
-
-
-def _interaction_json(case: Case, study: InteractionStudyResult) -> dict[str, Any]:
+def _interaction_json(design: DesignResult) -> dict[str, Any]:
     """The interaction study for ``--json`` (docs/cli.md): indices per speed in SI units."""
+    study = design.interaction
+    assert study is not None
     return {
         "train": study.study.vehicle().name,
         "n_realisations": study.study.n_realisations,
         "qualities": [q.name for q in study.study.qualities],
         "seed": study.study.seed,
         "seeds": {k: [str(x) for x in v] for k, v in study.seeds.items()},
-        "checks": [c.to_dict() for c in _interaction_checks(case, study)],
+        "checks": [c.to_dict() for c in design.interaction_checks],
         "indices": study.records(),
         "run_time_s": study.elapsed,
     }
 
 
-def _print_interaction(case: Case, study: InteractionStudyResult) -> None:
+def _print_interaction(design: DesignResult) -> None:
+    study = design.interaction
+    assert study is not None
     st = study.study
     print()
     print(
@@ -314,7 +309,7 @@ def _print_interaction(case: Case, study: InteractionStudyResult) -> None:
             f"{1e3 * r['contact_loss_duration']:7.1f} {r['car_body_acceleration']:9.3f} "
             f"{r['deck_acceleration']:7.2f}"
         )
-    for c in _interaction_checks(case, study):
+    for c in design.interaction_checks:
         verdict = "PASS" if c.passed else "FAIL"
         speed = "" if c.speed is None else f" at {ms_to_kmh(c.speed):.1f} km/h"
         print(

@@ -32,11 +32,15 @@ from tqdm import tqdm
 
 from solver.executors import EXECUTORS, make_executor
 from solver.studies.parametric import StudyProgress, StudyResult, format_duration, run_study
-from ttbi_excel.io.errors import InputError, InputProblem
+from ttbi_excel.io.errors import (
+    EXIT_FAIL,
+    EXIT_INTERRUPTED,
+    EXIT_OK,
+    InputError,
+    InputProblem,
+)
 from ttbi_excel.io.studyfile import RunOptions, StudyFile, load_study
 from ttbi_excel.io.tables import export_csv
-
-EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 SUMMARY_COLUMNS = {
     "bridge": "bridge",

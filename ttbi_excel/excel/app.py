@@ -10,10 +10,10 @@ the previous run's results, which the Summary then flags as not belonging to the
 
 Analysis ▸ Method:
 
-- *Eurocode moving force*: the HSLM moving-force check (:func:`run_eurocode_check`);
-- *Both*: the check, then the interaction study (:func:`run_interaction_study`) of its
-  critical HSLM-A train (:func:`critical_hslm_train`: the largest deck acceleration); the
-  Summary holds the checks of both;
+- *Eurocode moving force*: the HSLM moving-force check;
+- *Both*: the check, then the interaction study of its critical HSLM-A train (the train of
+  the deciding limit, :func:`solver.design.rules.critical_train`), through the design
+  service (:func:`solver.design.service.run_design`); the Summary holds the checks of both;
 - *Interaction*: the same two runs — the moving-force check is what finds the critical
   train (it takes seconds, the study minutes), and it gives the Modes and Envelopes sheets —
   but the Summary's checks and verdict are the interaction checks only.
@@ -28,7 +28,7 @@ from __future__ import annotations
 import logging
 import platform
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from datetime import datetime
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
@@ -36,13 +36,14 @@ from typing import Literal
 
 import numpy as np
 
-from solver.design.rules import critical_hslm_train
-from solver.interaction.study import run_interaction_study
-from solver.moving_force.check import EurocodeCheckResult, run_eurocode_check
+from solver.design.rules import hslm_a_number
+from solver.design.service import run_design
+from solver.interaction.study import InteractionStudy
+from solver.moving_force.check import EurocodeCheckResult
 from solver.moving_force.sweep import ProgressCallback
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel import writer as wr
-from ttbi_excel.excel.convert import Conversion, Message, convert_inputs, interaction_study
+from ttbi_excel.excel.convert import Conversion, Message, convert_inputs
 from ttbi_excel.excel.ports import OpenpyxlPort, WorkbookPort
 from ttbi_excel.excel.reader import read_inputs, resolve_names
 from ttbi_excel.io.errors import InputError, InputProblem
@@ -230,23 +231,30 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
     interaction: wr.InteractionRun | None = None
     try:
         # everything is computed in memory first: a failure writes only the Messages
-        result = run_eurocode_check(case.check, progress=progress)
+        design_case = case.design() if requested else replace(case.design(), interaction=None)
+
+        def interaction_progress(train: int) -> ProgressCallback | None:
+            return _labelled(progress, port, f"interaction HSLM-A{train}")
+
+        def log_study(study: InteractionStudy) -> InteractionStudy:
+            log.info("interaction study: HSLM-A%s, %d speeds, %d realisations", study.train,
+                     len(study.speeds), study.n_realisations)
+            return study
+
+        design = run_design(design_case, progress=progress,
+                            interaction_progress=interaction_progress, prepare=log_study)
+        result = design.check
         messages += [Message("WARNING", "", "", w) for w in result.warnings]
-        if requested:
-            train = critical_hslm_train(result)
-            name = f"HSLM-A{train}"
+        if design.interaction is not None:
+            name = f"HSLM-A{design.train}"
             acc = max(float(np.nanmax(result.sweep.max_acceleration[i]))
                       for i, t in enumerate(result.sweep.train_names)
-                      if str(t).upper().replace(" ", "") == name)
+                      if hslm_a_number(str(t)) == design.train)
             messages.append(Message(
-                "NOTE", "", "", f"interaction train {name}: the HSLM-A train with the largest "
-                f"deck acceleration of the moving-force check ({acc:.3f} m/s²)"))
-            study = interaction_study(conv, train)
-            log.info("interaction study: %s, %d speeds, %d realisations", name,
-                     len(study.speeds), study.n_realisations)
-            done = run_interaction_study(
-                study, progress=_labelled(progress, port, f"interaction {name}"))
-            interaction = wr.interaction_run(conv, done)
+                "NOTE", "", "", f"interaction train {name}: the critical HSLM-A train of the "
+                f"moving-force check (the train of its deciding limit; its largest deck "
+                f"acceleration {acc:.3f} m/s²)"))
+            interaction = wr.InteractionRun(design.interaction, design.interaction_checks)
             messages += [Message("WARNING", sc.SHEET_INTERACTION, "", w)
                          for w in wr.interaction_warnings(interaction)]
         info = wr.RunInfo(started, time.perf_counter() - t0, port.label, versions())

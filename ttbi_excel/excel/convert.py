@@ -30,6 +30,12 @@ from typing import Any, Literal
 
 from solver.design.rules import hslm_a_number, maximum_design_speed
 from solver.eurocode.en1990_a2 import COMFORT_LEVELS
+from solver.interaction.indices import (
+    CAR_BODY_ACCELERATION,
+    CONTACT_LOSS,
+    DELTA_Q_FILTERED,
+    DELTA_Q_UNFILTERED,
+)
 from solver.interaction.study import (
     APPROACH_LENGTH,
     TRACK_SECTION,
@@ -103,8 +109,17 @@ class Loc:
 
 
 
+LIMIT_CHECK_KEYS = {
+    "unloading": DELTA_Q_FILTERED.key,
+    "unloading_unfiltered": DELTA_Q_UNFILTERED.key,
+    "contact_loss_s": CONTACT_LOSS.key,
+    "carbody_acceleration": CAR_BODY_ACCELERATION.key,
+}
+"""A limit of :attr:`WorkbookInteraction.limits` → the key of the check it limits."""
+
+
 @dataclass(frozen=True)
-class InteractionSettings:
+class WorkbookInteraction:
     """Workbook inputs of the train–track–bridge interaction analysis.
 
     The speeds, realisations, quality and seed also reach the case mapping's
@@ -137,6 +152,13 @@ class InteractionSettings:
     seed: int
     limits: dict[str, float]
     track: dict[str, float]
+
+    def check_limits(self) -> tuple[tuple[str, float], ...]:
+        """The Limits sheet's running-safety and comfort limits by check key (SI), as the
+        design service takes them (:attr:`solver.design.service.InteractionRequest.limits`)."""
+        return tuple(
+            (LIMIT_CHECK_KEYS[k], float(v)) for k, v in self.limits.items() if k in LIMIT_CHECK_KEYS
+        )
 
     def slab_track(self) -> SlabTrack:
         """The slab track of the Track sheet (solver units)."""
@@ -181,7 +203,7 @@ class Conversion:
         Errors (then ``case`` is None), warnings and notes.
     method : str
         One of :data:`ttbi_excel.excel.schema.METHODS`.
-    interaction : InteractionSettings or None
+    interaction : WorkbookInteraction or None
     report : dict
         Report-only texts: ``name``, ``reference``, ``engineer``.
     echo : list of EchoLine
@@ -192,7 +214,7 @@ class Conversion:
     locations: dict[str, Loc]
     messages: list[Message]
     method: str
-    interaction: InteractionSettings | None
+    interaction: WorkbookInteraction | None
     report: dict[str, str]
     echo: list[EchoLine] = field(default_factory=list)
 
@@ -692,7 +714,7 @@ class _Builder:
         self.note(f"Figure A2.3: the workbook's table ({len(curves)} curves) replaces the "
                   "built-in curves", str(t.ref), "INFO")
 
-    def interaction(self, method: str | None, m: dict[str, Any]) -> InteractionSettings | None:
+    def interaction(self, method: str | None, m: dict[str, Any]) -> WorkbookInteraction | None:
         """The interaction inputs (checked whatever the method); when the method asks for the
         analysis, also the case mapping's ``[interaction]`` table."""
         reps = self.local_number("in_realisations", "integer")
@@ -730,7 +752,7 @@ class _Builder:
             return None
         if lims["contact_loss_s"] is not None:
             lims["contact_loss_s"] *= 1e-3
-        settings = InteractionSettings(
+        settings = WorkbookInteraction(
             requested=method in (sc.METHOD_INTERACTION, sc.METHOD_BOTH),
             realisations=int(reps),
             track_quality=quality,
@@ -742,7 +764,7 @@ class _Builder:
             self.interaction_table(m, settings, speeds)
         return settings
 
-    def interaction_table(self, m: dict[str, Any], it: InteractionSettings,
+    def interaction_table(self, m: dict[str, Any], it: WorkbookInteraction,
                           speeds: Mapping[str, float | None]) -> None:
         """The case file's ``[interaction]`` table of a requested analysis, with the cell
         of every key (docs/case-file.md)."""
@@ -793,7 +815,7 @@ def _where(inp: WorkbookInput, name: str) -> str:
     return f"{ref.sheet}!{ref.local}"
 
 
-def _interaction_messages(case: Case, it: InteractionSettings, inp: WorkbookInput,
+def _interaction_messages(case: Case, it: WorkbookInteraction, inp: WorkbookInput,
                           method: str) -> list[Message]:
     """What the parsed case says about a requested interaction analysis: the critical train
     must come from an HSLM-A train of the check, some speed must be checked, and notes on
@@ -863,10 +885,10 @@ def _close(a: object, b: object) -> bool:
 def interaction_study(conv: Conversion, train: int) -> InteractionStudy:
     """The solver's study input of a workbook whose method asks for the interaction analysis.
 
-    The case's ``[interaction]`` table (speeds, quality, realisations, seed, pad stiffness:
-    :meth:`~ttbi_excel.io.casefile.InteractionCase.study`, as ``ttbi check`` builds it) with
-    the whole slab track of the Track sheet and the case's track length
-    (:func:`solver.interaction.study.default_track_length` unless the case gives one).
+    The case's interaction request (speeds, quality, realisations, seed: the ``[interaction]``
+    table, as ``ttbi check`` builds it) with the whole slab track of the Track sheet and the
+    Limits sheet's limits, which :func:`convert_inputs` puts into it
+    (:meth:`solver.design.service.InteractionRequest.study`).
 
     Parameters
     ----------
@@ -884,9 +906,7 @@ def interaction_study(conv: Conversion, train: int) -> InteractionStudy:
     if case is None or case.interaction is None or it is None or not it.requested:
         raise ValueError("interaction_study: the workbook does not ask for an interaction "
                          "analysis (Analysis ▸ Method) or its inputs have errors")
-    bridge = case.check.bridge
-    study = case.interaction.study(bridge, train)
-    return replace(study, track=it.slab_track())
+    return case.interaction.study(case.check.bridge, train)
 
 
 def _same_table(rows: list[list[Any]], default: list[list[Any]]) -> bool:
@@ -1012,6 +1032,10 @@ def convert_inputs(inp: WorkbookInput) -> Conversion:
             others += [m for m in found if m.level != "ERROR"]
     if errors:
         case = None
+    elif case is not None and case.interaction is not None and settings is not None:
+        # the design service runs the workbook's whole slab track and its Limits sheet
+        case = replace(case, interaction=replace(
+            case.interaction, track=settings.slab_track(), limits=settings.check_limits()))
     return Conversion(
         case=case,
         mapping=mapping,

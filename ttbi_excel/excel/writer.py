@@ -133,7 +133,7 @@ _LIMIT_KEYS = {
     CONTACT_LOSS.key: "contact_loss_s",
     CAR_BODY_ACCELERATION.key: "carbody_acceleration",
 }
-"""Key of an interaction check → its limit in ``InteractionSettings.limits``."""
+"""Key of an interaction check → its limit in ``convert.WorkbookInteraction.limits``."""
 
 
 def is_comparison(check: CheckResult) -> bool:

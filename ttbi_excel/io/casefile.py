@@ -42,6 +42,7 @@ from solver.design.rules import (
     hslm_a_number,
     maximum_design_speed,
 )
+from solver.design.service import DesignCase, InteractionRequest
 from solver.eurocode.en1990_a2 import (
     COMFORT_LEVELS,
     FIGURE_A2_3_DEFAULT,
@@ -54,14 +55,12 @@ from solver.interaction.irregularity import (
     GERMAN_HIGH,
     GERMAN_LOW,
     TRACK_QUALITIES,
-    GermanPSD,
     TrackQuality,
 )
 from solver.interaction.passage import InteractionSettings
 from solver.interaction.study import (
     APPROACH_LENGTH,
     TRACK_SECTION,
-    InteractionStudy,
     check_track_length,
     default_track_length,
     minimum_track_length,
@@ -182,56 +181,6 @@ _SECTION_COMMON = {"type", "tracks", "track_mass"}
 
 
 @dataclass(frozen=True)
-class InteractionCase:
-    """The ``[interaction]`` section: a train–track–bridge study of the case's bridge.
-
-    Attributes
-    ----------
-    train : int or None
-        HSLM-A number; None = the critical train of the moving-force check.
-    speeds : tuple of float
-        Speeds [m/s].
-    qualities : tuple of TrackQuality
-    n_realisations, seed, workers : int
-    psd : GermanPSD
-    track_length : float
-        [m]
-    settings : InteractionSettings
-    references : bool
-    track : SlabTrack
-    """
-
-    train: int | None
-    speeds: tuple[float, ...]
-    qualities: tuple[TrackQuality, ...]
-    n_realisations: int
-    seed: int
-    psd: GermanPSD
-    track_length: float
-    settings: InteractionSettings
-    references: bool
-    workers: int
-    track: SlabTrack
-
-    def study(self, bridge: Bridge, train: int) -> InteractionStudy:
-        """The solver's study input for ``bridge`` and the HSLM-A number ``train``."""
-        return InteractionStudy(
-            bridge=bridge,
-            train=train,
-            speeds=self.speeds,
-            qualities=self.qualities,
-            n_realisations=self.n_realisations,
-            seed=self.seed,
-            psd=self.psd,
-            track=self.track,
-            track_length=self.track_length,
-            settings=self.settings,
-            references=self.references,
-            workers=self.workers,
-        )
-
-
-@dataclass(frozen=True)
 class Case:
     """A case read from a file (or a mapping), ready for the solver.
 
@@ -251,7 +200,7 @@ class Case:
         Defaults taken and other remarks worth showing to the engineer.
     raw : Mapping
         The parsed file, for the run log.
-    interaction : InteractionCase or None
+    interaction : InteractionRequest or None
         The interaction study, when ``[interaction]`` is present and enabled.
     """
 
@@ -262,7 +211,11 @@ class Case:
     section_notes: tuple[str, ...]
     notes: tuple[str, ...]
     raw: Mapping[str, Any]
-    interaction: InteractionCase | None = None
+    interaction: InteractionRequest | None = None
+
+    def design(self) -> DesignCase:
+        """The case for the design service (:func:`solver.design.service.run_design`)."""
+        return DesignCase(self.name, self.check, self.interaction)
 
 
 def _is_number(v: object) -> bool:
@@ -741,7 +694,7 @@ class _Reader:
             self.notes.append(f"line speed not given: taken as max speed / 1.2 = {line_v:.1f} km/h")
         return speeds, line_v
 
-    def interaction(self) -> InteractionCase | None:
+    def interaction(self) -> InteractionRequest | None:
         """The ``[interaction]`` section (None when absent or ``enabled = false``)."""
         if "interaction" not in self.data:
             return None
@@ -819,9 +772,9 @@ class _Reader:
         hertz = self.choice(f"{w} hertz", t.get("hertz"), HERTZ_FORMS, "classical")
         refs = self.boolean(f"{w} references", t.get("references"), True)
         refine = self.boolean(f"{w} refine_contact_loss", t.get("refine_contact_loss"), False)
-        if length is None or step_l is None or f_cut is None or kp is None:
-            return None
-        return InteractionCase(
+        if length is None or step_l is None or f_cut is None or kp is None or self.p.items:
+            return None  # the problems are reported; the request is not built from them
+        return InteractionRequest(
             train=train,
             speeds=tuple(kmh_to_ms(v) for v in speeds),
             qualities=tuple(qualities),
@@ -840,7 +793,7 @@ class _Reader:
             track=SlabTrack(pad_stiffness=kp * 1e6),
         )
 
-    def _fit_track(self, inter: InteractionCase, bridge: Bridge) -> InteractionCase:
+    def _fit_track(self, inter: InteractionRequest, bridge: Bridge) -> InteractionRequest:
         """The modelled track: the report's section (400 m, 500 m for three or more spans)
         holding the bridge and 150 m of approach on each side (report 3.1.3,
         :func:`solver.interaction.study.default_track_length`) unless given; a given length
@@ -856,7 +809,8 @@ class _Reader:
                 )
             return dataclasses.replace(inter, track_length=length)
         try:
-            check_track_length(bridge, inter.track_length, "[interaction] track_length")
+            length = TRACK_SECTION if inter.track_length is None else inter.track_length
+            check_track_length(bridge, length, "[interaction] track_length")
         except ValueError:
             need = minimum_track_length(bridge)
             self.p.add(

@@ -8,6 +8,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+EXIT_OK = 0
+"""Every check passed (or ``--strict`` not asked)."""
+EXIT_FAIL = 1
+"""A check failed and ``--strict`` was asked."""
+EXIT_INPUT = 2
+"""An input problem: the message names the file and the key or cell."""
+EXIT_INTERNAL = 3
+"""An internal error (a bug): please report it."""
+EXIT_INTERRUPTED = 130
+"""Interrupted (Ctrl+C, SIGTERM); a study resumes where it stopped."""
+
 
 @dataclass(frozen=True)
 class InputProblem:

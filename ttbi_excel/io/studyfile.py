@@ -314,7 +314,7 @@ class _StudyReader(_Reader):
             n_realisations=inter.n_realisations,
             seed=inter.seed,
             psd=inter.psd,
-            slab_track=inter.track,
+            track=inter.track,
             track_length=None if given is None else inter.track_length,
             settings=inter.settings,
             references=inter.references,

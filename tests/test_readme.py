@@ -1,0 +1,39 @@
+"""The README's Python examples run as written (one namespace, in the order shown)."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from solver.eurocode.checks import DECK_ACCELERATION
+from solver.interaction.indices import CONTACT_LOSS, DELTA_Q_FILTERED
+
+README = Path(__file__).resolve().parents[1] / "README.md"
+
+
+def _python_blocks() -> list[str]:
+    return re.findall(r"```python\n(.*?)```", README.read_text(encoding="utf-8"), flags=re.S)
+
+
+def test_readme_has_python_examples() -> None:
+    """The README shows the Python API (the check and the design service)."""
+    blocks = _python_blocks()
+    assert len(blocks) >= 2
+    assert any("run_eurocode_check" in b for b in blocks)
+    assert any("run_design" in b for b in blocks)
+
+
+@pytest.mark.filterwarnings("ignore::RuntimeWarning")
+def test_readme_python_examples_run(capsys: pytest.CaptureFixture[str]) -> None:
+    """Every Python block runs; the check prints its table and the design its checks by key."""
+    namespace: dict[str, object] = {}
+    for block in _python_blocks():
+        exec(compile(block, str(README), "exec"), namespace)  # the README's own code
+    out = capsys.readouterr().out
+    assert DECK_ACCELERATION.key in out
+    design = namespace["design"]
+    assert design.train in range(1, 11)  # type: ignore[attr-defined]
+    keys = {c.key for c in design.checks}  # type: ignore[attr-defined]
+    assert {DECK_ACCELERATION.key, DELTA_Q_FILTERED.key, CONTACT_LOSS.key} <= keys
