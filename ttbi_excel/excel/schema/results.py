@@ -1,0 +1,366 @@
+"""The result sheets' blocks: fixed-size ranges, addressed by defined names, that Python
+fills with values (Messages, Summary, Envelopes, Modes, Interaction, Report, Log), the single
+result cells and the Summary's PASS/FAIL formula cell."""
+
+from __future__ import annotations
+
+from ttbi_excel.excel._refs import Ref
+from ttbi_excel.excel.schema.base import ResultBlock
+from ttbi_excel.excel.schema.sheets import (
+    SHEET_ENVELOPES,
+    SHEET_INTERACTION,
+    SHEET_LOG,
+    SHEET_MESSAGES,
+    SHEET_MODES,
+    SHEET_REPORT,
+    SHEET_SUMMARY,
+)
+
+MAX_TRAINS = 12
+"""Trains the envelope blocks and charts hold (HSLM-A1..A10 and two more)."""
+
+MAX_SPEEDS = 600
+"""Speed runs per train the envelope block holds (coarse grid plus refinement)."""
+
+MESSAGES = ResultBlock(
+    "msg_list",
+    SHEET_MESSAGES,
+    7,
+    2,
+    300,
+    ("Level", "Where", "Value found", "Expected / message", "Case-file key"),
+    widths=(10, 22, 26, 90, 34),
+)
+STATUS = Ref(SHEET_MESSAGES, 4, 3, 4, 3)
+STATUS_NAME = "msg_status"
+STATUS_NOT_RUN = "not run yet"
+
+SUMMARY_INFO = ResultBlock(
+    "out_summary_info",
+    SHEET_SUMMARY,
+    5,
+    2,
+    16,
+    ("Item", "Value"),
+    widths=(34, 60),
+    header=False,
+)
+OVERALL_FORMULA = Ref(SHEET_SUMMARY, 3, 3, 3, 3)
+OVERALL_NAME = "out_overall"
+CHECKS = ResultBlock(
+    "out_checks",
+    SHEET_SUMMARY,
+    24,
+    2,
+    40,
+    (
+        "Check",
+        "Span",
+        "Value",
+        "Limit",
+        "Unit",
+        "Utilisation",
+        "Result",
+        "Provisional",
+        "Governing train",
+        "Speed [km/h]",
+        "Position [m]",
+        "Clause",
+        "Note",
+    ),
+    (
+        "General",
+        "0",
+        "0.000",
+        "0.000",
+        "General",
+        "0.000",
+        "General",
+        "General",
+        "General",
+        "0.0",
+        "0.00",
+        "General",
+        "General",
+    ),
+    (34, 6, 10, 10, 7, 11, 9, 11, 16, 12, 12, 30, 60),
+)
+CHECK_NAME_COL = 0  # 0-based column "Check" in CHECKS
+CHECK_RESULT_COL = 6  # 0-based column "Result" in CHECKS
+COMPARISON_MARK = "(comparison)"
+"""Text in a check's name marking a comparison only: shown with PASS/FAIL, never part of
+the overall verdict (the unfiltered wheel unloading of the interaction analysis)."""
+DYNAMIC_FACTORS = ResultBlock(
+    "out_dynamic_factors",
+    SHEET_SUMMARY,
+    67,
+    2,
+    16,
+    ("Train", "φ'dyn", "Speed [km/h]", "Span", "Static deflection [mm]"),
+    ("General", "0.000", "0.0", "0", "0.000"),
+)
+FREQUENCY_LIMITS = ResultBlock(
+    "out_frequency_limits",
+    SHEET_SUMMARY,
+    86,
+    2,
+    10,
+    ("Span", "L [m]", "n0 [Hz]", "Lower limit [Hz]", "Upper limit [Hz]", "Within Figure 6.10"),
+    ("0", "0.00", "0.000", "0.000", "0.000", "General"),
+)
+
+ENV_TOP = 26
+ENV_TRAINS = ResultBlock(
+    "out_env_trains",
+    SHEET_ENVELOPES,
+    ENV_TOP,
+    3,
+    1,
+    tuple(f"train {i + 1}" for i in range(MAX_TRAINS * 3)),
+    header=False,
+)
+ENVELOPE = ResultBlock(
+    "out_envelope",
+    SHEET_ENVELOPES,
+    ENV_TOP + 2,
+    3,
+    MAX_SPEEDS,
+    tuple(
+        h
+        for _ in range(MAX_TRAINS)
+        for h in ("Speed [km/h]", "Deck acc. [m/s²]", "Deck disp. [mm]")
+    ),
+    tuple(f for _ in range(MAX_TRAINS) for f in ("0.00", "0.000", "0.000")),
+    tuple(w for _ in range(MAX_TRAINS) for w in (10, 10, 10)),
+)
+ACC_LIMIT_LINE = ResultBlock(
+    "out_acc_limit_line",
+    SHEET_ENVELOPES,
+    ENV_TOP + 2,
+    ENVELOPE.col + ENVELOPE.n_cols + 1,
+    2,
+    ("Speed [km/h]", "Acc. limit [m/s²]"),
+    ("0.0", "0.00"),
+    (10, 10),
+)
+DISP_LIMIT_LINE = ResultBlock(
+    "out_disp_limit_line",
+    SHEET_ENVELOPES,
+    ENV_TOP + 2,
+    ACC_LIMIT_LINE.col + 3,
+    MAX_SPEEDS,
+    ("Speed [km/h]", "Comfort limit [mm]"),
+    ("0.0", "0.000"),
+    (10, 12),
+)
+DECK_ENVELOPE = ResultBlock(
+    "out_deck_envelope",
+    SHEET_ENVELOPES,
+    ENV_TOP + 2,
+    DISP_LIMIT_LINE.col + 3,
+    501,
+    (
+        "x [m]",
+        "Max acc. [m/s²]",
+        "Train",
+        "Speed [km/h]",
+        "Max disp. [mm]",
+        "Train",
+        "Speed [km/h]",
+    ),
+    ("0.00", "0.000", "General", "0.0", "0.000", "General", "0.0"),
+    (9, 10, 11, 10, 10, 11, 10),
+)
+
+MODES = ResultBlock(
+    "out_modes",
+    SHEET_MODES,
+    26,
+    2,
+    50,
+    ("Mode", "f [Hz]", "ω [rad/s]", "ζ [%]"),
+    ("0", "0.000", "0.00", "0.000"),
+)
+MODE_SHAPE_MODES = 6
+MODE_SHAPES = ResultBlock(
+    "out_mode_shapes",
+    SHEET_MODES,
+    26,
+    8,
+    401,
+    ("x [m]", *(f"mode {j + 1}" for j in range(MODE_SHAPE_MODES))),
+    ("0.00", *("0.0000" for _ in range(MODE_SHAPE_MODES))),
+)
+
+INTERACTION_STATUS = Ref(SHEET_INTERACTION, 3, 2, 3, 2)
+INTERACTION_STATUS_NAME = "out_interaction_status"
+INTERACTION_CASES_ROW = 26
+"""Row of the group labels above the Interaction block (the case, the two references)."""
+INTERACTION = ResultBlock(
+    "out_interaction",
+    SHEET_INTERACTION,
+    28,
+    2,
+    200,
+    (
+        "Speed [km/h]",
+        # the bridge case: worst of the realisations, with the limits of the checks
+        "ΔQ/Q0 20 Hz [-]",
+        "ΔQ/Q0 20 Hz limit [-]",
+        "ΔQ/Q0 unfiltered [-]",
+        "ΔQ/Q0 unfiltered limit [-]",
+        "Contact loss [ms]",
+        "Contact loss limit [ms]",
+        "Car-body acc. [m/s²]",
+        "Car-body acc. limit [m/s²]",
+        "Deck acc. 20 Hz [m/s²]",
+        "Deck acc. limit [m/s²]",
+        "Deck disp. 20 Hz [mm]",
+        # plain track: the same profiles without the bridge
+        "Plain track ΔQ/Q0 20 Hz [-]",
+        "Plain track ΔQ/Q0 unfiltered [-]",
+        "Plain track contact loss [ms]",
+        "Plain track car-body acc. [m/s²]",
+        # the bridge with a smooth rail
+        "Smooth ΔQ/Q0 20 Hz [-]",
+        "Smooth ΔQ/Q0 unfiltered [-]",
+        "Smooth contact loss [ms]",
+        "Smooth car-body acc. [m/s²]",
+        "Smooth deck acc. 20 Hz [m/s²]",
+        "Smooth deck disp. 20 Hz [mm]",
+    ),
+    (
+        "0.0",
+        "0.000",
+        "0.00",
+        "0.000",
+        "0.00",
+        "0.0",
+        "0.0",
+        "0.000",
+        "0.00",
+        "0.000",
+        "0.00",
+        "0.000",
+        "0.000",
+        "0.000",
+        "0.0",
+        "0.000",
+        "0.000",
+        "0.000",
+        "0.0",
+        "0.000",
+        "0.000",
+        "0.000",
+    ),
+    tuple(12 for _ in range(22)),
+)
+INTERACTION_GROUPS = (
+    (0, "Speed"),
+    (1, "Bridge (the case): worst of the realisations"),
+    (12, "Plain track (reference: the same profiles, no bridge)"),
+    (16, "Smooth rail (reference: the bridge without irregularities)"),
+)
+"""Group labels above the Interaction block: first column (0-based) and text."""
+
+REPORT_TITLE = ResultBlock(
+    "out_report_title",
+    SHEET_REPORT,
+    1,
+    2,
+    3,
+    ("title",),
+    header=False,
+)
+REPORT_INFO = ResultBlock(
+    "out_report_info",
+    SHEET_REPORT,
+    5,
+    2,
+    11,
+    ("Item", "Value"),
+    header=False,
+)
+REPORT_CHECKS = ResultBlock(
+    "out_report_checks",
+    SHEET_REPORT,
+    18,
+    2,
+    16,
+    (
+        "Check",
+        "Span",
+        "Value",
+        "Limit",
+        "Unit",
+        "Util.",
+        "Result",
+        "Governing",
+        "v [km/h]",
+        "x [m]",
+    ),
+    ("General", "0", "0.000", "0.000", "General", "0.000", "General", "General", "0.0", "0.00"),
+    (36, 5, 8, 8, 6, 6, 9, 11, 8, 7),
+)
+REPORT_CHARTS_ROW = 35
+REPORT_PAGE_BREAK = REPORT_CHARTS_ROW + 18
+"""Last row of the Report's first printed page (the second chart starts page 2)."""
+REPORT_NOTES = ResultBlock(
+    "out_report_notes",
+    SHEET_REPORT,
+    74,
+    2,
+    20,
+    ("Notes and warnings",),
+)
+
+LOG = ResultBlock(
+    "out_log",
+    SHEET_LOG,
+    5,
+    2,
+    900,
+    ("Section", "Item", "Value", "Unit / note"),
+    widths=(14, 34, 40, 40),
+)
+CASE_TEXT = ResultBlock(
+    "out_case_file",
+    SHEET_LOG,
+    5,
+    7,
+    600,
+    ("Equivalent case file (TOML, docs/case-file.md)",),
+    widths=(100,),
+)
+
+RESULT_BLOCKS: tuple[ResultBlock, ...] = (
+    MESSAGES,
+    SUMMARY_INFO,
+    CHECKS,
+    DYNAMIC_FACTORS,
+    FREQUENCY_LIMITS,
+    ENV_TRAINS,
+    ENVELOPE,
+    ACC_LIMIT_LINE,
+    DISP_LIMIT_LINE,
+    DECK_ENVELOPE,
+    MODES,
+    MODE_SHAPES,
+    INTERACTION,
+    REPORT_TITLE,
+    REPORT_INFO,
+    REPORT_CHECKS,
+    REPORT_NOTES,
+    LOG,
+    CASE_TEXT,
+)
+"""Every result block; each is a defined name."""
+
+RESULT_CELLS: dict[str, Ref] = {
+    STATUS_NAME: STATUS,
+    INTERACTION_STATUS_NAME: INTERACTION_STATUS,
+}
+"""Single result cells written by Python (defined names)."""
+
+FORMULA_CELLS: dict[str, Ref] = {OVERALL_NAME: OVERALL_FORMULA}
+"""Result-sheet formula cells (PASS/FAIL flags) with a defined name."""

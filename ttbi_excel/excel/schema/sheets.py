@@ -1,0 +1,75 @@
+"""The sheets of the template, in tab order, and the template version.
+
+Which sheets take inputs (protected: only the input cells are unlocked), which take results
+(written by ttbi), and the Start-sheet cell that holds :data:`TEMPLATE_VERSION`.
+"""
+
+from __future__ import annotations
+
+from ttbi_excel.excel._refs import Ref
+
+TEMPLATE_VERSION = "2.1.0"
+"""Version of the workbook contract. The major number changes when a defined name, a
+sheet or a table layout changes incompatibly; the reader refuses other major versions.
+2.0.0: the interaction speed inputs (``in_int_speed_*``), the wider Interaction block with
+the reference cases, and the Summary and Report blocks moved to make room for the
+interaction facts."""
+
+# ----------------------------------------------------------------------------- sheets
+SHEET_START = "Start"
+SHEET_PROJECT = "Project"
+SHEET_BRIDGE = "Bridge"
+SHEET_TRACK = "Track"
+SHEET_TRAINS = "Trains"
+SHEET_ANALYSIS = "Analysis"
+SHEET_LIMITS = "Limits"
+SHEET_MESSAGES = "Messages"
+SHEET_SUMMARY = "Summary"
+SHEET_ENVELOPES = "Envelopes"
+SHEET_MODES = "Modes"
+SHEET_INTERACTION = "Interaction"
+SHEET_REPORT = "Report"
+SHEET_LOG = "Log"
+SHEET_LISTS = "Lists"
+SHEET_STUDY = "Study"
+SHEET_STUDY_SUMMARY = "Study summary"
+SHEET_STUDY_CASES = "Study cases"
+SHEET_STUDY_FAILURES = "Study failures"
+
+INPUT_SHEETS = (
+    SHEET_PROJECT,
+    SHEET_BRIDGE,
+    SHEET_TRACK,
+    SHEET_TRAINS,
+    SHEET_ANALYSIS,
+    SHEET_LIMITS,
+    SHEET_STUDY,
+)
+"""Sheets an engineer fills in (protected: only the input cells are unlocked)."""
+
+RESULT_SHEETS = (
+    SHEET_SUMMARY,
+    SHEET_ENVELOPES,
+    SHEET_MODES,
+    SHEET_INTERACTION,
+    SHEET_REPORT,
+    SHEET_LOG,
+    SHEET_STUDY_SUMMARY,
+    SHEET_STUDY_CASES,
+    SHEET_STUDY_FAILURES,
+)
+"""Sheets ttbi writes results into (unprotected; never holding inputs)."""
+
+SHEETS = (
+    SHEET_START,
+    *INPUT_SHEETS,
+    SHEET_MESSAGES,
+    *RESULT_SHEETS,
+    SHEET_LISTS,
+)
+"""Every sheet of the template, in tab order (``Lists`` is hidden)."""
+
+VERSION_NAME = "ttbi_template_version"
+"""Defined name of the cell holding :data:`TEMPLATE_VERSION` (Start sheet)."""
+
+VERSION_CELL = Ref(SHEET_START, 3, 3, 3, 3)
