@@ -1,8 +1,8 @@
 """Train–track–bridge interaction: the track model (:mod:`track`), the multibody vehicles
 (:mod:`vehicle`), wheel–rail contact (:mod:`contact`), track irregularities
-(:mod:`irregularity`), one passage on the reduced structure (:mod:`passage`) and its full-FE
-reference (:mod:`reference`), running-safety and comfort indices (:mod:`indices`) and the
-study of one bridge over speeds and profiles (:mod:`study`).
+(:mod:`irregularity`), the reduced structure (:mod:`reduction`), one passage on it
+(:mod:`passage`) and its full-FE reference (:mod:`reference`), running-safety and comfort
+indices (:mod:`indices`) and the study of one bridge over speeds and profiles (:mod:`study`).
 """
 
 from __future__ import annotations
@@ -88,15 +88,17 @@ from solver.interaction.irregularity import (
 from solver.interaction.passage import (
     InteractionResult,
     InteractionSettings,
-    ReducedStructure,
     body_points,
     default_front_end,
     newmark_constants,
     passage_end,
-    reduce_structure,
     simulate,
     wheel_irregularity,
     wheel_profile,
+)
+from solver.interaction.reduction import (
+    ReducedStructure,
+    reduce_structure,
 )
 from solver.interaction.reference import (
     reference_simulate,

@@ -9,92 +9,79 @@ Newmark average acceleration on two blocks, coupled only through the contact for
 The contact forces ``F`` of the active wheels solve the small system
 ``(1/k + Gv + Gs + R) F = u_w⁰ − u_r⁰ − r`` (``R`` the residual flexibility of the truncated
 modes); the active set is iterated within the step.
+
+:func:`run_kernel` takes its inputs as the named tuples of :mod:`solver.interaction._kernel_inputs`.
+Each phase of a step is a function inlined into the loop (``inline="always"``, so that the
+compiled loop is the one of a single function): the wheels' coupling
+(:func:`_locate_wheels`), the predictors of structure and vehicle
+(:func:`_structure_predictor`, :func:`_vehicle_predictor`), the contact system
+(:func:`_compliance`, :func:`_contact_forces`), the updates and the outputs.
 """
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
+import numpy.typing as npt
 from numba import njit
 
-#: Entries per row of the mass/damping product in fixed-width (ELL) storage; longer rows
-#: continue in an overflow CSR (see solver.interaction.passage._structure_rows).
-ELL_WIDTH = 6
-#: Half-bandwidth of the triangular rows kept in registers during the sweeps; rows that
-#: reach further use the envelope storage.
-SWEEP_BAND = 5
+from solver.interaction._kernel_inputs import ELL_WIDTH
+
+__all__ = ["run_kernel"]
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+BoolArray = npt.NDArray[np.bool_]
 
 
-@njit(cache=True)
-def _lu_solve(b, Lp, Ls, Lx, Ld, Up, Us, Ux, Ud, perm_r, perm_c, work, out):  # type: ignore[no-untyped-def]
-    """x = Pc U⁻¹ L⁻¹ Pr b.
+class _Wheels(NamedTuple):
+    """Per-wheel coupling data of the current step (``nw`` wheelsets, ``m`` DOFs per
+    element, ``n`` reduced DOFs); see :func:`_locate_wheels`."""
 
-    L and U are strictly triangular in envelope form: row ``i`` holds the contiguous
-    values ``x[p[i]:p[i+1]]`` of the columns from ``s[i]`` on; ``Ld``, ``Ud`` the inverse
-    diagonals.
-    """
-    n = b.shape[0]
-    for i in range(n):
-        work[perm_r[i]] = b[i]
-    for i in range(n):
-        acc = work[i]
-        p0 = Lp[i]
-        c0 = Ls[i]
-        for k in range(Lp[i + 1] - p0):
-            acc -= Lx[p0 + k] * work[c0 + k]
-        work[i] = acc * Ld[i]
-    for i in range(n - 1, -1, -1):
-        acc = work[i]
-        p0 = Up[i]
-        c0 = Us[i]
-        for k in range(Up[i + 1] - p0):
-            acc -= Ux[p0 + k] * work[c0 + k]
-        work[i] = acc * Ud[i]
-    for i in range(n):
-        out[i] = work[perm_c[i]]
+    on: BoolArray  # (nw,) on the modelled surface
+    element: IntArray  # (nw,) current element, -1 off the surface
+    n_gen: IntArray  # (nw,) reduced DOFs of the element
+    gen: IntArray  # (nw, m) those DOFs
+    coef: FloatArray  # (nw, m) their coupling weights at the wheel
+    gen_min: IntArray  # (nw,)
+    gen_max: IntArray  # (nw,)
+    col_lo: IntArray  # (nw,) window of the wheel's structure column
+    col_hi: IntArray  # (nw,)
+    residual_row: IntArray  # (nw, 4) rows of the residual flexibility, -1 where none
+    shape: FloatArray  # (nw, 4) Hermite weights of the element DOFs at the wheel
+    column: FloatArray  # (nw, n) the column K̂s⁻¹ g_j of each wheel (window only is valid)
 
 
-@njit(cache=True)
-def truncated_columns(dofs, tol, Lp, Li, Lx, Ld, Up, Ui, Ux, Ud, perm_r, perm_c):  # type: ignore[no-untyped-def]
-    """Columns ``K̂⁻¹ e_k`` of the DOFs ``dofs``, each cut to the window where
-    ``|value| > tol · max``: returns (lo, length, pointer, values) indexed by DOF."""
-    n = Ld.shape[0]
-    lo = np.zeros(n, dtype=np.int64)
-    ln = np.zeros(n, dtype=np.int64)
-    ptr = np.zeros(n, dtype=np.int64)
-    cols = np.empty((dofs.shape[0], n))
-    e = np.zeros(n)
-    work = np.zeros(n)
-    out = np.zeros(n)
-    total = 0
-    for j in range(dofs.shape[0]):
-        d = dofs[j]
-        e[d] = 1.0
-        _lu_solve(e, Lp, Li, Lx, Ld, Up, Ui, Ux, Ud, perm_r, perm_c, work, out)
-        e[d] = 0.0
-        big = 0.0
-        for i in range(n):
-            if abs(out[i]) > big:
-                big = abs(out[i])
-        a = 0
-        while abs(out[a]) <= tol * big:
-            a += 1
-        b = n - 1
-        while abs(out[b]) <= tol * big:
-            b -= 1
-        lo[d] = a
-        ln[d] = b + 1 - a
-        ptr[d] = total
-        total += b + 1 - a
-        cols[j] = out
-    vals = np.empty(total)
-    for j in range(dofs.shape[0]):
-        d = dofs[j]
-        for i in range(ln[d]):
-            vals[ptr[d] + i] = cols[j, lo[d] + i]
-    return lo, ln, ptr, vals
+class _Work(NamedTuple):
+    """Work vectors of a step (``n`` reduced DOFs, ``nv`` vehicle DOFs, ``nw`` wheels)."""
+
+    tmp1: FloatArray  # (n,) a0 z + a2 ż + a3 z̈
+    tmp2: FloatArray  # (n,) a1 z + a4 ż + a5 z̈
+    y: FloatArray  # (n,) structure predictor, then the new z
+    sweep: FloatArray  # (n,) the triangular sweeps' vector
+    rhs_v: FloatArray  # (nv,)
+    tv1: FloatArray  # (nv,)
+    tv2: FloatArray  # (nv,)
+    yv: FloatArray  # (nv,) vehicle predictor, then the new u
+    rail0: FloatArray  # (nw,) rail displacement under each wheel from the predictor
+    gap: FloatArray  # (nw,) right-hand side of the contact system
+    G: FloatArray  # (nw, nw) compliance matrix, lower triangle within its envelope
+    first: IntArray  # (nw,) first wheel each wheel is coupled to (the envelope)
+    has_res: BoolArray  # (nw,) wheel on a DOF with residual flexibility
+    gv_first: IntArray  # (nw,) first wheel each wheel is coupled to through the vehicle
+    active: BoolArray  # (nw,) wheels in contact
+    forces: FloatArray  # (nw,) contact forces [N]
+    idx: IntArray  # (nw,) active wheels
+    env: IntArray  # (nw,) envelope of the active system
+    A: FloatArray  # (nw, nw) the active system
+    rhs: FloatArray  # (nw,) its right-hand side, then the forces
 
 
-@njit(cache=True)
+# --------------------------------------------------------------------------- small solvers
+
+
+@njit(inline="always")
 def _envelope_cholesky_solve(A, env, b, n):  # type: ignore[no-untyped-def]
     """Solve the leading ``n × n`` SPD block in place, ``b`` becomes x.
 
@@ -126,7 +113,7 @@ def _envelope_cholesky_solve(A, env, b, n):  # type: ignore[no-untyped-def]
             b[k] -= A[p, k] * x
 
 
-@njit(cache=True)
+@njit(inline="always")
 def _band_solve(ab, b, x):  # type: ignore[no-untyped-def]
     """Solve ``A x = b`` with ``A = Uᵀ U`` and U upper banded as from
     ``scipy.linalg.cholesky_banded`` (``U[i, j] = ab[u + i - j, j]``)."""
@@ -144,8 +131,9 @@ def _band_solve(ab, b, x):  # type: ignore[no-untyped-def]
         x[i] = acc / ab[u, i]
 
 
-@njit(cache=True)
+@njit(inline="always")
 def _csr_matvec_add(p, idx, val, x, alpha, out):  # type: ignore[no-untyped-def]
+    """``out += alpha · A x`` with ``A`` in CSR ``(p, idx, val)``."""
     n = out.shape[0]
     for i in range(n):
         s = 0.0
@@ -154,187 +142,32 @@ def _csr_matvec_add(p, idx, val, x, alpha, out):  # type: ignore[no-untyped-def]
         out[i] += alpha * s
 
 
-@njit(cache=True)
-def element_vectors(el_gen, el_map, el_h, col_lo, col_len, col_ptr, col_val):  # type: ignore[no-untyped-def]
-    """Per surface element, the coupling of a wheel at local coordinate s ∈ [0, 1]:
-    ``c_k(s) = Σ_p A[e, k, p] s^p`` on the element's generalised DOFs ``el_gen[e, k]``
-    (cubic Hermite interpolation of the rail) and the column ``K̂⁻¹ g(s) = Σ_p s^p V_p``
-    with ``V_p = Σ_k A[e, k, p] K̂⁻¹ e_{g_k}`` over the union window of the truncated
-    columns. Returns ``(mk, A, gmin, gmax, lo, length, ptr, values)``; ``V_p`` of element
-    ``e`` is ``values[ptr[e] + p·length[e] : ptr[e] + (p + 1)·length[e]]``, from row
-    ``lo[e]``."""
-    n_el = el_gen.shape[0]
-    m = el_gen.shape[1]
-    mk = np.zeros(n_el, dtype=np.int64)
-    A = np.zeros((n_el, m, 4))
-    gmin = np.zeros(n_el, dtype=np.int64)
-    gmax = np.zeros(n_el, dtype=np.int64)
-    lo = np.zeros(n_el, dtype=np.int64)
-    ln = np.zeros(n_el, dtype=np.int64)
-    ptr = np.zeros(n_el + 1, dtype=np.int64)
-    for e in range(n_el):
-        h = el_h[e]
-        k_ = 0
-        while k_ < m and el_gen[e, k_] >= 0:
-            k_ += 1
-        mk[e] = k_
-        a = col_lo.shape[0]
-        b = 0
-        gmin[e] = col_lo.shape[0]
-        gmax[e] = -1
-        for k in range(k_):
-            g = el_gen[e, k]
-            t0_ = el_map[e, 0, k]
-            t1_ = el_map[e, 1, k]
-            t2_ = el_map[e, 2, k]
-            t3_ = el_map[e, 3, k]
-            A[e, k, 0] = t0_
-            A[e, k, 1] = h * t1_
-            A[e, k, 2] = -3.0 * t0_ - 2.0 * h * t1_ + 3.0 * t2_ - h * t3_
-            A[e, k, 3] = 2.0 * t0_ + h * t1_ - 2.0 * t2_ + h * t3_
-            if col_lo[g] < a:
-                a = col_lo[g]
-            if col_lo[g] + col_len[g] > b:
-                b = col_lo[g] + col_len[g]
-            if g < gmin[e]:
-                gmin[e] = g
-            if g > gmax[e]:
-                gmax[e] = g
-        if b < a:
-            a = 0
-            b = 0
-        lo[e] = a
-        ln[e] = b - a
-        ptr[e + 1] = ptr[e] + 4 * (b - a)
-    vals = np.zeros(ptr[n_el])
-    for e in range(n_el):
-        for k in range(mk[e]):
-            g = el_gen[e, k]
-            p0 = col_ptr[g]
-            off = col_lo[g] - lo[e]
-            for pp in range(4):
-                c = A[e, k, pp]
-                if c == 0.0:
-                    continue
-                base = ptr[e] + pp * ln[e] + off
-                for j in range(col_len[g]):
-                    vals[base + j] += c * col_val[p0 + j]
-    return mk, A, gmin, gmax, lo, ln, ptr, vals
+# --------------------------------------------------------------------------- time loop
 
 
-@njit(cache=True)
-def run_kernel(  # type: ignore[no-untyped-def]
-    n_steps,
-    dt,
-    a,
-    x_wheel0,
-    speed,
-    # surface
-    el_x,
-    el_h,
-    el_gen,
-    el_mk,
-    el_A,
-    el_gmin,
-    el_gmax,
-    ev_lo,
-    ev_len,
-    ev_ptr,
-    ev_val,
-    el_res,
-    # structure
-    Ei,
-    Em,
-    Ec,
-    Op,
-    Oi,
-    Om,
-    Oc,
-    Lp,
-    Li,
-    Lx,
-    Ld,
-    Up,
-    Ui,
-    Ux,
-    Ud,
-    perm_r,
-    perm_c,
-    Lb,
-    Lreg,
-    Ub,
-    Ureg,
-    R,
-    # vehicle
-    Mvp,
-    Mvi,
-    Mvx,
-    Cvp,
-    Cvi,
-    Cvx,
-    Kv_band,
-    Gv,
-    wheel_dof,
-    grav,
-    inv_k,
-    unilateral,
-    max_iter,
-    # profile at each wheel and step
-    r_wheel,
-    # initial state
-    z,
-    zv,
-    za,
-    uv,
-    vv,
-    av,
-    F_prev,
-    # outputs
-    out_H_p,
-    out_H_i,
-    out_H_x,
-    out_Q,
-    out_deck_u,
-    out_deck_a,
-    out_veh_dofs,
-    out_veh_a,
-    out_q_idx,
-    out_q,
-    out_iter,
-):
-    a0, a1, a2, a3, a4, a5, gam = a[0], a[1], a[2], a[3], a[4], a[5], a[6]
-    n = z.shape[0]
-    nv = uv.shape[0]
-    nw = x_wheel0.shape[0]
-    m = el_gen.shape[1]
-    # per-wheel data
-    gen = np.empty((nw, m), dtype=np.int64)
-    coef = np.zeros((nw, m))
-    res_i = np.empty((nw, 4), dtype=np.int64)
-    Nw = np.zeros((nw, 4))
-    on = np.zeros(nw, dtype=np.bool_)
-    wlo = np.zeros(nw, dtype=np.int64)
-    whi = np.zeros(nw, dtype=np.int64)
-    gmin = np.zeros(nw, dtype=np.int64)
-    cur_el = -np.ones(nw, dtype=np.int64)
-    mw = np.zeros(nw, dtype=np.int64)
-    gmax = np.zeros(nw, dtype=np.int64)
-    wbuf = np.zeros((nw, n))  # the column K̂s⁻¹ g_j of each wheel (window only is valid)
-    tmp1 = np.zeros(n)
-    tmp2 = np.zeros(n)
-    y = np.zeros(n)
-    work = np.zeros(n)
-    rhs_v = np.zeros(nv)
-    tv1 = np.zeros(nv)
-    tv2 = np.zeros(nv)
-    Abuf = np.zeros((nw, nw))
-    bbuf = np.zeros(nw)
-    yv = np.zeros(nv)
-    G = np.zeros((nw, nw))
-    first = np.zeros(nw, dtype=np.int64)
-    has_res = np.zeros(nw, dtype=np.bool_)
-    idx = np.zeros(nw, dtype=np.int64)
-    env = np.zeros(nw, dtype=np.int64)
+@njit(inline="always")
+def _new_wheels(nw, m, n):  # type: ignore[no-untyped-def]
+    """Zeroed per-wheel data (:class:`_Wheels`), no wheel in an element yet."""
+    return _Wheels(
+        on=np.zeros(nw, dtype=np.bool_),
+        element=-np.ones(nw, dtype=np.int64),
+        n_gen=np.zeros(nw, dtype=np.int64),
+        gen=np.empty((nw, m), dtype=np.int64),
+        coef=np.zeros((nw, m)),
+        gen_min=np.zeros(nw, dtype=np.int64),
+        gen_max=np.zeros(nw, dtype=np.int64),
+        col_lo=np.zeros(nw, dtype=np.int64),
+        col_hi=np.zeros(nw, dtype=np.int64),
+        residual_row=np.empty((nw, 4), dtype=np.int64),
+        shape=np.zeros((nw, 4)),
+        column=np.zeros((nw, n)),
+    )
+
+
+@njit(inline="always")
+def _new_work(n, nv, nw, Gv, F_prev, unilateral):  # type: ignore[no-untyped-def]
+    """Work vectors (:class:`_Work`): the vehicle envelope of the contact system from the
+    vehicle compliance ``Gv``, the active set and the forces from ``F_prev``."""
     # first wheel each wheel is coupled to through the vehicle alone
     gv_first = np.zeros(nw, dtype=np.int64)
     for i in range(nw):
@@ -343,268 +176,438 @@ def run_kernel(  # type: ignore[no-untyped-def]
             if Gv[i, j] != 0.0:
                 gv_first[i] = j
                 break
-    b = np.zeros(nw)
-    ur0 = np.zeros(nw)
     active = np.ones(nw, dtype=np.bool_)
     for i in range(nw):
         active[i] = F_prev[i] > 0.0 or not unilateral
-    F = F_prev.copy()
+    return _Work(
+        tmp1=np.zeros(n),
+        tmp2=np.zeros(n),
+        y=np.zeros(n),
+        sweep=np.zeros(n),
+        rhs_v=np.zeros(nv),
+        tv1=np.zeros(nv),
+        tv2=np.zeros(nv),
+        yv=np.zeros(nv),
+        rail0=np.zeros(nw),
+        gap=np.zeros(nw),
+        G=np.zeros((nw, nw)),
+        first=np.zeros(nw, dtype=np.int64),
+        has_res=np.zeros(nw, dtype=np.bool_),
+        gv_first=gv_first,
+        active=active,
+        forces=F_prev.copy(),
+        idx=np.zeros(nw, dtype=np.int64),
+        env=np.zeros(nw, dtype=np.int64),
+        A=np.zeros((nw, nw)),
+        rhs=np.zeros(nw),
+    )
+
+
+@njit(inline="always")
+def _locate_wheels(t1, motion, surface, wh):  # type: ignore[no-untyped-def]
+    """Wheel positions at time ``t1`` [s] and their coupling to the structure: weights
+    ``wh.coef``, Hermite weights ``wh.shape`` and structure columns ``wh.column``
+    (independent of the state)."""
+    x_wheel0, speed = motion.x_wheel0, motion.speed
+    sf = surface
+    el_x, el_h, el_gen, el_mk = sf.x_start, sf.length, sf.gen, sf.n_gen
+    el_A, el_gmin, el_gmax, el_res = sf.coef, sf.gen_min, sf.gen_max, sf.residual_row
+    ev_lo, ev_len, ev_ptr, ev_val = sf.col_lo, sf.col_len, sf.col_ptr, sf.col_val
+    on, cur_el, mw, gen, coef = wh.on, wh.element, wh.n_gen, wh.gen, wh.coef
+    gmin, gmax, wlo, whi = wh.gen_min, wh.gen_max, wh.col_lo, wh.col_hi
+    res_i, Nw, wbuf = wh.residual_row, wh.shape, wh.column
+    nw = x_wheel0.shape[0]
     n_el = el_x.shape[0]
     x_min = el_x[0]
     x_max = el_x[n_el - 1] + el_h[n_el - 1]
+    for i in range(nw):
+        x = x_wheel0[i] + speed * t1
+        on[i] = False
+        if x >= x_min and x <= x_max:
+            e = np.searchsorted(el_x, x, side="right") - 1
+            if e < 0:
+                e = 0
+            if e > n_el - 1:
+                e = n_el - 1
+            h = el_h[e]
+            s = (x - el_x[e]) / h
+            Nw[i, 0] = 1.0 - 3.0 * s * s + 2.0 * s * s * s
+            Nw[i, 1] = h * (s - 2.0 * s * s + s * s * s)
+            Nw[i, 2] = 3.0 * s * s - 2.0 * s * s * s
+            Nw[i, 3] = h * (-s * s + s * s * s)
+            on[i] = True
+            if e != cur_el[i]:
+                # entering element e: its coupling c_k(s) and column K̂⁻¹ g(s) are
+                # cubics in s with coefficients precomputed per element
+                cur_el[i] = e
+                mw[i] = el_mk[e]
+                for k in range(el_mk[e]):
+                    gen[i, k] = el_gen[e, k]
+                gmin[i] = el_gmin[e]
+                gmax[i] = el_gmax[e]
+                for d in range(4):
+                    res_i[i, d] = el_res[e, d]
+                wlo[i] = ev_lo[e]
+                whi[i] = ev_lo[e] + ev_len[e]
+            s2 = s * s
+            s3 = s2 * s
+            for k in range(mw[i]):
+                coef[i, k] = (
+                    el_A[e, k, 0] + el_A[e, k, 1] * s + el_A[e, k, 2] * s2 + (el_A[e, k, 3] * s3)
+                )
+            ln_ = ev_len[e]
+            p0 = ev_ptr[e]
+            lo = ev_lo[e]
+            for j in range(ln_):
+                wbuf[i, lo + j] = (
+                    ev_val[p0 + j]
+                    + s * ev_val[p0 + ln_ + j]
+                    + s2 * ev_val[p0 + 2 * ln_ + j]
+                    + (s3 * ev_val[p0 + 3 * ln_ + j])
+                )
+        else:
+            cur_el[i] = -1
+
+
+@njit(inline="always")
+def _structure_predictor(structure, wk):  # type: ignore[no-untyped-def]
+    """``wk.y = K̂s⁻¹ (M tmp1 + C tmp2)``: the product formed row by row inside the forward
+    sweep of L, the short rows of L and U with their last results in registers (see
+    :class:`SweepRows`)."""
+    lu, rows = structure.lu, structure.rows
+    Lp, Li, Lx, Ld = lu.L_ptr, lu.L_start, lu.L_val, lu.L_inv_diag
+    Up, Ui, Ux, Ud = lu.U_ptr, lu.U_start, lu.U_val, lu.U_inv_diag
+    perm_c = lu.perm_c
+    Ei, Em, Ec = rows.ell_col, rows.ell_mass, rows.ell_damping
+    Op, Oi, Om, Oc = rows.overflow_ptr, rows.overflow_col, rows.overflow_mass, rows.overflow_damping
+    Lb, Lreg, Ub, Ureg = rows.L_band, rows.L_banded, rows.U_band, rows.U_banded
+    tmp1, tmp2, work, y = wk.tmp1, wk.tmp2, wk.sweep, wk.y
+    n = y.shape[0]
+    w1 = 0.0
+    w2 = 0.0
+    w3 = 0.0
+    w4 = 0.0
+    w5 = 0.0
     for i in range(n):
+        acc = 0.0
+        for k in range(ELL_WIDTH):
+            j = Ei[i, k]
+            acc += Em[i, k] * tmp1[j] + Ec[i, k] * tmp2[j]
+        for k in range(Op[i], Op[i + 1]):
+            j = Oi[k]
+            acc += Om[k] * tmp1[j] + Oc[k] * tmp2[j]
+        if Lreg[i]:
+            acc -= Lb[i, 4] * w5 + Lb[i, 3] * w4 + Lb[i, 2] * w3 + Lb[i, 1] * w2
+            acc -= Lb[i, 0] * w1
+        else:
+            p0 = Lp[i]
+            c0 = Li[i]
+            for k in range(Lp[i + 1] - p0):
+                acc -= Lx[p0 + k] * work[c0 + k]
+        x_ = acc * Ld[i]
+        work[i] = x_
+        w5 = w4
+        w4 = w3
+        w3 = w2
+        w2 = w1
+        w1 = x_
+    w1 = 0.0
+    w2 = 0.0
+    w3 = 0.0
+    w4 = 0.0
+    w5 = 0.0
+    for i in range(n - 1, -1, -1):
+        acc = work[i]
+        if Ureg[i]:
+            acc -= Ub[i, 4] * w5 + Ub[i, 3] * w4 + Ub[i, 2] * w3 + Ub[i, 1] * w2
+            acc -= Ub[i, 0] * w1
+        else:
+            p0 = Up[i]
+            c0 = Ui[i]
+            for k in range(Up[i + 1] - p0):
+                acc -= Ux[p0 + k] * work[c0 + k]
+        x_ = acc * Ud[i]
+        work[i] = x_
+        w5 = w4
+        w4 = w3
+        w3 = w2
+        w2 = w1
+        w1 = x_
+    for i in range(n):
+        y[i] = work[perm_c[i]]
+
+
+@njit(inline="always")
+def _rail_predictor(wh, wk):  # type: ignore[no-untyped-def]
+    """``wk.rail0``: the rail displacement under each wheel from the structure predictor."""
+    on, mw, gen, coef = wh.on, wh.n_gen, wh.gen, wh.coef
+    y, ur0 = wk.y, wk.rail0
+    for i in range(on.shape[0]):
+        ur0[i] = 0.0
+        if on[i]:
+            u = 0.0
+            for k in range(mw[i]):
+                u += coef[i, k] * y[gen[i, k]]
+            ur0[i] = u
+
+
+@njit(inline="always")
+def _contact_gap(step, r_wheel, wheel_dof, wk):  # type: ignore[no-untyped-def]
+    """``wk.gap``: right-hand side of the contact system, the predicted wheel minus rail
+    displacement minus the irregularity ``r_wheel[:, step]``."""
+    yv, ur0, b = wk.yv, wk.rail0, wk.gap
+    for i in range(b.shape[0]):
+        b[i] = yv[wheel_dof[i]] - ur0[i] - r_wheel[i, step]
+
+
+@njit(inline="always")
+def _vehicle_predictor(a, vehicle, state, wk):  # type: ignore[no-untyped-def]
+    """``wk.yv = K̂v⁻¹ (f_g + M tv1 + C tv2)``, the vehicle without contact forces."""
+    a0, a1, a2, a3, a4, a5 = a[0], a[1], a[2], a[3], a[4], a[5]
+    uv, vv, av = state.u, state.u_vel, state.u_acc
+    grav, rhs_v, tv1, tv2 = vehicle.gravity, wk.rhs_v, wk.tv1, wk.tv2
+    nv = uv.shape[0]
+    for i in range(nv):
+        rhs_v[i] = grav[i]
+        tv1[i] = a0 * uv[i] + a2 * vv[i] + a3 * av[i]
+        tv2[i] = a1 * uv[i] + a4 * vv[i] + a5 * av[i]
+    _csr_matvec_add(vehicle.mass_ptr, vehicle.mass_col, vehicle.mass_val, tv1, 1.0, rhs_v)
+    _csr_matvec_add(vehicle.damping_ptr, vehicle.damping_col, vehicle.damping_val, tv2, 1.0, rhs_v)
+    _band_solve(vehicle.stiffness_band, rhs_v, wk.yv)
+
+
+@njit(inline="always")
+def _compliance(R, Gv, wh, wk):  # type: ignore[no-untyped-def]
+    """Compliance matrix ``wk.G = Gv + Gs + R`` of the wheels, lower triangle within its
+    envelope: ``wk.first[i]`` is the first wheel j <= i that wheel i is coupled to (through
+    the vehicle, an overlapping structure column or the residual flexibility ``R``)."""
+    on, mw, gen, coef = wh.on, wh.n_gen, wh.gen, wh.coef
+    gmin, gmax, wlo, whi = wh.gen_min, wh.gen_max, wh.col_lo, wh.col_hi
+    res_i, Nw, wbuf = wh.residual_row, wh.shape, wh.column
+    G, first, has_res, gv_first = wk.G, wk.first, wk.has_res, wk.gv_first
+    nw = on.shape[0]
+    for i in range(nw):
+        has_res[i] = False
+        if on[i] and R.shape[0] > 0:
+            for d in range(4):
+                if res_i[i, d] >= 0:
+                    has_res[i] = True
+    for i in range(nw):
+        lo_i = gv_first[i]
+        if on[i]:
+            for j in range(lo_i):
+                if on[j] and (
+                    not (gmax[i] < wlo[j] or gmin[i] >= whi[j]) or (has_res[i] and has_res[j])
+                ):
+                    lo_i = j
+                    break
+        first[i] = lo_i
+        for j in range(lo_i, i + 1):
+            G[i, j] = Gv[i, j]
+        if not on[i]:
+            continue
+        for j in range(lo_i, i + 1):
+            if not on[j]:
+                continue
+            overlap = not (gmax[i] < wlo[j] or gmin[i] >= whi[j])
+            if not overlap and not (has_res[i] and has_res[j]):
+                continue
+            s = 0.0
+            for k in range(mw[i]):
+                g = gen[i, k]
+                if g >= wlo[j] and g < whi[j]:
+                    s += coef[i, k] * wbuf[j, g]
+            if has_res[i] and has_res[j]:
+                for d1 in range(4):
+                    p = res_i[i, d1]
+                    if p < 0:
+                        continue
+                    for d2 in range(4):
+                        q = res_i[j, d2]
+                        if q >= 0:
+                            s += Nw[i, d1] * R[p, q] * Nw[j, d2]
+            G[i, j] += s
+
+
+@njit(inline="always")
+def _contact_forces(contact, wk):  # type: ignore[no-untyped-def]
+    """Contact forces ``wk.forces`` of the active wheels from ``(1/k + G) F = gap``, the
+    active set iterated (unilateral contact); returns the number of iterations."""
+    inv_k, unilateral, max_iter = contact.inv_stiffness, contact.unilateral, contact.max_iterations
+    active, F, idx, env, first = wk.active, wk.forces, wk.idx, wk.env, wk.first
+    G, b, Abuf, bbuf = wk.G, wk.gap, wk.A, wk.rhs
+    nw = F.shape[0]
+    it = 0
+    while True:
+        it += 1
+        na = 0
+        for i in range(nw):
+            if active[i]:
+                idx[na] = i
+                na += 1
+        for i in range(nw):
+            F[i] = 0.0
+        if na > 0:
+            q0 = 0
+            for p in range(na):
+                while idx[q0] < first[idx[p]]:
+                    q0 += 1
+                env[p] = q0
+                for q in range(q0, p + 1):
+                    Abuf[p, q] = G[idx[p], idx[q]]
+                Abuf[p, p] += inv_k[idx[p]]
+                bbuf[p] = b[idx[p]]
+            _envelope_cholesky_solve(Abuf, env, bbuf, na)
+            for p in range(na):
+                F[idx[p]] = bbuf[p]
+        if not unilateral or it >= max_iter:
+            break
+        changed = False
+        for i in range(nw):
+            if active[i] and F[i] < 0.0:
+                active[i] = False
+                changed = True
+            elif not active[i]:
+                delta = b[i]
+                for j in range(first[i], i + 1):
+                    delta -= G[i, j] * F[j]
+                for j in range(i + 1, nw):
+                    if first[j] <= i:
+                        delta -= G[j, i] * F[j]
+                if delta > 0.0:
+                    active[i] = True
+                    changed = True
+        if not changed:
+            break
+    return it
+
+
+@njit(inline="always")
+def _newmark_vectors(a, state, wk):  # type: ignore[no-untyped-def]
+    """The structure's predictor vectors ``tmp1``, ``tmp2`` of the state."""
+    a0, a1, a2, a3, a4, a5 = a[0], a[1], a[2], a[3], a[4], a[5]
+    z, zv, za, tmp1, tmp2 = state.z, state.z_vel, state.z_acc, wk.tmp1, wk.tmp2
+    for i in range(z.shape[0]):
         tmp1[i] = a0 * z[i] + a2 * zv[i] + a3 * za[i]
         tmp2[i] = a1 * z[i] + a4 * zv[i] + a5 * za[i]
-    for step in range(n_steps):
+
+
+@njit(inline="always")
+def _update_structure(a, dt, wh, state, wk):  # type: ignore[no-untyped-def]
+    """The structure's new state ``z = y + Σ_j F_j K̂s⁻¹ g_j`` and the next step's predictor
+    vectors."""
+    a0, a1, a2, a3, a4, a5, gam = a[0], a[1], a[2], a[3], a[4], a[5], a[6]
+    on, wlo, whi, wbuf = wh.on, wh.col_lo, wh.col_hi, wh.column
+    z, zv, za = state.z, state.z_vel, state.z_acc
+    F, y, tmp1, tmp2 = wk.forces, wk.y, wk.tmp1, wk.tmp2
+    for i in range(F.shape[0]):
+        if on[i] and F[i] != 0.0:
+            for j in range(wlo[i], whi[i]):
+                y[j] += F[i] * wbuf[i, j]
+    for i in range(z.shape[0]):
+        acc = a0 * (y[i] - z[i]) - a2 * zv[i] - a3 * za[i]
+        zv[i] = zv[i] + dt * ((1.0 - gam) * za[i] + gam * acc)
+        za[i] = acc
+        z[i] = y[i]
+        # the next step's predictor vectors
+        tmp1[i] = a0 * z[i] + a2 * zv[i] + a3 * za[i]
+        tmp2[i] = a1 * z[i] + a4 * zv[i] + a5 * za[i]
+
+
+@njit(inline="always")
+def _update_vehicle(a, dt, vehicle, state, wk):  # type: ignore[no-untyped-def]
+    """The vehicle's new state ``u = yv − K̂v⁻¹ E F``."""
+    a0, a2, a3, gam = a[0], a[2], a[3], a[6]
+    wheel_dof, uv, vv, av = vehicle.wheel_dof, state.u, state.u_vel, state.u_acc
+    F, rhs_v, tv1, yv = wk.forces, wk.rhs_v, wk.tv1, wk.yv
+    nv = uv.shape[0]
+    for k in range(nv):
+        rhs_v[k] = 0.0
+    for i in range(F.shape[0]):
+        rhs_v[wheel_dof[i]] += F[i]
+    _band_solve(vehicle.stiffness_band, rhs_v, tv1)
+    for k in range(nv):
+        yv[k] -= tv1[k]
+    for i in range(nv):
+        acc = a0 * (yv[i] - uv[i]) - a2 * vv[i] - a3 * av[i]
+        vv[i] = vv[i] + dt * ((1.0 - gam) * av[i] + gam * acc)
+        av[i] = acc
+        uv[i] = yv[i]
+
+
+@njit(inline="always")
+def _record(step, state, F, out):  # type: ignore[no-untyped-def]
+    """Column ``step`` of the records in ``out`` (:class:`Outputs`)."""
+    z, za, av = state.z, state.z_acc, state.u_acc
+    out_H_p, out_H_i, out_H_x = out.deck_ptr, out.deck_col, out.deck_val
+    out_veh_dofs, out_q_idx = out.vehicle_dofs, out.modal_index
+    out_Q, out_deck_u, out_deck_a = out.wheel_forces, out.deck_displacement, out.deck_acceleration
+    out_veh_a, out_q = out.vehicle_acceleration, out.modal_coordinates
+    for i in range(F.shape[0]):
+        out_Q[i, step] = F[i]
+    for p in range(out_H_p.shape[0] - 1):
+        su = 0.0
+        sa = 0.0
+        for k in range(out_H_p[p], out_H_p[p + 1]):
+            su += out_H_x[k] * z[out_H_i[k]]
+            sa += out_H_x[k] * za[out_H_i[k]]
+        out_deck_u[p, step] = su
+        out_deck_a[p, step] = sa
+    for k in range(out_veh_dofs.shape[0]):
+        out_veh_a[k, step] = av[out_veh_dofs[k]]
+    for k in range(out_q_idx.shape[0]):
+        out_q[k, step] = z[out_q_idx[k]]
+
+
+@njit(cache=True)
+def run_kernel(motion, surface, structure, vehicle, contact, state, out):  # type: ignore[no-untyped-def]
+    """Integrate the passage: ``motion.n_steps`` Newmark steps of the coupled model.
+
+    Parameters
+    ----------
+    motion : Motion
+        Time grid, wheel positions and the irregularity under each wheel.
+    surface : SurfaceCoupling
+        The contact surface per element.
+    structure : StructureOperator
+        The reduced structure's factors and sweep rows.
+    vehicle : VehicleOperator
+        The train's matrices and compliance.
+    contact : ContactSystem
+        Contact compliances and the active-set iteration.
+    state : State
+        Initial state, updated in place to the final one.
+    out : Outputs
+        Filled in place, one column per step.
+
+    Returns
+    -------
+    ndarray, shape (nw,)
+        Contact forces of the last step [N].
+    """
+    a = motion.newmark
+    dt = motion.dt
+    r_wheel, wheel_dof = motion.irregularity, vehicle.wheel_dof
+    n = state.z.shape[0]
+    nv = state.u.shape[0]
+    nw = motion.x_wheel0.shape[0]
+    wh = _new_wheels(nw, surface.gen.shape[1], n)
+    wk = _new_work(n, nv, nw, vehicle.compliance, state.forces, contact.unilateral)
+    _newmark_vectors(a, state, wk)
+    for step in range(motion.n_steps):
         t1 = (step + 1) * dt
         # ---- wheel positions and their coupling vectors (independent of the state)
-        for i in range(nw):
-            x = x_wheel0[i] + speed * t1
-            on[i] = False
-            if x >= x_min and x <= x_max:
-                e = np.searchsorted(el_x, x, side="right") - 1
-                if e < 0:
-                    e = 0
-                if e > n_el - 1:
-                    e = n_el - 1
-                h = el_h[e]
-                s = (x - el_x[e]) / h
-                Nw[i, 0] = 1.0 - 3.0 * s * s + 2.0 * s * s * s
-                Nw[i, 1] = h * (s - 2.0 * s * s + s * s * s)
-                Nw[i, 2] = 3.0 * s * s - 2.0 * s * s * s
-                Nw[i, 3] = h * (-s * s + s * s * s)
-                on[i] = True
-                if e != cur_el[i]:
-                    # entering element e: its coupling c_k(s) and column K̂⁻¹ g(s) are
-                    # cubics in s with coefficients precomputed per element
-                    cur_el[i] = e
-                    mw[i] = el_mk[e]
-                    for k in range(el_mk[e]):
-                        gen[i, k] = el_gen[e, k]
-                    gmin[i] = el_gmin[e]
-                    gmax[i] = el_gmax[e]
-                    for d in range(4):
-                        res_i[i, d] = el_res[e, d]
-                    wlo[i] = ev_lo[e]
-                    whi[i] = ev_lo[e] + ev_len[e]
-                s2 = s * s
-                s3 = s2 * s
-                for k in range(mw[i]):
-                    coef[i, k] = (
-                        el_A[e, k, 0]
-                        + el_A[e, k, 1] * s
-                        + el_A[e, k, 2] * s2
-                        + (el_A[e, k, 3] * s3)
-                    )
-                ln_ = ev_len[e]
-                p0 = ev_ptr[e]
-                lo = ev_lo[e]
-                for j in range(ln_):
-                    wbuf[i, lo + j] = (
-                        ev_val[p0 + j]
-                        + s * ev_val[p0 + ln_ + j]
-                        + s2 * ev_val[p0 + 2 * ln_ + j]
-                        + (s3 * ev_val[p0 + 3 * ln_ + j])
-                    )
-            else:
-                cur_el[i] = -1
-        # ---- predictors: structure, y = K̂⁻¹ (M tmp1 + C tmp2) (see _structure_rows)
-        w1 = 0.0
-        w2 = 0.0
-        w3 = 0.0
-        w4 = 0.0
-        w5 = 0.0
-        for i in range(n):
-            acc = 0.0
-            for k in range(ELL_WIDTH):
-                j = Ei[i, k]
-                acc += Em[i, k] * tmp1[j] + Ec[i, k] * tmp2[j]
-            for k in range(Op[i], Op[i + 1]):
-                j = Oi[k]
-                acc += Om[k] * tmp1[j] + Oc[k] * tmp2[j]
-            if Lreg[i]:
-                acc -= Lb[i, 4] * w5 + Lb[i, 3] * w4 + Lb[i, 2] * w3 + Lb[i, 1] * w2
-                acc -= Lb[i, 0] * w1
-            else:
-                p0 = Lp[i]
-                c0 = Li[i]
-                for k in range(Lp[i + 1] - p0):
-                    acc -= Lx[p0 + k] * work[c0 + k]
-            x_ = acc * Ld[i]
-            work[i] = x_
-            w5 = w4
-            w4 = w3
-            w3 = w2
-            w2 = w1
-            w1 = x_
-        w1 = 0.0
-        w2 = 0.0
-        w3 = 0.0
-        w4 = 0.0
-        w5 = 0.0
-        for i in range(n - 1, -1, -1):
-            acc = work[i]
-            if Ureg[i]:
-                acc -= Ub[i, 4] * w5 + Ub[i, 3] * w4 + Ub[i, 2] * w3 + Ub[i, 1] * w2
-                acc -= Ub[i, 0] * w1
-            else:
-                p0 = Up[i]
-                c0 = Ui[i]
-                for k in range(Up[i + 1] - p0):
-                    acc -= Ux[p0 + k] * work[c0 + k]
-            x_ = acc * Ud[i]
-            work[i] = x_
-            w5 = w4
-            w4 = w3
-            w3 = w2
-            w2 = w1
-            w1 = x_
-        for i in range(n):
-            y[i] = work[perm_c[i]]
-        for i in range(nw):
-            ur0[i] = 0.0
-            if on[i]:
-                u = 0.0
-                for k in range(mw[i]):
-                    u += coef[i, k] * y[gen[i, k]]
-                ur0[i] = u
-        # ---- predictors: vehicle
-        for i in range(nv):
-            rhs_v[i] = grav[i]
-            tv1[i] = a0 * uv[i] + a2 * vv[i] + a3 * av[i]
-            tv2[i] = a1 * uv[i] + a4 * vv[i] + a5 * av[i]
-        _csr_matvec_add(Mvp, Mvi, Mvx, tv1, 1.0, rhs_v)
-        _csr_matvec_add(Cvp, Cvi, Cvx, tv2, 1.0, rhs_v)
-        _band_solve(Kv_band, rhs_v, yv)
-        # ---- compliance matrix G = Gv + Gs + R, lower triangle within its envelope:
-        # first[i] is the first wheel j <= i that wheel i is coupled to (through the
-        # vehicle, an overlapping structure column or the residual flexibility)
-        for i in range(nw):
-            has_res[i] = False
-            if on[i] and R.shape[0] > 0:
-                for d in range(4):
-                    if res_i[i, d] >= 0:
-                        has_res[i] = True
-        for i in range(nw):
-            lo_i = gv_first[i]
-            if on[i]:
-                for j in range(lo_i):
-                    if on[j] and (
-                        not (gmax[i] < wlo[j] or gmin[i] >= whi[j]) or (has_res[i] and has_res[j])
-                    ):
-                        lo_i = j
-                        break
-            first[i] = lo_i
-            for j in range(lo_i, i + 1):
-                G[i, j] = Gv[i, j]
-            if not on[i]:
-                continue
-            for j in range(lo_i, i + 1):
-                if not on[j]:
-                    continue
-                overlap = not (gmax[i] < wlo[j] or gmin[i] >= whi[j])
-                if not overlap and not (has_res[i] and has_res[j]):
-                    continue
-                s = 0.0
-                for k in range(mw[i]):
-                    g = gen[i, k]
-                    if g >= wlo[j] and g < whi[j]:
-                        s += coef[i, k] * wbuf[j, g]
-                if has_res[i] and has_res[j]:
-                    for d1 in range(4):
-                        p = res_i[i, d1]
-                        if p < 0:
-                            continue
-                        for d2 in range(4):
-                            q = res_i[j, d2]
-                            if q >= 0:
-                                s += Nw[i, d1] * R[p, q] * Nw[j, d2]
-                G[i, j] += s
-        for i in range(nw):
-            b[i] = yv[wheel_dof[i]] - ur0[i] - r_wheel[i, step]
-        # ---- contact forces with the active-set iteration
-        it = 0
-        while True:
-            it += 1
-            na = 0
-            for i in range(nw):
-                if active[i]:
-                    idx[na] = i
-                    na += 1
-            for i in range(nw):
-                F[i] = 0.0
-            if na > 0:
-                q0 = 0
-                for p in range(na):
-                    while idx[q0] < first[idx[p]]:
-                        q0 += 1
-                    env[p] = q0
-                    for q in range(q0, p + 1):
-                        Abuf[p, q] = G[idx[p], idx[q]]
-                    Abuf[p, p] += inv_k[idx[p]]
-                    bbuf[p] = b[idx[p]]
-                _envelope_cholesky_solve(Abuf, env, bbuf, na)
-                for p in range(na):
-                    F[idx[p]] = bbuf[p]
-            if not unilateral or it >= max_iter:
-                break
-            changed = False
-            for i in range(nw):
-                if active[i] and F[i] < 0.0:
-                    active[i] = False
-                    changed = True
-                elif not active[i]:
-                    delta = b[i]
-                    for j in range(first[i], i + 1):
-                        delta -= G[i, j] * F[j]
-                    for j in range(i + 1, nw):
-                        if first[j] <= i:
-                            delta -= G[j, i] * F[j]
-                    if delta > 0.0:
-                        active[i] = True
-                        changed = True
-            if not changed:
-                break
-        out_iter[step] = it
-        # ---- updates: structure
-        for i in range(nw):
-            if on[i] and F[i] != 0.0:
-                for j in range(wlo[i], whi[i]):
-                    y[j] += F[i] * wbuf[i, j]
-        for i in range(n):
-            acc = a0 * (y[i] - z[i]) - a2 * zv[i] - a3 * za[i]
-            zv[i] = zv[i] + dt * ((1.0 - gam) * za[i] + gam * acc)
-            za[i] = acc
-            z[i] = y[i]
-            # the next step's predictor vectors
-            tmp1[i] = a0 * z[i] + a2 * zv[i] + a3 * za[i]
-            tmp2[i] = a1 * z[i] + a4 * zv[i] + a5 * za[i]
-        # ---- vehicle
-        for k in range(nv):
-            rhs_v[k] = 0.0
-        for i in range(nw):
-            rhs_v[wheel_dof[i]] += F[i]
-        _band_solve(Kv_band, rhs_v, tv1)
-        for k in range(nv):
-            yv[k] -= tv1[k]
-        for i in range(nv):
-            acc = a0 * (yv[i] - uv[i]) - a2 * vv[i] - a3 * av[i]
-            vv[i] = vv[i] + dt * ((1.0 - gam) * av[i] + gam * acc)
-            av[i] = acc
-            uv[i] = yv[i]
-        # ---- outputs
-        for i in range(nw):
-            out_Q[i, step] = F[i]
-        for p in range(out_H_p.shape[0] - 1):
-            su = 0.0
-            sa = 0.0
-            for k in range(out_H_p[p], out_H_p[p + 1]):
-                su += out_H_x[k] * z[out_H_i[k]]
-                sa += out_H_x[k] * za[out_H_i[k]]
-            out_deck_u[p, step] = su
-            out_deck_a[p, step] = sa
-        for k in range(out_veh_dofs.shape[0]):
-            out_veh_a[k, step] = av[out_veh_dofs[k]]
-        for k in range(out_q_idx.shape[0]):
-            out_q[k, step] = z[out_q_idx[k]]
-    return F
+        _locate_wheels(t1, motion, surface, wh)
+        # ---- predictors: structure, then the rail under each wheel, then the vehicle
+        _structure_predictor(structure, wk)
+        _rail_predictor(wh, wk)
+        _vehicle_predictor(a, vehicle, state, wk)
+        # ---- the contact system and its forces
+        _compliance(structure.residual, vehicle.compliance, wh, wk)
+        _contact_gap(step, r_wheel, wheel_dof, wk)
+        out.iterations[step] = _contact_forces(contact, wk)
+        # ---- updates and outputs
+        _update_structure(a, dt, wh, state, wk)
+        _update_vehicle(a, dt, vehicle, state, wk)
+        _record(step, state, wk.forces, out)
+    return wk.forces

@@ -20,6 +20,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from solver.interaction.contact import ContactLaw
+from solver.interaction.irregularity import Profile
 from solver.interaction.passage import (
     InteractionResult,
     _default_deck_points,
@@ -41,7 +42,7 @@ def reference_simulate(
     structure: Structure,
     vehicle: VehicleModel,
     speed: float,
-    profile: object | None = None,
+    profile: Profile | None = None,
     *,
     step_length: float = 0.0375,
     contact: ContactLaw | None = None,

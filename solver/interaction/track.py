@@ -31,17 +31,16 @@ grid point), two per node ``[w, theta]``; rigid bearings remove the bridge ``w``
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
-import scipy.linalg as sla
 import scipy.sparse as sp
 
 from solver._threads import single_threaded_blas
 from solver._validate import non_negative, positive
+from solver.interaction import _assembly as fe
 from solver.model.beam import beam_consistent_mass, beam_stiffness, hermite_shape
 from solver.model.bridge import Bridge
 
@@ -337,76 +336,6 @@ class Structure:
 # --------------------------------------------------------------------------- assembly
 
 
-class _Assembler:
-    """Collects element matrices on global DOF numbers (full numbering, then reduced)."""
-
-    def __init__(self) -> None:
-        self.n = 0
-        self.rows: dict[str, list[IntArray]] = {"K": [], "M": [], "C": []}
-        self.cols: dict[str, list[IntArray]] = {"K": [], "M": [], "C": []}
-        self.vals: dict[str, list[FloatArray]] = {"K": [], "M": [], "C": []}
-        self.fixed: set[int] = set()
-        self.layer: list[int] = []
-        self.rotation: list[bool] = []
-
-    def new_node(self, layer: int) -> tuple[int, int]:
-        self.n += 2
-        self.layer.extend([layer, layer])
-        self.rotation.extend([False, True])
-        return self.n - 2, self.n - 1
-
-    def new_dof(self, layer: int) -> int:
-        self.n += 1
-        self.layer.append(layer)
-        self.rotation.append(False)
-        return self.n - 1
-
-    def add(self, which: str, dofs: list[int] | IntArray, mat: FloatArray) -> None:
-        d = np.asarray(dofs, dtype=np.int64)
-        rr, cc = np.meshgrid(d, d, indexing="ij")
-        self.rows[which].append(rr.ravel())
-        self.cols[which].append(cc.ravel())
-        self.vals[which].append(np.asarray(mat, dtype=float).ravel())
-
-    def matrix(self, which: str) -> sp.csr_matrix:
-        if not self.vals[which]:
-            return sp.csr_matrix((self.n, self.n))
-        return sp.coo_matrix(
-            (
-                np.concatenate(self.vals[which]),
-                (np.concatenate(self.rows[which]), np.concatenate(self.cols[which])),
-            ),
-            shape=(self.n, self.n),
-        ).tocsr()
-
-
-_RAIL, _SLAB, _BRIDGE, _SLEEPER = 0, 1, 2, 3
-
-
-def _grid(points: list[float], h_max: float) -> FloatArray:
-    """Sorted unique points, each interval subdivided to at most ``h_max``."""
-    p = np.unique(np.round(np.asarray(points, dtype=float), 9))
-    out = [p[0]]
-    for a, b in itertools.pairwise(p):
-        n = max(1, math.ceil((b - a) / h_max - 1e-9))
-        out.extend(a + (b - a) * np.arange(1, n + 1) / n)
-    return np.asarray(out)
-
-
-def _pad_positions(x0: float, x1: float, spacing: float, offset: float) -> list[float]:
-    """Pads from ``x0 + offset`` on, one ``spacing`` apart, strictly inside ``[x0, x1]``."""
-    n = math.floor((x1 - x0 - offset) / spacing + 1e-9)
-    return [x0 + offset + i * spacing for i in range(n + 1) if x0 + offset + i * spacing < x1]
-
-
-def _bridge_pads(x0: float, span: float, spacing: float) -> list[float]:
-    """Pads on one span: the span divided into equal bays close to ``spacing``, half-bay
-    from each joint."""
-    n = max(1, round(span / spacing))
-    s = span / n
-    return [x0 + (i + 0.5) * s for i in range(n)]
-
-
 @single_threaded_blas
 def build_structure(
     bridge: Bridge | None,
@@ -444,12 +373,51 @@ def build_structure(
     Returns
     -------
     Structure
+
+    Notes
+    -----
+    The steps: where the parts lie and the node grid (:func:`_layout`), the nodes of each
+    layer (:func:`_number_nodes`, :func:`_mark_bridge_zone`), the rail, slab, bed and
+    bridge-beam elements (:func:`_add_elements`), the pads and sleepers (:func:`_add_pads`),
+    the clamped rail ends and the bearings, then the free DOFs with the bridge's classical
+    damping (:func:`_structure`).
     """
     if track is None and bridge is None:
         raise ValueError("track = None needs a bridge: the wheels would have nothing to run on")
     if elements_per_bay < 1:
         raise ValueError(f"elements_per_bay = {elements_per_bay!r}: expected an integer >= 1")
-    asm = _Assembler()
+    asm = fe.Assembler()
+    layout = _layout(
+        bridge,
+        track,
+        track_length=track_length,
+        x_bridge=x_bridge,
+        elements_per_bay=elements_per_bay,
+        bridge_element_length=bridge_element_length,
+    )
+    nodes = _number_nodes(asm, layout, bridge, track)
+    _mark_bridge_zone(nodes, layout, bridge, track)
+    surface = _add_elements(asm, nodes, layout, bridge, track, bridge_mass_includes_track)
+    _add_pads(asm, nodes, layout, bridge, track)
+    if track is not None:
+        fe.clamp_rail_ends(asm, nodes)
+    if bridge is not None:
+        fe.add_bearings(asm, nodes, layout, bridge)
+    return _structure(asm, nodes, layout, bridge, track, surface)
+
+
+def _layout(
+    bridge: Bridge | None,
+    track: SlabTrack | BallastedTrack | None,
+    *,
+    track_length: float,
+    x_bridge: float | None,
+    elements_per_bay: int,
+    bridge_element_length: float | None,
+) -> fe.Layout:
+    """Where the bridge lies on the modelled track, and the node grid: the pads, the slab
+    joints, the supports and the ends of the bridge's segments are grid points (arguments
+    of :func:`build_structure`)."""
     L_br = bridge.length if bridge is not None else 0.0
     if track is None:
         assert bridge is not None
@@ -469,8 +437,7 @@ def build_structure(
         if bridge is not None
         else np.zeros(0)
     )
-
-    # ---- grid points: pads, joints, bridge segment ends
+    # grid points: pads, joints, bridge segment ends
     pads: list[float] = []
     special: list[float] = [0.0, length] if track is not None else [0.0, L_br]
     special.extend(supports.tolist())
@@ -483,115 +450,184 @@ def build_structure(
     if track is not None:
         s = track.pad_spacing
         if bridge is None:
-            pads = _pad_positions(0.0, length, s, s / 2)
+            pads = fe.pad_positions(0.0, length, s, s / 2)
         else:
             # embankment pads continue the bridge-end half bay outward
             left = [xb - s / 2 - i * s for i in range(math.floor((xb - s / 2) / s + 1e-9) + 1)]
             pads = [p for p in left if p > 0]
             for i, span in enumerate(bridge.span_lengths):
-                pads += _bridge_pads(float(supports[i]), float(span), s)
+                pads += fe.bridge_pads(float(supports[i]), float(span), s)
             xe = xb + L_br
-            pads += [p for p in _pad_positions(xe, length, s, s / 2)]
+            pads += [p for p in fe.pad_positions(xe, length, s, s / 2)]
         if isinstance(track, SlabTrack):
             special.extend(x for x, _ in track.bed_changes if 0 < x < length)
             special.extend(x for x in track.slab_joints if 0 < x < length)
-        grid = _grid(pads + special, s / elements_per_bay)
+        nodes_x = fe.grid(pads + special, s / elements_per_bay)
     else:
         assert bridge is not None
         h = bridge_element_length or bridge.element_length
-        grid = _grid(special, min(h, min(bridge.span_lengths) / 10))
+        nodes_x = fe.grid(special, min(h, min(bridge.span_lengths) / 10))
     pad_set = {round(p, 9) for p in pads}
     joints = {round(float(x), 9) for x in supports}
     if isinstance(track, SlabTrack):
         joints |= {round(x, 9) for x in track.slab_joints if 0 < x < length}
+    return fe.Layout(
+        length=length,
+        x_bridge=xb,
+        bridge_length=L_br,
+        supports=supports,
+        grid=nodes_x,
+        pads=pad_set,
+        joints=joints,
+    )
 
-    # ---- bridge-beam properties along the deck
-    def bridge_props(x_mid: float) -> tuple[float, float]:
-        assert bridge is not None
-        i = int(np.clip(np.searchsorted(supports, x_mid) - 1, 0, bridge.n_spans - 1))
-        xs = supports[i]
-        for seg in bridge.spans[i].segments:
-            if x_mid <= xs + seg.length + 1e-12:
-                m = seg.mass
-                if bridge_mass_includes_track and track is not None:
-                    mt = track.rail.mass + (
-                        track.slab.mass if isinstance(track, SlabTrack) else 0.0
-                    )
-                    m = m - mt
-                    if m <= 0:
-                        raise ValueError(
-                            f"bridge span {i + 1} mass = {seg.mass:g} kg/m: expected more "
-                            f"than the modelled track's {mt:g} kg/m it includes"
-                        )
-                return seg.EI, m
-            xs += seg.length
-        raise AssertionError("deck position outside its span")  # pragma: no cover
 
-    n_grid = len(grid)
-    rail_nodes: list[tuple[int, int] | None] = [None] * n_grid
-    slab_left: list[tuple[int, int] | None] = [None] * n_grid
-    slab_right: list[tuple[int, int] | None] = [None] * n_grid
-    br_left: list[tuple[int, int] | None] = [None] * n_grid
-    br_right: list[tuple[int, int] | None] = [None] * n_grid
+def _number_nodes(
+    asm: fe.Assembler,
+    layout: fe.Layout,
+    bridge: Bridge | None,
+    track: SlabTrack | BallastedTrack | None,
+) -> fe.Nodes:
+    """The nodes of each layer at each grid point: rail everywhere on a track, slab (two
+    nodes at a joint) or sleepers at the pads, bridge beam on the bridge (two nodes at a
+    hinge between simply supported spans); the rail inside the bridge zone and over its
+    ends."""
+    grid_ = layout.grid
+    xb, L_br, joints, pad_set = layout.x_bridge, layout.bridge_length, layout.joints, layout.pads
+    n_grid = len(grid_)
+    rail_nodes: list[fe.Node | None] = [None] * n_grid
+    slab_left: list[fe.Node | None] = [None] * n_grid
+    slab_right: list[fe.Node | None] = [None] * n_grid
+    br_left: list[fe.Node | None] = [None] * n_grid
+    br_right: list[fe.Node | None] = [None] * n_grid
     on_bridge = np.zeros(n_grid, dtype=bool)
     if bridge is not None:
-        on_bridge = (grid >= xb - 1e-9) & (grid <= xb + L_br + 1e-9)
+        on_bridge = (grid_ >= xb - 1e-9) & (grid_ <= xb + L_br + 1e-9)
     component_dofs: set[int] = set()
     interface: list[int] = []
     sleeper: dict[int, int] = {}
-
-    for g, x in enumerate(grid):
+    for g, x in enumerate(grid_):
         key = round(float(x), 9)
         if track is not None:
-            rail_nodes[g] = asm.new_node(_RAIL)
+            rail = asm.new_node(fe.RAIL)
+            rail_nodes[g] = rail
             if bridge is not None and xb + 1e-9 < x < xb + L_br - 1e-9:
-                component_dofs.update(rail_nodes[g])  # type: ignore[arg-type]
+                component_dofs.update(rail)
             elif bridge is not None and key in (round(xb, 9), round(xb + L_br, 9)):
-                interface.extend(rail_nodes[g])  # type: ignore[arg-type]
+                interface.extend(rail)
             if isinstance(track, SlabTrack):
-                slab_left[g] = asm.new_node(_SLAB)
-                slab_right[g] = asm.new_node(_SLAB) if key in joints else slab_left[g]
+                slab_left[g] = asm.new_node(fe.SLAB)
+                slab_right[g] = asm.new_node(fe.SLAB) if key in joints else slab_left[g]
             elif key in pad_set:
-                sleeper[g] = asm.new_dof(_SLEEPER)
+                sleeper[g] = asm.new_dof(fe.SLEEPER)
         if bridge is not None and on_bridge[g]:
-            br_left[g] = asm.new_node(_BRIDGE)
+            br_left[g] = asm.new_node(fe.BRIDGE)
             inner_hinge = (
                 key in joints
                 and not bridge.continuous
                 and g > 0
                 and (key not in (round(xb, 9), round(xb + L_br, 9)))
             )
-            br_right[g] = asm.new_node(_BRIDGE) if inner_hinge else br_left[g]
+            br_right[g] = asm.new_node(fe.BRIDGE) if inner_hinge else br_left[g]
+    return fe.Nodes(
+        rail=rail_nodes,
+        slab_left=slab_left,
+        slab_right=slab_right,
+        bridge_left=br_left,
+        bridge_right=br_right,
+        on_bridge=on_bridge,
+        sleeper=sleeper,
+        component=component_dofs,
+        interface=interface,
+    )
 
-    # slab DOFs on the bridge (between the end joints) belong to the component
-    if bridge is not None and isinstance(track, SlabTrack):
-        for g, x in enumerate(grid):
+
+def _mark_bridge_zone(
+    nodes: fe.Nodes,
+    layout: fe.Layout,
+    bridge: Bridge | None,
+    track: SlabTrack | BallastedTrack | None,
+) -> None:
+    """Add the slab DOFs on the bridge (between the end joints) and the bridge-beam DOFs to
+    the bridge zone ``nodes.component``."""
+    if bridge is None:
+        return
+    xb, L_br = layout.x_bridge, layout.bridge_length
+    component_dofs = nodes.component
+    slab_left, slab_right = nodes.slab_left, nodes.slab_right
+    br_left, br_right, on_bridge = nodes.bridge_left, nodes.bridge_right, nodes.on_bridge
+    if isinstance(track, SlabTrack):
+        for g, x in enumerate(layout.grid):
             if xb - 1e-9 <= x <= xb + L_br + 1e-9:
                 lft, rgt = slab_left[g], slab_right[g]
+                assert lft is not None and rgt is not None
                 key = round(float(x), 9)
                 if key == round(xb, 9):
-                    component_dofs.update(rgt)  # type: ignore[arg-type]
+                    component_dofs.update(rgt)
                 elif key == round(xb + L_br, 9):
-                    component_dofs.update(lft)  # type: ignore[arg-type]
+                    component_dofs.update(lft)
                 else:
-                    component_dofs.update(lft)  # type: ignore[arg-type]
-                    component_dofs.update(rgt)  # type: ignore[arg-type]
-            if bridge is not None and on_bridge[g]:
+                    component_dofs.update(lft)
+                    component_dofs.update(rgt)
+            if on_bridge[g]:
                 component_dofs.update(br_left[g])  # type: ignore[arg-type]
                 component_dofs.update(br_right[g])  # type: ignore[arg-type]
-    elif bridge is not None:
-        for g in range(n_grid):
+    else:
+        for g in range(len(layout.grid)):
             if on_bridge[g]:
                 component_dofs.update(br_left[g])  # type: ignore[arg-type]
                 component_dofs.update(br_right[g])  # type: ignore[arg-type]
 
-    # ---- elements
+
+def _bridge_section(
+    bridge: Bridge,
+    track: SlabTrack | BallastedTrack | None,
+    supports: FloatArray,
+    x_mid: float,
+    mass_includes_track: bool,
+) -> tuple[float, float]:
+    """Bending stiffness [N m²] and mass per length [kg/m] of the bridge beam at track
+    position ``x_mid`` [m]; with ``mass_includes_track``, the modelled rail and slab are
+    taken off the bridge's mass (see :func:`build_structure`)."""
+    i = int(np.clip(np.searchsorted(supports, x_mid) - 1, 0, bridge.n_spans - 1))
+    xs = supports[i]
+    for seg in bridge.spans[i].segments:
+        if x_mid <= xs + seg.length + 1e-12:
+            m = seg.mass
+            if mass_includes_track and track is not None:
+                mt = track.rail.mass + (track.slab.mass if isinstance(track, SlabTrack) else 0.0)
+                m = m - mt
+                if m <= 0:
+                    raise ValueError(
+                        f"bridge span {i + 1} mass = {seg.mass:g} kg/m: expected more "
+                        f"than the modelled track's {mt:g} kg/m it includes"
+                    )
+            return seg.EI, m
+        xs += seg.length
+    raise AssertionError("deck position outside its span")  # pragma: no cover
+
+
+def _add_elements(
+    asm: fe.Assembler,
+    nodes: fe.Nodes,
+    layout: fe.Layout,
+    bridge: Bridge | None,
+    track: SlabTrack | BallastedTrack | None,
+    mass_includes_track: bool,
+) -> tuple[list[float], list[float], list[list[int]]]:
+    """The beam elements between neighbouring grid points: rail, slab on its bed (the
+    embankment's, or the mortar layer coupling it to the bridge beam) and bridge beam.
+    Returns the contact surface (the rail, or the bridge beam without a track) as element
+    starts [m], lengths [m] and DOFs ``[w1, θ1, w2, θ2]`` (full numbering)."""
+    grid_, xb, L_br = layout.grid, layout.x_bridge, layout.bridge_length
+    rail_nodes, slab_left, slab_right = nodes.rail, nodes.slab_left, nodes.slab_right
+    br_left, br_right = nodes.bridge_left, nodes.bridge_right
     surf_x: list[float] = []
     surf_h: list[float] = []
     surf_d: list[list[int]] = []
-    bed_factor_at = _bed_factor(track)
-    for g in range(n_grid - 1):
-        xa, xe = float(grid[g]), float(grid[g + 1])
+    bed_factor_at = fe.bed_factor(track.bed_changes if isinstance(track, SlabTrack) else ())
+    for g in range(len(grid_) - 1):
+        xa, xe = float(grid_[g]), float(grid_[g + 1])
         h = xe - xa
         xm = 0.5 * (xa + xe)
         in_bridge = bridge is not None and xb - 1e-9 <= xa and xe <= xb + L_br + 1e-9
@@ -629,73 +665,74 @@ def build_structure(
             b1, b2 = br_right[g], br_left[g + 1]
             assert b1 is not None and b2 is not None
             dbr = [b1[0], b1[1], b2[0], b2[1]]
-            EI, m = bridge_props(xm)
+            EI, m = _bridge_section(bridge, track, layout.supports, xm, mass_includes_track)
             asm.add("K", dbr, beam_stiffness(EI, h))
             asm.add("M", dbr, beam_consistent_mass(m, h))
             if track is None:
                 surf_x.append(xa)
                 surf_h.append(h)
                 surf_d.append(dbr)
+    return surf_x, surf_h, surf_d
 
-    # ---- pads (and sleepers)
-    if track is not None:
-        for g, x in enumerate(grid):
-            key = round(float(x), 9)
-            if key not in pad_set:
-                continue
-            r = rail_nodes[g]
-            assert r is not None
-            if isinstance(track, SlabTrack):
-                s_ = slab_left[g]
-                assert s_ is not None
-                pair = [r[0], s_[0]]
+
+def _add_pads(
+    asm: fe.Assembler,
+    nodes: fe.Nodes,
+    layout: fe.Layout,
+    bridge: Bridge | None,
+    track: SlabTrack | BallastedTrack | None,
+) -> None:
+    """The rail pads (springs and dashpots) at the pad grid points: to the slab, or to a
+    sleeper on ballast springs and dashpots to the ground or, on the bridge, to the deck
+    point under it (the sleeper then belongs to the bridge zone)."""
+    if track is None:
+        return
+    rail_nodes, slab_left, sleeper = nodes.rail, nodes.slab_left, nodes.sleeper
+    br_left, br_right, on_bridge = nodes.bridge_left, nodes.bridge_right, nodes.on_bridge
+    for g, x in enumerate(layout.grid):
+        key = round(float(x), 9)
+        if key not in layout.pads:
+            continue
+        r = rail_nodes[g]
+        assert r is not None
+        if isinstance(track, SlabTrack):
+            s_ = slab_left[g]
+            assert s_ is not None
+            pair = [r[0], s_[0]]
+        else:
+            sd = sleeper[g]
+            pair = [r[0], sd]
+            asm.add("M", [sd], np.array([[track.sleeper_mass]]))
+            kb_, cb_ = track.ballast_stiffness, track.ballast_damping
+            if bridge is not None and on_bridge[g]:
+                b = br_left[g]
+                assert b is not None
+                # sleeper on ballast on the deck: the deck point under it
+                dofs_b, Nb = fe.deck_point(g, layout.grid, br_left, br_right)
+                vec_d = np.concatenate([[1.0], -Nb])
+                dd = [sd, *dofs_b]
+                asm.add("K", dd, kb_ * np.outer(vec_d, vec_d))
+                asm.add("C", dd, cb_ * np.outer(vec_d, vec_d))
+                nodes.component.add(sd)
             else:
-                sd = sleeper[g]
-                pair = [r[0], sd]
-                asm.add("M", [sd], np.array([[track.sleeper_mass]]))
-                kb_, cb_ = track.ballast_stiffness, track.ballast_damping
-                if bridge is not None and on_bridge[g]:
-                    b = br_left[g]
-                    assert b is not None
-                    # sleeper on ballast on the deck: the deck point under it
-                    bd = _deck_point(g, grid, br_left, br_right)
-                    dofs_b, Nb = bd
-                    vec_d = np.concatenate([[1.0], -Nb])
-                    dd = [sd, *dofs_b]
-                    asm.add("K", dd, kb_ * np.outer(vec_d, vec_d))
-                    asm.add("C", dd, cb_ * np.outer(vec_d, vec_d))
-                    component_dofs.add(sd)
-                else:
-                    asm.add("K", [sd], np.array([[kb_]]))
-                    asm.add("C", [sd], np.array([[cb_]]))
-            kp, cp = track.pad_stiffness, track.pad_damping
-            asm.add("K", pair, kp * np.array([[1.0, -1.0], [-1.0, 1.0]]))
-            asm.add("C", pair, cp * np.array([[1.0, -1.0], [-1.0, 1.0]]))
+                asm.add("K", [sd], np.array([[kb_]]))
+                asm.add("C", [sd], np.array([[cb_]]))
+        kp, cp = track.pad_stiffness, track.pad_damping
+        asm.add("K", pair, kp * np.array([[1.0, -1.0], [-1.0, 1.0]]))
+        asm.add("C", pair, cp * np.array([[1.0, -1.0], [-1.0, 1.0]]))
 
-    # ---- rail ends clamped: the wheels come from (and go on to) rigid ground, and a
-    # clamped end lets the rail deflection under them grow smoothly from zero
-    if track is not None:
-        for g in (0, n_grid - 1):
-            r = rail_nodes[g]
-            assert r is not None
-            asm.fixed.update(r)
 
-    # ---- bearings
-    if bridge is not None:
-        for i, xs in enumerate(supports):
-            g = int(np.argmin(np.abs(grid - xs)))
-            sup = bridge.supports[i]
-            for node in {br_left[g], br_right[g]}:
-                assert node is not None
-                if math.isinf(sup.k_vertical):
-                    asm.fixed.add(node[0])
-                else:
-                    asm.add("K", [node[0]], np.array([[sup.k_vertical]]))
-                if math.isinf(sup.k_rotation):
-                    asm.fixed.add(node[1])
-                elif sup.k_rotation > 0:
-                    asm.add("K", [node[1]], np.array([[sup.k_rotation]]))
-
+def _structure(
+    asm: fe.Assembler,
+    nodes: fe.Nodes,
+    layout: fe.Layout,
+    bridge: Bridge | None,
+    track: SlabTrack | BallastedTrack | None,
+    surface: tuple[list[float], list[float], list[list[int]]],
+) -> Structure:
+    """The assembled model on its free DOFs, with the bridge's classical damping (ratio
+    ``bridge.damping`` in every mode of the bridge beam) and the contact surface from
+    :func:`_add_elements`."""
     K = asm.matrix("K")
     M = asm.matrix("M")
     C = asm.matrix("C")
@@ -703,47 +740,23 @@ def build_structure(
     free = np.array(sorted(set(range(n_full)) - asm.fixed), dtype=np.int64)
     new = -np.ones(n_full, dtype=np.int64)
     new[free] = np.arange(len(free))
-
-    # bridge classical damping (ratio bridge.damping in every mode of the bridge beam)
-    br_nodes_full: list[tuple[int, int]] = []
+    br_nodes_full: list[fe.Node] = []
     br_x: list[float] = []
     br_el: list[tuple[int, int]] = []
     if bridge is not None:
-        idx_of: dict[tuple[int, int], int] = {}
-        for g in range(n_grid):
-            for node in (br_left[g], br_right[g]):
-                if node is not None and node not in idx_of:
-                    idx_of[node] = len(br_nodes_full)
-                    br_nodes_full.append(node)
-                    br_x.append(float(grid[g] - xb))
-        for g in range(n_grid - 1):
-            if on_bridge[g] and on_bridge[g + 1]:
-                b1, b2 = br_right[g], br_left[g + 1]
-                assert b1 is not None and b2 is not None
-                br_el.append((idx_of[b1], idx_of[b2]))
-        bdofs = np.array([d for node in br_nodes_full for d in node if d not in asm.fixed])
-        Kb = K[bdofs][:, bdofs].toarray()
-        Mb = M[bdofs][:, bdofs].toarray()
-        # the bridge beam alone: its own stiffness and mass (track bed excluded)
-        Kb_beam = _beam_only(asm, bdofs, "K", exclude_layers=(_SLAB, _SLEEPER))
-        w2, phi = sla.eigh(Kb_beam, Mb)
-        omega = np.sqrt(np.maximum(w2, 0.0))
-        mphi = Mb @ phi
-        Cb = (mphi * (2.0 * bridge.damping * omega)) @ mphi.T
-        Cb = 0.5 * (Cb + Cb.T)
-        del Kb
-        asm.add("C", bdofs, Cb)
+        br_nodes_full, br_x, br_el = fe.bridge_nodes(nodes, layout)
+        fe.add_bridge_damping(asm, M, br_nodes_full, bridge.damping)
         C = asm.matrix("C")
-
     Kf_ = sp.csr_matrix(K[free][:, free])
     Mf_ = sp.csr_matrix(M[free][:, free])
     Cf_ = sp.csr_matrix(C[free][:, free])
 
+    surf_x, surf_h, surf_d = surface
     sd_arr = np.asarray(surf_d, dtype=np.int64)
     sd_new = np.where(sd_arr >= 0, new[np.maximum(sd_arr, 0)], -1)
-    surface = ContactSurface(x_start=np.asarray(surf_x), length=np.asarray(surf_h), dofs=sd_new)
+    contact = ContactSurface(x_start=np.asarray(surf_x), length=np.asarray(surf_h), dofs=sd_new)
     comp = np.zeros(len(free), dtype=bool)
-    cd = np.array(sorted(d for d in component_dofs if new[d] >= 0), dtype=np.int64)
+    cd = np.array(sorted(d for d in nodes.component if new[d] >= 0), dtype=np.int64)
     if len(cd):
         comp[new[cd]] = True
     bdofs_map = (
@@ -756,6 +769,7 @@ def build_structure(
         if track is None
         else ("slab track" if isinstance(track, SlabTrack) else "ballasted track")
     )
+    length, xb, L_br = layout.length, layout.x_bridge, layout.bridge_length
     desc = (
         f"{kind}, {length:g} m"
         + (f", bridge {L_br:g} m at {xb:g} m" if bridge is not None else ", no bridge")
@@ -765,63 +779,16 @@ def build_structure(
         K=Kf_,
         M=Mf_,
         C=Cf_,
-        surface=surface,
+        surface=contact,
         bridge=bridge,
         x_bridge=xb if bridge is not None else math.nan,
         bridge_dofs=bdofs_map,
         bridge_x=np.asarray(br_x),
         bridge_elements=np.asarray(br_el, dtype=np.int64).reshape(-1, 2),
         component=comp,
-        interface=np.array([new[d] for d in interface], dtype=np.int64),
+        interface=np.array([new[d] for d in nodes.interface], dtype=np.int64),
         length=length,
         description=desc,
         layer_of_dof=np.asarray(asm.layer, dtype=np.int64)[free],
         rotation=np.asarray(asm.rotation, dtype=bool)[free],
     )
-
-
-def _bed_factor(track: SlabTrack | BallastedTrack | None):  # type: ignore[no-untyped-def]
-    """Function ``x -> factor`` of the embankment bed modulus (abrupt changes)."""
-    changes = sorted(track.bed_changes) if isinstance(track, SlabTrack) else []
-
-    def factor(x: float) -> float:
-        f = 1.0
-        for xc, fc in changes:
-            if x >= xc:
-                f = fc
-        return f
-
-    return factor
-
-
-def _deck_point(
-    g: int,
-    grid: FloatArray,
-    br_left: list[tuple[int, int] | None],
-    br_right: list[tuple[int, int] | None],
-) -> tuple[list[int], FloatArray]:
-    """The bridge DOFs and weights of the deck displacement at grid point ``g``."""
-    node = br_left[g] if br_left[g] is not None else br_right[g]
-    assert node is not None
-    return [node[0]], np.array([1.0])
-
-
-def _beam_only(
-    asm: _Assembler, dofs: IntArray, which: str, exclude_layers: tuple[int, ...]
-) -> FloatArray:
-    """Matrix ``which`` of the element contributions that touch only ``dofs`` (bridge beam
-    elements and bearings), without the bed or ballast couplings to other layers."""
-    layer = np.asarray(asm.layer)
-    pos = -np.ones(asm.n, dtype=np.int64)
-    pos[dofs] = np.arange(len(dofs))
-    out = np.zeros((len(dofs), len(dofs)))
-    for rr, cc, vv in zip(asm.rows[which], asm.cols[which], asm.vals[which], strict=True):
-        if np.any(np.isin(layer[rr], exclude_layers)):
-            continue
-        keep = (pos[rr] >= 0) & (pos[cc] >= 0)
-        if not np.any(keep):
-            continue
-        if np.any((pos[rr] < 0) & ~np.isin(rr, list(asm.fixed))):
-            continue  # touches a DOF of another part of the structure
-        np.add.at(out, (pos[rr[keep]], pos[cc[keep]]), vv[keep])
-    return out
