@@ -1,0 +1,147 @@
+"""A case mapping → :class:`~ttbi_excel.io.casefile.case.Case`; TOML files read.
+
+:class:`_Reader` reads every table of a case (the study-file reader builds on it);
+:func:`parse_case` checks a mapping, :func:`read_toml` reads a file, :func:`load_case` both.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from solver.eurocode.en1990_a2 import COMFORT_LEVELS
+from solver.moving_force.check import EurocodeCheckInput
+from solver.moving_force.sweep import SweepSettings
+from solver.units import kmh_to_ms
+from ttbi_excel.io.casefile.bridge import _BridgeReader
+from ttbi_excel.io.casefile.case import Case
+from ttbi_excel.io.casefile.figure import _FigureReader
+from ttbi_excel.io.casefile.interaction import _InteractionReader
+from ttbi_excel.io.casefile.reader import _KEYS
+from ttbi_excel.io.casefile.trains import _TrainReader
+from ttbi_excel.io.errors import InputError, InputProblem
+
+
+class _Reader(_BridgeReader, _TrainReader, _InteractionReader, _FigureReader):
+    """A case mapping, read table by table into a :class:`Case`; every problem is collected
+    and raised at once."""
+
+    def read(self) -> Case:
+        """The whole case; raises :class:`InputError` with every problem found."""
+        self.unknown_keys(self.data, _KEYS[""], "")
+        proj = self.table(self.data, "project", "[project]")
+        self.unknown_keys(proj, _KEYS["project"], "[project]")
+        a = self.table(self.data, "analysis", "[analysis]")
+        self.unknown_keys(a, _KEYS["analysis"], "[analysis]")
+        self.damping_note = ""
+        self.section_notes = []
+        track = self.choice("[analysis] track", a.get("track"), ("slab", "ballasted"), "slab")
+        bridge = self.bridge(track)
+        trains = self.trains(None if bridge is None else bridge.span_lengths.tolist())
+        sp = self.speeds(a)
+        comfort = self.choice(
+            "[analysis] comfort", a.get("comfort"), tuple(COMFORT_LEVELS), "very good"
+        )
+        dyn = a.get("dynamic_factor", "Phi3")
+        if dyn not in ("Phi2", "Phi3"):
+            self.p.add("[analysis] dynamic_factor", dyn, "'Phi2' (carefully maintained) or 'Phi3'")
+        f_max = a.get("f_max")
+        f_max_v = None if f_max is None else self.number("[analysis] f_max", f_max, "Hz")
+        n_modes = a.get("n_modes")
+        if n_modes is not None and (
+            isinstance(n_modes, bool) or not isinstance(n_modes, int) or n_modes < 1
+        ):
+            self.p.add("[analysis] n_modes", n_modes, "an integer >= 1")
+            n_modes = None
+        alpha = self.number("[analysis] alpha", a.get("alpha", 1.0), "-")
+        pps = a.get("points_per_span", 10)
+        if isinstance(pps, bool) or not isinstance(pps, int) or not 2 <= pps <= 200:
+            self.p.add("[analysis] points_per_span", pps, "an integer 2..200 (intervals per span)")
+            pps = 10
+        refine = self.boolean("[analysis] refine", a.get("refine"), True)
+        acc = a.get("acceleration_limit")
+        acc_v = None if acc is None else self.number("[analysis] acceleration_limit", acc, "m/s²")
+        spp = self.number(
+            "[analysis] samples_per_period",
+            a.get("samples_per_period", SweepSettings().samples_per_period),
+            "-",
+            4.0,
+            lo_open=False,
+        )
+        fig = self.figure_a23()
+        inter = self.interaction()
+        if inter is not None and bridge is not None:
+            inter = self._fit_track(inter, bridge)
+        self.p.raise_if_any()
+        if bridge is None or sp is None or alpha is None or spp is None or not trains:
+            # every path that leaves one of these unset has recorded a problem
+            raise InputError(self.p.source, self.p.items)
+        speeds_kmh, line_kmh = sp
+        check = EurocodeCheckInput(
+            bridge=bridge,
+            trains=trains,
+            speeds=tuple(kmh_to_ms(v) for v in speeds_kmh),
+            line_speed=kmh_to_ms(line_kmh),
+            track=track,  # type: ignore[arg-type]
+            comfort_level=comfort,
+            f_max=f_max_v,
+            n_modes=n_modes,
+            alpha=alpha,
+            dynamic_factor=dyn,
+            points_per_span=pps,
+            refine=refine,
+            acceleration_limit=acc_v,
+            figure_a23=fig,
+            settings=SweepSettings(samples_per_period=spp),
+        )
+        return Case(
+            name=str(proj.get("name", "") or Path(self.p.source).stem),
+            source=self.p.source,
+            check=check,
+            damping_note=self.damping_note,
+            section_notes=tuple(self.section_notes),
+            notes=tuple(self.notes),
+            raw=self.data,
+            interaction=inter,
+        )
+
+
+def parse_case(data: Mapping[str, Any], source: str = "case") -> Case:
+    """Check a parsed case mapping and build the solver input.
+
+    Raises
+    ------
+    InputError
+        With every problem found (field, value, expectation).
+    """
+    return _Reader(data, source).read()
+
+
+def read_toml(path: str | Path) -> dict[str, Any]:
+    """Read a TOML input file; an unreadable file or bad syntax is an :class:`InputError`."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(
+            str(p), [InputProblem(str(p), "(file)", f"a readable file ({exc.strerror})")]
+        ) from None
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(
+            str(p), [InputProblem(str(p), "(TOML syntax)", f"valid TOML: {exc}")]
+        ) from None
+
+
+def load_case(path: str | Path) -> Case:
+    """Read and check a TOML case file.
+
+    Raises
+    ------
+    InputError
+        If the file cannot be read or parsed, or holds invalid input (all problems listed).
+    """
+    return parse_case(read_toml(path), Path(path).name)

@@ -1,0 +1,175 @@
+"""The trains of ``[analysis]`` (HSLM-A, HSLM-B, named trains, ``[[train]]`` user trains)
+and the speeds of the check.
+
+Speeds are in km/h (``speed_kmh``, ``line_speed_kmh``), axle positions in m, axle loads in N
+(``loads``) or kN (``loads_kN``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+from solver.design.rules import maximum_design_speed
+from solver.model.trains import Train, hslm_b_for_span, train_names, trains_by_name, user_train
+from ttbi_excel.io.casefile.reader import _KEYS, _is_number, _KeyReader
+
+DEFAULT_SPEED_MIN_KMH = 144.0
+"""Default lowest speed: 40 m/s (EN 1991-2 6.4.6.2, UNVERIFIED – recollection) [km/h]."""
+
+DEFAULT_SPEED_STEP_KMH = 5.0
+"""Default speed step [km/h]."""
+
+
+class _TrainReader(_KeyReader):
+    """The trains and the speed range of a case."""
+
+    def user_trains(self) -> dict[str, Train]:
+        """The ``[[train]]`` user trains by name (positions [m], loads [N] or [kN])."""
+        out: dict[str, Train] = {}
+        items = self.data.get("train", [])
+        if not isinstance(items, list):
+            self.p.add("[[train]]", items, "an array of tables [[train]]")
+            return out
+        for j, t in enumerate(items):
+            where = f"[[train]] #{j + 1}"
+            if not isinstance(t, dict):
+                self.p.add(where, t, "a table")
+                continue
+            self.unknown_keys(t, _KEYS["train"], where)
+            name = t.get("name")
+            if not isinstance(name, str) or not name.strip():
+                self.p.add(f"{where} name", name, "a non-empty name")
+                continue
+            pos = t.get("positions")
+            if "loads_kN" in t:
+                loads_raw, scale, unit = t.get("loads_kN"), 1e3, "kN"
+            else:
+                loads_raw, scale, unit = t.get("loads"), 1.0, "N"
+            if not isinstance(pos, list) or not pos or not all(_is_number(v) for v in pos):
+                self.p.add(f"{where} positions", pos, "a list of axle positions [m]")
+                continue
+            if (
+                not isinstance(loads_raw, list)
+                or len(loads_raw) != len(pos)
+                or not all(_is_number(v) and v > 0 for v in loads_raw)
+            ):
+                self.p.add(
+                    f"{where} loads{'_kN' if unit == 'kN' else ''}",
+                    loads_raw,
+                    f"{len(pos)} positive axle loads [{unit}] (one per position)",
+                )
+                continue
+            cl = t.get("coach_length")
+            try:
+                out[name] = user_train(
+                    name,
+                    [float(v) for v in pos],
+                    [float(v) * scale for v in loads_raw],
+                    coach_length=None if cl is None else float(cl),
+                )
+            except (ValueError, TypeError) as exc:
+                self.p.add(where, "(train)", str(exc))
+        return out
+
+    def trains(self, spans: list[float] | None) -> tuple[Train, ...]:
+        """The trains of ``[analysis] trains`` (HSLM-B for the single span of ``spans`` [m]), each
+        once."""
+        a = self.data.get("analysis", {})
+        names = a.get("trains", ["HSLM-A"])
+        if isinstance(names, str):
+            names = [names]
+        user = self.user_trains()
+        if not isinstance(names, list) or not names:
+            self.p.add("[analysis] trains", names, "a list of train names")
+            return ()
+        out: list[Train] = []
+        valid = list(dict.fromkeys([*train_names(), "HSLM-A", "HSLM-B", *user]))
+        for i, nm in enumerate(names):
+            where = f"[analysis] trains[{i}]"
+            if not isinstance(nm, str):
+                self.p.add(where, nm, "a train name: " + ", ".join(valid))
+                continue
+            if nm in user:
+                out.append(user[nm])
+                continue
+            if nm.replace("-", "").replace(" ", "").upper() == "HSLMB":
+                if spans is None or len(spans) != 1:
+                    self.p.add(where, nm, "HSLM-B only on a single simply supported span")
+                    continue
+                try:
+                    out.append(hslm_b_for_span(spans[0]))
+                    self.notes.append(
+                        "HSLM-B: N(L) and d(L) are a placeholder, not EN 1991-2 Figure 6.14"
+                    )
+                except ValueError as exc:
+                    self.p.add(where, nm, str(exc))
+                continue
+            try:
+                out.extend(trains_by_name(nm))
+            except ValueError:
+                self.p.add(where, nm, "a train name: " + ", ".join(valid))
+        seen: set[str] = set()
+        unique = []
+        for t in out:
+            if t.name not in seen:
+                seen.add(t.name)
+                unique.append(t)
+        return tuple(unique)
+
+    def speeds(self, a: Mapping[str, Any]) -> tuple[list[float], float] | None:
+        """Speeds [km/h] and the line speed [km/h]."""
+        sp = a.get("speed_kmh", {})
+        line = a.get("line_speed_kmh")
+        line_v = None if line is None else self.number("[analysis] line_speed_kmh", line, "km/h")
+        if line is not None and line_v is None:
+            return None
+        if isinstance(sp, list):
+            vals = [self.number(f"[analysis] speed_kmh[{i}]", v, "km/h") for i, v in enumerate(sp)]
+            if not vals:
+                self.p.add("[analysis] speed_kmh", sp, "one or more speeds [km/h]")
+                return None
+            if any(v is None for v in vals):
+                return None
+            speeds = sorted({float(v) for v in vals if v is not None})
+        elif isinstance(sp, dict):
+            self.unknown_keys(sp, _KEYS["speed_kmh"], "[analysis] speed_kmh")
+            lo = self.number(
+                "[analysis] speed_kmh min", sp.get("min", DEFAULT_SPEED_MIN_KMH), "km/h"
+            )
+            default_max = None if line_v is None else maximum_design_speed(line_v)
+            hi_raw = sp.get("max", default_max)
+            if hi_raw is None:
+                self.p.add(
+                    "[analysis] speed_kmh max",
+                    None,
+                    "a maximum speed [km/h], or line_speed_kmh (then max = 1.2 × line speed)",
+                )
+                return None
+            hi = self.number("[analysis] speed_kmh max", hi_raw, "km/h")
+            step = self.number(
+                "[analysis] speed_kmh step", sp.get("step", DEFAULT_SPEED_STEP_KMH), "km/h"
+            )
+            if lo is None or hi is None or step is None:
+                return None
+            if hi < lo:
+                self.p.add(
+                    "[analysis] speed_kmh",
+                    f"(min = {lo:g}, max = {hi:g})",
+                    "max >= min (the speed range is upside down or empty)",
+                )
+                return None
+            n = math.floor((hi - lo) / step + 1e-9)
+            speeds = [lo + i * step for i in range(n + 1)]
+            if hi - speeds[-1] > 1e-9 * max(hi, 1.0):
+                speeds.append(hi)
+            if "max" not in sp:
+                self.notes.append(f"speed range up to 1.2 × line speed = {hi:g} km/h")
+        else:
+            self.p.add("[analysis] speed_kmh", sp, "a table {min, max, step} or a list [km/h]")
+            return None
+        if line_v is None:
+            line_v = max(speeds) / 1.2
+            self.notes.append(f"line speed not given: taken as max speed / 1.2 = {line_v:.1f} km/h")
+        return speeds, line_v
