@@ -28,6 +28,9 @@ DERIVED = "DERIVED"
 PLACEHOLDER = "PLACEHOLDER – not from the standard"
 """A stand-in so the code runs; it must be replaced by values from the standard."""
 
+USER_DATA = "USER DATA"
+"""Supplied by the user (a case file or a workbook), who answers for its source."""
+
 STATUSES: tuple[str, ...] = (
     VERIFIED,
     UNVERIFIED_SINGLE,
@@ -35,6 +38,7 @@ STATUSES: tuple[str, ...] = (
     UNVERIFIED_RECOLLECTION,
     DERIVED,
     PLACEHOLDER,
+    USER_DATA,
 )
 """The allowed values of :attr:`Provenance.status`."""
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from solver.eurocode.en1990_a2 import FIGURE_A2_3_DEFAULT, FigureA23Curve, FigureA23Table
-from solver.provenance import Provenance
+from solver.provenance import USER_DATA, Provenance
 from solver.units import kmh_to_ms
 from ttbi_excel.io.casefile.reader import _KEYS, _KeyReader
 
@@ -40,7 +40,7 @@ class _FigureReader(_KeyReader):
                         L=np.asarray(c.get("L"), dtype=float),
                         l_over_delta=np.asarray(c.get("L_over_delta"), dtype=float),
                         provenance=Provenance(
-                            status="user data",
+                            status=USER_DATA,
                             source=str(c.get("source", "case file")),
                             clause="EN 1990 A2.4.4.3.2, Figure A2.3",
                         ),
