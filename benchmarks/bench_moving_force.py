@@ -28,7 +28,7 @@ from solver.model.bridge import Bridge
 from solver.model.trains import hslm_a_all
 from solver.moving_force.direct import direct_moving_force
 from solver.moving_force.modal import compute_modes
-from solver.moving_force.sweep import MovingForceSolver
+from solver.moving_force.solver import MovingForceSolver
 
 
 def machine() -> str:

@@ -20,7 +20,7 @@ import numpy as np
 from solver.model.bridge import Bridge
 from solver.model.trains import user_train
 from solver.moving_force.modal import compute_modes
-from solver.moving_force.sweep import MovingForceSolver, SweepSettings
+from solver.moving_force.solver import MovingForceSolver, SweepSettings
 
 L, EI, M, P = 20.0, 2.4317e10, 15000.0, 1.0e5
 ALPHAS = (0.1, 0.25, 0.5, 0.75)

@@ -111,3 +111,26 @@ def test_io_imports_no_excel_library() -> None:
             if name.split(".")[0] in ("openpyxl", "xlwings") or name.startswith("ttbi_excel.excel"):
                 offenders.append(f"{path.relative_to(ROOT)}: {name}")
     assert not offenders, offenders
+
+
+def test_no_package_name_shadows_one_of_its_modules() -> None:
+    """A name re-exported by a package is never also the name of one of its modules.
+
+    Otherwise ``import solver.x.y as m`` binds the re-exported object instead of module ``y``
+    (``IMPORT_FROM`` reads the package attribute first) and ``monkeypatch.setattr("solver.x.y.z",
+    ...)`` patches the wrong object.
+    """
+    import importlib
+    import pkgutil
+    import types
+
+    clashes = []
+    for root in ("solver", "ttbi_excel"):
+        for init in (ROOT / root).rglob("__init__.py"):
+            name = ".".join(init.parent.relative_to(ROOT).parts)
+            pkg = importlib.import_module(name)
+            for mod in pkgutil.iter_modules(pkg.__path__):
+                value = getattr(pkg, mod.name, None)
+                if value is not None and not isinstance(value, types.ModuleType):
+                    clashes.append(f"{name}.{mod.name}")
+    assert not clashes, clashes

@@ -1,5 +1,6 @@
 """The moving-force modal analysis and the Eurocode design check it feeds: the bridge's
-modes (:mod:`modal`), the compiled sweep over trains and speeds (:mod:`sweep`), static load
+modes (:mod:`modal`), the moving-force solver and its sweep over trains and speeds
+(:mod:`~solver.moving_force.solver`: :class:`MovingForceSolver`, :func:`sweep`), static load
 models (:mod:`static`), the full-FE direct reference (:mod:`direct`) and the check of EN 1990
 A2 / EN 1991-2 (:mod:`check`).
 """
@@ -25,14 +26,7 @@ from solver.moving_force.modal import (
     compute_modes,
     default_cutoff_frequency,
 )
-from solver.moving_force.static import (
-    StaticEnvelope,
-    influence_nodal,
-    lm71_envelope,
-    static_envelopes,
-    static_train_envelope,
-)
-from solver.moving_force.sweep import (
+from solver.moving_force.solver import (
     MovingForceSolver,
     PassageHistory,
     SweepResult,
@@ -41,6 +35,13 @@ from solver.moving_force.sweep import (
     hold_matrices,
     resonance_refinement_speeds,
     sweep,
+)
+from solver.moving_force.static import (
+    StaticEnvelope,
+    influence_nodal,
+    lm71_envelope,
+    static_envelopes,
+    static_train_envelope,
 )
 
 __all__ = [

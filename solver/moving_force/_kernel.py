@@ -2,7 +2,7 @@
 
 One call handles every (train, speed) passage of a speed band: it advances the exact
 recurrence of each mode (load cubic in time between samples, see
-:func:`solver.moving_force.sweep.hold_matrices`) and reduces the deck displacement and
+:func:`solver.moving_force.solver.hold_matrices`) and reduces the deck displacement and
 acceleration at the output points to their maxima on the fly, so no time history is stored.
 After the last axle has left, it continues the free vibration only until the decaying
 amplitude bound of every mode can no longer raise any maximum.

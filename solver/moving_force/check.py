@@ -52,8 +52,7 @@ from solver.eurocode.en1991_2 import (
 from solver.model.bridge import Bridge
 from solver.model.trains import Train
 from solver.moving_force.modal import ModalBasis, compute_modes
-from solver.moving_force.static import influence_nodal, lm71_envelope, static_train_envelope
-from solver.moving_force.sweep import (
+from solver.moving_force.solver import (
     MovingForceSolver,
     ProgressCallback,
     SweepResult,
@@ -61,6 +60,7 @@ from solver.moving_force.sweep import (
     deck_points,
     sweep,
 )
+from solver.moving_force.static import influence_nodal, lm71_envelope, static_train_envelope
 from solver.units import kmh_to_ms
 
 __all__ = [

@@ -10,7 +10,7 @@ is the consistent nodal load vector (:meth:`solver.model.bridge.BridgeMesh.load_
 axles then on the deck. The bridge starts at rest with the front axle at ``x = 0`` and the
 integration continues for a free-vibration tail after the last axle has left.
 
-It shares with :mod:`solver.moving_force.sweep` only the mesh (element matrices and shape
+It shares with :mod:`solver.moving_force.solver` only the mesh (element matrices and shape
 functions); it uses neither the modal basis, nor the train-load tables, nor the exact
 recurrence, and so serves as an independent second method in the tests.
 

@@ -126,3 +126,19 @@ def test_shipped_example_runs(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     code = main(["check", str(EXAMPLES / "slab_bridge_20m.toml"), "-q", "-o", str(tmp_path / "r")])
     assert code == 0
     assert "Overall  : PASS" in capsys.readouterr().out
+
+
+def test_the_parser_imports_no_solver_or_workbook_code() -> None:
+    """``ttbi --version`` and ``ttbi CMD --help`` load the parser only: importing
+    ``ttbi_excel.cli.main`` pulls in no numerical or workbook library (each command's module
+    is imported when it runs). Checked in a fresh interpreter, by module, not by time."""
+    import subprocess
+    import sys
+
+    heavy = ("numpy", "scipy", "pandas", "numba", "openpyxl", "solver.design", "ttbi_excel.excel")
+    code = (
+        "import sys, ttbi_excel.cli.main as m; m.build_parser(); "
+        f"print([n for n in {heavy!r} if n in sys.modules])"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]", out.stdout

@@ -48,8 +48,9 @@ def test_template(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["template", str(tmp_path / "t.xls")]) == 2
 
 
-def test_run_prints_the_checks(small: Path, tmp_path: Path,
-                               capsys: pytest.CaptureFixture[str]) -> None:
+def test_run_prints_the_checks(
+    small: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     """The checks on stdout, -o OUT, a results workbook whose status says PASS."""
     out = tmp_path / "again.xlsx"
     assert main(["run", str(small), "-q", "-o", str(out)]) == 0
@@ -66,7 +67,7 @@ def test_run_strict_fails_a_failing_bridge(tmp_path: Path) -> None:
     row = [None] * len(sc.SPANS.columns)
     row[sc.SPANS.index("length")] = 20.0
     row[sc.SPANS.index("type")] = "direct"
-    row[sc.SPANS.index("EI")] = 8.0   # GN·m²
+    row[sc.SPANS.index("EI")] = 8.0  # GN·m²
     row[sc.SPANS.index("mass")] = 5.0  # t/m
     fill_inputs(port, FAST, {**FAST_TRAINS, "in_spans": [row]})
     light = port.save(tmp_path / "light.xlsx")
@@ -80,14 +81,22 @@ def test_run_missing_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) ->
     assert "no such file" in capsys.readouterr().err
 
 
-def test_report_csv_and_markdown(results: Path, tmp_path: Path,
-                                 capsys: pytest.CaptureFixture[str]) -> None:
+def test_report_csv_and_markdown(
+    results: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     """CSV files and one Markdown file of the report tables, read back from the workbook."""
     csv_dir, md = tmp_path / "csv", tmp_path / "r.md"
     assert main(["report", str(results), "--csv", str(csv_dir), "--md", str(md)]) == 0
     names = {p.stem for p in csv_dir.glob("*.csv")}
-    assert names == {"summary", "checks", "dynamic_factors", "frequency_limits", "modes",
-                     "deck_envelope", "envelope"}
+    assert names == {
+        "summary",
+        "checks",
+        "dynamic_factors",
+        "frequency_limits",
+        "modes",
+        "deck_envelope",
+        "envelope",
+    }
     checks = pd.read_csv(csv_dir / "checks.csv")
     assert list(checks.columns) == list(sc.CHECKS.headers)
     assert set(checks["Result"]) <= {"PASS", "FAIL"} and len(checks) >= 4
@@ -98,16 +107,20 @@ def test_report_csv_and_markdown(results: Path, tmp_path: Path,
     assert "## Design checks" in text and "| deck acceleration |" in text
 
 
-def test_report_without_results(small: Path, tmp_path: Path,
-                                capsys: pytest.CaptureFixture[str]) -> None:
+def test_report_without_results(
+    small: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     """An input workbook that never ran: exit 2, 'run it first'."""
     assert main(["report", str(small), "--csv", str(tmp_path / "c")]) == 2
     assert "run it first" in capsys.readouterr().err
 
 
-def test_report_pdf_without_libreoffice(results: Path, tmp_path: Path,
-                                        monkeypatch: pytest.MonkeyPatch,
-                                        capsys: pytest.CaptureFixture[str]) -> None:
+def test_report_pdf_without_libreoffice(
+    results: Path,
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+) -> None:
     """No LibreOffice: exit 2 with what to install (the PDF itself: test_excel_libreoffice)."""
     monkeypatch.setattr(report, "find_soffice", lambda: None)
     assert main(["report", str(results), "--pdf", str(tmp_path / "r.pdf")]) == 2

@@ -59,37 +59,82 @@ def _drop_name(name: str) -> Callable[[OpenpyxlPort], None]:
 
 
 CASES = (
-    Case("text in a number cell", _fields(in_line_speed="fast"),
-         ((_where("in_line_speed"), "'fast'", "a number > 0 [km/h]"),)),
-    Case("text span length", _tables(in_spans=[_span(length="twenty", type="slab",
-                                                     height=1.6, tracks=2)]),
-         ((SPAN1, "'twenty'", "a number > 0 [m]"),)),
-    Case("negative span", _tables(in_spans=[_span(length=-20.0, type="slab", height=1.6,
-                                                  tracks=2)]),
-         ((SPAN1, "-20", "a number > 0 [m]"),)),
-    Case("empty spans table", _tables(in_spans=[]),
-         ((str(sc.SPANS.ref.column(0)), "(empty)", "one or more span lengths"),)),
-    Case("deleted input sheet", _drop_sheet(sc.SHEET_TRACK),
-         (("Track (sheet)", "(sheet missing)", "the sheet 'Track'"),)),
-    Case("deleted result sheet", _drop_sheet(sc.SHEET_SUMMARY),
-         (("Summary (sheet)", "(sheet missing)", "needed to write the results"),)),
-    Case("deleted defined name", _drop_name("in_speed_step"),
-         ((_where("in_speed_step"), "(defined name missing)", "in_speed_step"),)),
-    Case("deleted table name", _drop_name("in_spans"),
-         ((str(sc.SPANS.ref), "(defined name missing)", "in_spans"),)),
-    Case("unknown train", _tables(in_trains=[["HSLM-A11"]]),
-         ((sc.TRAINS.ref.cell(0, 0), "'HSLM-A11'", "a train name: HSLM-A"),)),
-    Case("speed range upside down", _fields(in_speed_min=400.0, in_speed_max=200.0),
-         ((f"{_where('in_speed_min')}:{sc.input_field('in_speed_max').ref.local}",
-           "(min = 400, max = 200)", "max >= min"),)),
-    Case("several at once",
-         _fields(in_line_speed="fast", in_speed_min=400.0, in_speed_max=200.0,
-                 in_speed_step=-5.0, in_realisations="many"),
-         ((_where("in_line_speed"), "'fast'", "a number > 0"),
-          (f"{_where('in_speed_min')}:{sc.input_field('in_speed_max').ref.local}",
-           "(min = 400, max = 200)", "max >= min"),
-          (_where("in_speed_step"), "-5", "a number > 0 [km/h]"),
-          (_where("in_realisations"), "'many'", "an integer >= 1"))),
+    Case(
+        "text in a number cell",
+        _fields(in_line_speed="fast"),
+        ((_where("in_line_speed"), "'fast'", "a number > 0 [km/h]"),),
+    ),
+    Case(
+        "text span length",
+        _tables(in_spans=[_span(length="twenty", type="slab", height=1.6, tracks=2)]),
+        ((SPAN1, "'twenty'", "a number > 0 [m]"),),
+    ),
+    Case(
+        "negative span",
+        _tables(in_spans=[_span(length=-20.0, type="slab", height=1.6, tracks=2)]),
+        ((SPAN1, "-20", "a number > 0 [m]"),),
+    ),
+    Case(
+        "empty spans table",
+        _tables(in_spans=[]),
+        ((str(sc.SPANS.ref.column(0)), "(empty)", "one or more span lengths"),),
+    ),
+    Case(
+        "deleted input sheet",
+        _drop_sheet(sc.SHEET_TRACK),
+        (("Track (sheet)", "(sheet missing)", "the sheet 'Track'"),),
+    ),
+    Case(
+        "deleted result sheet",
+        _drop_sheet(sc.SHEET_SUMMARY),
+        (("Summary (sheet)", "(sheet missing)", "needed to write the results"),),
+    ),
+    Case(
+        "deleted defined name",
+        _drop_name("in_speed_step"),
+        ((_where("in_speed_step"), "(defined name missing)", "in_speed_step"),),
+    ),
+    Case(
+        "deleted table name",
+        _drop_name("in_spans"),
+        ((str(sc.SPANS.ref), "(defined name missing)", "in_spans"),),
+    ),
+    Case(
+        "unknown train",
+        _tables(in_trains=[["HSLM-A11"]]),
+        ((sc.TRAINS.ref.cell(0, 0), "'HSLM-A11'", "a train name: HSLM-A"),),
+    ),
+    Case(
+        "speed range upside down",
+        _fields(in_speed_min=400.0, in_speed_max=200.0),
+        (
+            (
+                f"{_where('in_speed_min')}:{sc.input_field('in_speed_max').ref.local}",
+                "(min = 400, max = 200)",
+                "max >= min",
+            ),
+        ),
+    ),
+    Case(
+        "several at once",
+        _fields(
+            in_line_speed="fast",
+            in_speed_min=400.0,
+            in_speed_max=200.0,
+            in_speed_step=-5.0,
+            in_realisations="many",
+        ),
+        (
+            (_where("in_line_speed"), "'fast'", "a number > 0"),
+            (
+                f"{_where('in_speed_min')}:{sc.input_field('in_speed_max').ref.local}",
+                "(min = 400, max = 200)",
+                "max >= min",
+            ),
+            (_where("in_speed_step"), "-5", "a number > 0 [km/h]"),
+            (_where("in_realisations"), "'many'", "an integer >= 1"),
+        ),
+    ),
 )
 
 
@@ -111,8 +156,9 @@ def _bad(files: dict[str, bytes], case: Case, tmp_path: Path) -> tuple[Case, Pat
     return case, src
 
 
-SOME = [c for c in CASES if c.id in ("several at once", "deleted input sheet",
-                                     "deleted result sheet")]
+SOME = [
+    c for c in CASES if c.id in ("several at once", "deleted input sheet", "deleted result sheet")
+]
 
 
 def _errors(messages: Any) -> list[tuple[str, str, str]]:
@@ -125,8 +171,9 @@ def _found(expected: tuple[str, str, str], errors: list[tuple[str, str, str]]) -
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c.id for c in CASES])
-def test_every_problem_named_nothing_written(files: dict[str, bytes], case: Case,
-                                             tmp_path: Path) -> None:
+def test_every_problem_named_nothing_written(
+    files: dict[str, bytes], case: Case, tmp_path: Path
+) -> None:
     """``ttbi run`` (file → file): each problem with Sheet!cell, value and expectation; no
     results file; the input byte-identical."""
     case, src = _bad(files, case, tmp_path)
@@ -143,8 +190,9 @@ def test_every_problem_named_nothing_written(files: dict[str, bytes], case: Case
 
 
 @pytest.mark.parametrize("case", SOME, ids=[c.id for c in SOME])
-def test_cli_lists_every_problem(files: dict[str, bytes], case: Case, tmp_path: Path,
-                                 capsys: pytest.CaptureFixture[str]) -> None:
+def test_cli_lists_every_problem(
+    files: dict[str, bytes], case: Case, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     """The CLI exits 2 and prints each problem as 'Sheet!cell: value — expected …'."""
     case, src = _bad(files, case, tmp_path)
     before = src.read_bytes()
@@ -159,14 +207,16 @@ def test_cli_lists_every_problem(files: dict[str, bytes], case: Case, tmp_path: 
 
 
 @pytest.mark.parametrize("case", SOME, ids=[c.id for c in SOME])
-def test_in_place_writes_only_messages(files: dict[str, bytes], case: Case,
-                                       tmp_path: Path) -> None:
+def test_in_place_writes_only_messages(files: dict[str, bytes], case: Case, tmp_path: Path) -> None:
     """--in-place (the user asked to write into the workbook): the Messages area lists the
     problems and the status says so; every result sheet is left exactly as it was."""
     case, src = _bad(files, case, tmp_path)
     wb0 = load_workbook(src)
-    results_before = {s: [[c.value for c in r] for r in wb0[s].iter_rows()]
-                      for s in sc.RESULT_SHEETS if s in wb0.sheetnames}
+    results_before = {
+        s: [[c.value for c in r] for r in wb0[s].iter_rows()]
+        for s in sc.RESULT_SHEETS
+        if s in wb0.sheetnames
+    }
     outcome, saved = run_file(src, in_place=True)
     assert saved == src and not outcome.ok
     wb = load_workbook(src)
@@ -176,8 +226,10 @@ def test_in_place_writes_only_messages(files: dict[str, bytes], case: Case,
     status = msgs[sc.STATUS.local].value
     assert status.startswith("INPUT PROBLEMS")
     ref = sc.MESSAGES.ref
-    rows = [[msgs.cell(ref.row + i, ref.col + j).value for j in range(ref.n_cols)]
-            for i in range(ref.n_rows)]
+    rows = [
+        [msgs.cell(ref.row + i, ref.col + j).value for j in range(ref.n_cols)]
+        for i in range(ref.n_rows)
+    ]
     written = [(r[1], r[2], r[3]) for r in rows if r[0] == "ERROR"]
     for e in case.expected:
         assert _found(e, written), (e, written)
@@ -206,6 +258,7 @@ def test_earlier_results_survive_a_failed_run(tmp_path: Path) -> None:
 def test_internal_error_leaves_no_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """A solver failure during the run: no results file at all (results are saved through a
     temporary file only after every block is written)."""
+
     def boom(*args: Any, **kwargs: Any) -> Any:
         raise RuntimeError("solver exploded")
 
@@ -219,8 +272,9 @@ def test_internal_error_leaves_no_file(tmp_path: Path, monkeypatch: pytest.Monke
     assert src.read_bytes() == before
 
 
-def test_output_onto_the_input_is_refused(tmp_path: Path,
-                                          capsys: pytest.CaptureFixture[str]) -> None:
+def test_output_onto_the_input_is_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     src = build_example(EXAMPLES[0]).save(tmp_path / "w.xlsx")
     before = src.read_bytes()
     assert main(["run", str(src), "-o", str(src), "-q"]) == 2

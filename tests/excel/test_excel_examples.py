@@ -52,8 +52,9 @@ def runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Run]:
         assert case is not None
         direct = run_eurocode_check(case.check)
         wb = load_workbook(saved)
-        out[name] = Run(outcome, direct, wb, OpenpyxlPort(wb, saved.name),
-                        src.read_bytes() == before)
+        out[name] = Run(
+            outcome, direct, wb, OpenpyxlPort(wb, saved.name), src.read_bytes() == before
+        )
     return out
 
 
@@ -80,9 +81,20 @@ def test_summary_matches_the_solver(runs: dict[str, Run], name: str) -> None:
     table = rt.checks_table(run.direct)
     assert len(rows) == len(table) >= 4
     for got, want in zip(rows, table.to_dict("records"), strict=True):
-        expect = [want["check"], want["span"], want["value"], want["limit"], want["unit"],
-                  want["utilisation"], want["result"], "yes" if want["provisional"] else None,
-                  want["train"], want["speed_kmh"], want["position_m"], want["clause"]]
+        expect = [
+            want["check"],
+            want["span"],
+            want["value"],
+            want["limit"],
+            want["unit"],
+            want["utilisation"],
+            want["result"],
+            "yes" if want["provisional"] else None,
+            want["train"],
+            want["speed_kmh"],
+            want["position_m"],
+            want["clause"],
+        ]
         for g, w in zip(got[:12], expect, strict=True):
             assert _same(g, w), (name, got, expect)
     verdicts = {r[6] for r in rows}
@@ -117,7 +129,7 @@ def test_envelopes_match(runs: dict[str, Run], name: str) -> None:
     for i, train in enumerate(sw.train_names):
         assert names[3 * i] == train
         ks = np.flatnonzero(sw.computed[i])
-        col = [r[3 * i: 3 * i + 3] for r in data if r[3 * i] is not None]
+        col = [r[3 * i : 3 * i + 3] for r in data if r[3 * i] is not None]
         assert len(col) == ks.size
         acc = np.nanmax(sw.max_acceleration[i, ks], axis=1)
         dis = np.nanmax(sw.max_displacement[i, ks], axis=1) * 1e3

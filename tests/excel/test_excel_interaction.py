@@ -41,11 +41,11 @@ from ttbi_excel.excel.reader import read_inputs
 
 SMALL = {
     "in_method": sc.METHOD_BOTH,
-    "in_speed_step": 20.0,          # a coarse moving-force grid: the check takes a second
+    "in_speed_step": 20.0,  # a coarse moving-force grid: the check takes a second
     "in_realisations": 1,
     "in_int_speed_min": 300.0,
     "in_int_speed_max": 320.0,
-    "in_int_speed_step": 20.0,      # two interaction speeds
+    "in_int_speed_step": 20.0,  # two interaction speeds
 }
 TRAINS = {"in_trains": [["HSLM-A1"], ["HSLM-A3"]]}
 
@@ -67,11 +67,11 @@ def _cell(port: OpenpyxlPort, ref: sc.Ref) -> Any:
 @dataclass
 class Study:
     outcome: RunOutcome
-    port: OpenpyxlPort           # the results workbook, loaded back
+    port: OpenpyxlPort  # the results workbook, loaded back
     src: Path
     saved: Path
-    input_bytes: bool            # the input file is byte-identical after the run
-    conv: Conversion             # a fresh conversion of the input file
+    input_bytes: bool  # the input file is byte-identical after the run
+    conv: Conversion  # a fresh conversion of the input file
     direct: InteractionStudyResult  # run_interaction_study on it, first speed
     progress: list[tuple[int, int]]
 
@@ -84,16 +84,25 @@ def small(tmp_path_factory: pytest.TempPathFactory) -> Study:
     src = port.save(tmp / "both.xlsx")
     before = src.read_bytes()
     calls: list[tuple[int, int]] = []
-    outcome, saved = run_file(src, tmp / "both_results.xlsx",
-                              progress=lambda d, n: calls.append((d, n)))
+    outcome, saved = run_file(
+        src, tmp / "both_results.xlsx", progress=lambda d, n: calls.append((d, n))
+    )
     assert outcome.ok and saved is not None, outcome.messages
     conv = convert_inputs(read_inputs(OpenpyxlPort.open(src)))
     assert conv.case is not None
     train = critical_hslm_train(run_eurocode_check(conv.case.check))
     study = interaction_study(conv, train)
     direct = run_interaction_study(replace(study, speeds=study.speeds[:1]))
-    return Study(outcome, OpenpyxlPort.open(saved), src, saved, src.read_bytes() == before,
-                 conv, direct, calls)
+    return Study(
+        outcome,
+        OpenpyxlPort.open(saved),
+        src,
+        saved,
+        src.read_bytes() == before,
+        conv,
+        direct,
+        calls,
+    )
 
 
 # ----------------------------------------------------------------------------- inputs
@@ -145,12 +154,24 @@ def test_interaction_sheet_equals_the_solver_called_directly(small: Study) -> No
         for r in rows[:n]:
             v = r[0]
             b, p, s = (env[c].loc[v] for c in ("bridge", "plain track", "smooth"))
-            want = [b.delta_q_filtered, b.delta_q_unfiltered, 1e3 * b.contact_loss_duration,
-                    b.car_body_acceleration, b.deck_acceleration, 1e3 * b.deck_displacement,
-                    p.delta_q_filtered, p.delta_q_unfiltered, 1e3 * p.contact_loss_duration,
-                    p.car_body_acceleration,
-                    s.delta_q_filtered, s.delta_q_unfiltered, 1e3 * s.contact_loss_duration,
-                    s.car_body_acceleration, s.deck_acceleration, 1e3 * s.deck_displacement]
+            want = [
+                b.delta_q_filtered,
+                b.delta_q_unfiltered,
+                1e3 * b.contact_loss_duration,
+                b.car_body_acceleration,
+                b.deck_acceleration,
+                1e3 * b.deck_displacement,
+                p.delta_q_filtered,
+                p.delta_q_unfiltered,
+                1e3 * p.contact_loss_duration,
+                p.car_body_acceleration,
+                s.delta_q_filtered,
+                s.delta_q_unfiltered,
+                1e3 * s.contact_loss_duration,
+                s.car_body_acceleration,
+                s.deck_acceleration,
+                1e3 * s.deck_displacement,
+            ]
             got = [r[1], r[3], r[5], r[7], r[9], r[11], *r[12:22]]
             for g, w in zip(got, want, strict=True):
                 assert g == pytest.approx(float(w), rel=1e-12, abs=1e-15)
@@ -169,8 +190,13 @@ def test_interaction_sheet_limits_units_and_charts(small: Study) -> None:
     assert check is not None
     deck = next(c.limit for c in check.checks if c.key == "deck_acceleration")
     for r in rows:
-        assert (r[2], r[4], r[6], r[8], r[10]) == (0.6, 0.8, 15.0, COMFORT_LEVELS["very good"],
-                                                   deck)
+        assert (r[2], r[4], r[6], r[8], r[10]) == (
+            0.6,
+            0.8,
+            15.0,
+            COMFORT_LEVELS["very good"],
+            deck,
+        )
     ws = load_workbook(small.saved)[sc.SHEET_INTERACTION]
     block = sc.INTERACTION.ref
     specs = [c for c in sc.CHARTS if c.sheet == sc.SHEET_INTERACTION]
@@ -216,8 +242,9 @@ def test_summary_gains_the_interaction_checks(small: Study) -> None:
     main = [c for c in want if c.role != "comparison"]
     assert small.outcome.passed == (check.passed and all(c.passed for c in main))
     info = {r[0]: r[1] for r in _rows(small.port, sc.SUMMARY_INFO)}
-    assert info["Verdict (interaction)"].startswith("PASS" if all(c.passed for c in main)
-                                                    else "FAIL")
+    assert info["Verdict (interaction)"].startswith(
+        "PASS" if all(c.passed for c in main) else "FAIL"
+    )
     assert "6 passages" in info["Interaction"]
     assert str(_cell(small.port, sc.input_field("in_method").ref)) == sc.METHOD_BOTH
     verdict = "PASS" if small.outcome.passed else "FAIL"
@@ -235,8 +262,9 @@ def test_log_has_the_seeds_and_the_run_time(small: Study) -> None:
     assert log[("Seeds", "interaction profiles")] == 2017
     (seed,) = res.study.seeds["lower"]
     assert log[("Seeds", "lower profile 1")] == str(seed)
-    assert set(res.study.passages.loc[res.study.passages["case"] == "bridge", "seed"]) == \
-        {str(seed)}
+    assert set(res.study.passages.loc[res.study.passages["case"] == "bridge", "seed"]) == {
+        str(seed)
+    }
     assert log[("Run", "interaction run time")] == pytest.approx(res.study.elapsed, abs=1e-3)
     assert log[("Run", "interaction run time")] > 0
     assert log[("Run", "interaction passages")] == 6
@@ -300,8 +328,10 @@ def test_interaction_progress_is_labelled(small: Study, monkeypatch: pytest.Monk
     outcome = run_workbook(port, progress=lambda d, n: calls.append((d, n)))
     assert outcome.ok and len(seen) == 1
     name = res.study.study.vehicle().name.split()[0]
-    assert port.statuses == [f"ttbi: interaction {name} — passages 3 of 6 (50 %)",
-                             f"ttbi: interaction {name} — passages 6 of 6 (100 %)"]
+    assert port.statuses == [
+        f"ttbi: interaction {name} — passages 3 of 6 (50 %)",
+        f"ttbi: interaction {name} — passages 6 of 6 (100 %)",
+    ]
     assert calls[-2:] == [(3, 6), (6, 6)]
 
 
@@ -342,17 +372,20 @@ def test_limits_sheet_limits_are_used(small: Study, monkeypatch: pytest.MonkeyPa
     assert all((r[2], r[6], r[8]) == (0.1, 20.0, 0.5) for r in rows)
 
 
-def test_failed_study_writes_no_result_sheets(small: Study,
-                                              monkeypatch: pytest.MonkeyPatch) -> None:
+def test_failed_study_writes_no_result_sheets(
+    small: Study, monkeypatch: pytest.MonkeyPatch
+) -> None:
     """A study that fails: nothing of the run reaches the result sheets (they keep what
     they held), the status says FAILED, the error propagates."""
+
     def boom(*args: Any, **kwargs: Any) -> Any:
         raise RuntimeError("study exploded")
 
     monkeypatch.setattr("solver.design.service.run_interaction_study", boom)
     port = _small_port()
-    before = {s: [[c.value for c in row] for row in port.wb[s].iter_rows()]
-              for s in sc.RESULT_SHEETS}
+    before = {
+        s: [[c.value for c in row] for row in port.wb[s].iter_rows()] for s in sc.RESULT_SHEETS
+    }
     with pytest.raises(RuntimeError, match="study exploded"):
         run_workbook(port)
     for s in sc.RESULT_SHEETS:
@@ -362,35 +395,94 @@ def test_failed_study_writes_no_result_sheets(small: Study,
 
 # ----------------------------------------------------------------------------- bad inputs
 BAD = (
-    ("realisations 0", {"in_realisations": 0}, {}, _where("in_realisations"), "0",
-     "an integer >= 1"),
-    ("realisations text", {"in_realisations": "many"}, {}, _where("in_realisations"),
-     "'many'", "an integer >= 1"),
+    (
+        "realisations 0",
+        {"in_realisations": 0},
+        {},
+        _where("in_realisations"),
+        "0",
+        "an integer >= 1",
+    ),
+    (
+        "realisations text",
+        {"in_realisations": "many"},
+        {},
+        _where("in_realisations"),
+        "'many'",
+        "an integer >= 1",
+    ),
     ("seed negative", {"in_seed": -1}, {}, _where("in_seed"), "-1", "an integer >= 0"),
-    ("quality", {"in_track_quality": "medium"}, {}, _where("in_track_quality"), "'medium'",
-     "one of 'lower', 'higher'"),
-    ("speed step", {"in_int_speed_step": -5.0}, {}, _where("in_int_speed_step"), "-5",
-     "a number > 0"),
-    ("speed text", {"in_int_speed_min": "fast"}, {}, _where("in_int_speed_min"), "'fast'",
-     "a number > 0"),
-    ("speeds upside down", {"in_int_speed_min": 350.0, "in_int_speed_max": 300.0}, {},
-     f"{_where('in_int_speed_min')}:{sc.input_field('in_int_speed_max').ref.local}",
-     "(min = 350, max = 300)", "max >= min"),
-    ("no speed checked", {"in_int_speed_min": 400.0, "in_int_speed_max": 420.0}, {},
-     _where("in_int_speed_min"), "400", "<= 1.2 × line speed = 384.0 km/h"),
-    ("no HSLM-A train", {}, {"in_trains": [["mine"]], "in_user_trains": [["mine", None]],
-                             "in_user_axles": [["mine", 0.0, 170.0], ["mine", 3.0, 170.0]]},
-     str(sc.TRAINS.ref.column(0)), "'mine'", "at least one HSLM-A train"),
+    (
+        "quality",
+        {"in_track_quality": "medium"},
+        {},
+        _where("in_track_quality"),
+        "'medium'",
+        "one of 'lower', 'higher'",
+    ),
+    (
+        "speed step",
+        {"in_int_speed_step": -5.0},
+        {},
+        _where("in_int_speed_step"),
+        "-5",
+        "a number > 0",
+    ),
+    (
+        "speed text",
+        {"in_int_speed_min": "fast"},
+        {},
+        _where("in_int_speed_min"),
+        "'fast'",
+        "a number > 0",
+    ),
+    (
+        "speeds upside down",
+        {"in_int_speed_min": 350.0, "in_int_speed_max": 300.0},
+        {},
+        f"{_where('in_int_speed_min')}:{sc.input_field('in_int_speed_max').ref.local}",
+        "(min = 350, max = 300)",
+        "max >= min",
+    ),
+    (
+        "no speed checked",
+        {"in_int_speed_min": 400.0, "in_int_speed_max": 420.0},
+        {},
+        _where("in_int_speed_min"),
+        "400",
+        "<= 1.2 × line speed = 384.0 km/h",
+    ),
+    (
+        "no HSLM-A train",
+        {},
+        {
+            "in_trains": [["mine"]],
+            "in_user_trains": [["mine", None]],
+            "in_user_axles": [["mine", 0.0, 170.0], ["mine", 3.0, 170.0]],
+        },
+        str(sc.TRAINS.ref.column(0)),
+        "'mine'",
+        "at least one HSLM-A train",
+    ),
 )
 
 
-@pytest.mark.parametrize(("fields", "tables", "where", "value", "expected"),
-                         [b[1:] for b in BAD], ids=[b[0] for b in BAD])
+@pytest.mark.parametrize(
+    ("fields", "tables", "where", "value", "expected"),
+    [b[1:] for b in BAD],
+    ids=[b[0] for b in BAD],
+)
 def test_bad_interaction_inputs_name_their_cell(
-        fields: dict[str, Any], tables: dict[str, Any], where: str, value: str,
-        expected: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    fields: dict[str, Any],
+    tables: dict[str, Any],
+    where: str,
+    value: str,
+    expected: str,
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     """A bad interaction input: one problem at its Sheet!Cell with the value found and
     what is expected; nothing is solved, no result sheet written."""
+
     def never(*args: Any, **kwargs: Any) -> Any:
         raise AssertionError("solved despite input problems")
 
@@ -414,8 +506,9 @@ def test_interaction_inputs_are_checked_whatever_the_method() -> None:
     port = build_example(EXAMPLES[0])
     fill_inputs(port, {"in_int_speed_step": 0.0})
     outcome = run_workbook(port)
-    assert [m.where for m in outcome.messages if m.level == "ERROR"] == \
-        [_where("in_int_speed_step")]
+    assert [m.where for m in outcome.messages if m.level == "ERROR"] == [
+        _where("in_int_speed_step")
+    ]
 
 
 # ----------------------------------------------------------------------------- LibreOffice
@@ -434,13 +527,13 @@ def test_overall_verdict_leaves_the_comparison_out(small: Study, tmp_path: Path)
             if name is None:
                 continue
             hit = name == fail or (fail == "comparison" and sc.COMPARISON_MARK in name)
-            ws.cell(ref.row + i, ref.col + sc.CHECK_RESULT_COL).value = \
-                "FAIL" if hit else "PASS"
+            ws.cell(ref.row + i, ref.col + sc.CHECK_RESULT_COL).value = "FAIL" if hit else "PASS"
         p = tmp_path / f"{fail.split()[0]}.xlsx"
         wb.save(p)
         paths.append(p)
     out = report.convert(paths, "xlsx:Calc MS Excel 2007 XML", tmp_path / "recalc")
-    verdicts = [load_workbook(p, data_only=True)[sc.SHEET_SUMMARY][sc.OVERALL_FORMULA.local]
-                .value for p in out]
+    verdicts = [
+        load_workbook(p, data_only=True)[sc.SHEET_SUMMARY][sc.OVERALL_FORMULA.local].value
+        for p in out
+    ]
     assert verdicts == ["PASS", "FAIL"]
-

@@ -33,8 +33,10 @@ SOFFICE = report.find_soffice()
 
 pytestmark = [
     pytest.mark.libreoffice,
-    pytest.mark.skipif(SOFFICE is None and not REQUIRED,
-                       reason="LibreOffice (soffice) not installed; CI sets REQUIRE_LIBREOFFICE=1"),
+    pytest.mark.skipif(
+        SOFFICE is None and not REQUIRED,
+        reason="LibreOffice (soffice) not installed; CI sets REQUIRE_LIBREOFFICE=1",
+    ),
 ]
 
 L_SPAN, EI_GNM2, MASS_TPM = 20.0, 100.62, 36.6
@@ -43,7 +45,7 @@ ERRORS = ("#NAME?", "#REF!", "#VALUE!", "#DIV/0!", "#N/A", "#NUM!", "Err:")
 
 @dataclass
 class Oracle:
-    template: Workbook         # LibreOffice's recalculated copy, values only
+    template: Workbook  # LibreOffice's recalculated copy, values only
     template_formulas: Workbook
     results: Workbook
     results_formulas: Workbook
@@ -55,33 +57,47 @@ class Oracle:
 @pytest.fixture(scope="module")
 def oracle(tmp_path_factory: pytest.TempPathFactory) -> Oracle:
     if SOFFICE is None:
-        pytest.fail("REQUIRE_LIBREOFFICE=1 but LibreOffice (soffice) is not on PATH; "
-                    "install libreoffice-calc-nogui (.ci/run does)")
+        pytest.fail(
+            "REQUIRE_LIBREOFFICE=1 but LibreOffice (soffice) is not on PATH; "
+            "install libreoffice-calc-nogui (.ci/run does)"
+        )
     tmp = tmp_path_factory.mktemp("lo")
     # a results workbook: one direct span (so the f1 preview applies), two trains
     port = build_example(EXAMPLES[0])
     row: list[Any] = [None] * len(sc.SPANS.columns)
-    for key, v in (("length", L_SPAN), ("type", "direct"), ("EI", EI_GNM2),
-                   ("mass", MASS_TPM)):
+    for key, v in (("length", L_SPAN), ("type", "direct"), ("EI", EI_GNM2), ("mass", MASS_TPM)):
         row[sc.SPANS.index(key)] = v
-    fill_inputs(port, {"in_speed_step": 10.0},
-                {"in_spans": [row], "in_trains": [["HSLM-A1"], ["HSLM-A6"]]})
+    fill_inputs(
+        port, {"in_speed_step": 10.0}, {"in_spans": [row], "in_trains": [["HSLM-A1"], ["HSLM-A6"]]}
+    )
     src = port.save(tmp / "direct.xlsx")
     outcome, saved = run_file(src, tmp / "direct_results.xlsx")
     assert outcome.ok and saved is not None
     template = tmp / "ttbi_template.xlsx"
     shutil.copy(DEFAULT_PATH, template)
     profile = tmp / "profile"
-    recalc = report.convert([template, saved], "xlsx:Calc MS Excel 2007 XML", tmp / "recalc",
-                            profile)
-    return Oracle(load_workbook(recalc[0], data_only=True), load_workbook(template),
-                  load_workbook(recalc[1], data_only=True), load_workbook(saved), outcome,
-                  saved, profile)
+    recalc = report.convert(
+        [template, saved], "xlsx:Calc MS Excel 2007 XML", tmp / "recalc", profile
+    )
+    return Oracle(
+        load_workbook(recalc[0], data_only=True),
+        load_workbook(template),
+        load_workbook(recalc[1], data_only=True),
+        load_workbook(saved),
+        outcome,
+        saved,
+        profile,
+    )
 
 
 def _formula_cells(wb: Workbook) -> list[tuple[str, str]]:
-    return [(ws.title, c.coordinate) for ws in wb.worksheets for row in ws.iter_rows()
-            for c in row if c.data_type == "f"]
+    return [
+        (ws.title, c.coordinate)
+        for ws in wb.worksheets
+        for row in ws.iter_rows()
+        for c in row
+        if c.data_type == "f"
+    ]
 
 
 @pytest.mark.parametrize("which", ["template", "results"])
@@ -92,13 +108,19 @@ def test_every_formula_recalculates_without_error(oracle: Oracle, which: str) ->
     values = getattr(oracle, which)
     cells = _formula_cells(formulas)
     assert len(cells) > 20
-    bad = [(s, c, values[s][c].value) for s, c in cells
-           if isinstance(values[s][c].value, str) and values[s][c].value.startswith(ERRORS)]
+    bad = [
+        (s, c, values[s][c].value)
+        for s, c in cells
+        if isinstance(values[s][c].value, str) and values[s][c].value.startswith(ERRORS)
+    ]
     assert bad == []
     assert set(sc.defined_names()) <= set(values.defined_names)
     for name in sc.INPUT_SHEETS:
-        assert len(values[name].data_validations.dataValidation) >= \
-            len(formulas[name].data_validations.dataValidation) > 0
+        assert (
+            len(values[name].data_validations.dataValidation)
+            >= len(formulas[name].data_validations.dataValidation)
+            > 0
+        )
 
 
 def _at(wb: Workbook, name: str) -> Any:
@@ -152,8 +174,9 @@ def test_results_formulas_equal_what_python_wrote(oracle: Oracle) -> None:
 
 def _pages(pdf: Path) -> int:
     if shutil.which("pdfinfo"):
-        info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True,
-                              check=True).stdout
+        info = subprocess.run(
+            ["pdfinfo", str(pdf)], capture_output=True, text=True, check=True
+        ).stdout
         m = re.search(r"^Pages:\s+(\d+)", info, re.MULTILINE)
         assert m is not None
         return int(m.group(1))
@@ -164,14 +187,14 @@ def test_report_renders_to_pdf(oracle: Oracle, tmp_path: Path) -> None:
     """The Report sheet alone renders to a PDF of at least one page (two: the charts are
     split by the page break), headed by the project; the workbook is not changed."""
     before = oracle.results_path.read_bytes()
-    pdf = report.export_pdf(oracle.results_path, tmp_path / "report.pdf",
-                            profile=oracle.profile)
+    pdf = report.export_pdf(oracle.results_path, tmp_path / "report.pdf", profile=oracle.profile)
     assert pdf.read_bytes().startswith(b"%PDF")
     n = _pages(pdf)
     assert 1 <= n <= 3
     if shutil.which("pdftotext"):
-        text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True,
-                              check=True).stdout
+        text = subprocess.run(
+            ["pdftotext", str(pdf), "-"], capture_output=True, text=True, check=True
+        ).stdout
         assert "Dynamic design check" in text and "Slab bridge 20 m" in text
         assert "Summary" not in text.split("\n")[0]  # no other sheet printed first
     assert oracle.results_path.read_bytes() == before

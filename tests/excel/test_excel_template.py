@@ -48,9 +48,9 @@ def test_committed_template_is_current(committed: Workbook, fresh: Workbook) -> 
 def test_committed_examples_are_current(ex: Any, tmp_path: Path) -> None:
     """Each examples/*.xlsx equals a fresh build. Fix: ``python -m ttbi_excel.excel.examples``."""
     path = build_example(ex).save(tmp_path / ex.file)
-    assert fingerprint(load_workbook(EXAMPLES_DIR / ex.file)) == fingerprint(
-        load_workbook(path)
-    ), f"examples/{ex.file} is stale: run `python -m ttbi_excel.excel.examples`"
+    assert fingerprint(load_workbook(EXAMPLES_DIR / ex.file)) == fingerprint(load_workbook(path)), (
+        f"examples/{ex.file} is stale: run `python -m ttbi_excel.excel.examples`"
+    )
 
 
 def test_sheets_and_first_sheet_explains_the_workflow(fresh: Workbook) -> None:
@@ -92,8 +92,13 @@ def test_input_field(fresh: Workbook, f: sc.InputField) -> None:
     assert ws.cell(f.row, 5).value == f.default_text and f.default_text
     assert ws.cell(f.row, 6).value == f.description and f.description
     (dv,) = _validations(ws, f.ref.local)
-    kind = {"number": "decimal", "integer": "whole", "text": "textLength",
-            "choice": "list", "yesno": "list"}[f.kind]
+    kind = {
+        "number": "decimal",
+        "integer": "whole",
+        "text": "textLength",
+        "choice": "list",
+        "yesno": "list",
+    }[f.kind]
     assert dv.type == kind
     assert dv.showErrorMessage and dv.error and dv.prompt
     if f.kind in ("choice", "yesno"):
@@ -158,8 +163,9 @@ def test_result_blocks_and_formats(fresh: Workbook) -> None:
     for b in sc.RESULT_BLOCKS:
         ws = fresh[b.sheet]
         if b.header:
-            assert [ws.cell(b.row - 1, b.col + j).value for j in range(b.n_cols)] == \
-                list(b.headers), b.name
+            assert [ws.cell(b.row - 1, b.col + j).value for j in range(b.n_cols)] == list(
+                b.headers
+            ), b.name
         for j in range(b.n_cols):
             fmt = b.format_of(j)
             if fmt != "General":
@@ -205,8 +211,11 @@ def test_native_charts_with_limit_lines(fresh: Workbook) -> None:
 def test_pass_fail_colours(fresh: Workbook) -> None:
     """PASS green, FAIL red on the Summary results, the overall cell and the Report."""
     for sheet in (sc.SHEET_SUMMARY, sc.SHEET_REPORT):
-        rules = [(str(r.sqref), rule.formula[0], rule.dxf.fill.fgColor.rgb)
-                 for r in fresh[sheet].conditional_formatting for rule in r.rules]
+        rules = [
+            (str(r.sqref), rule.formula[0], rule.dxf.fill.fgColor.rgb)
+            for r in fresh[sheet].conditional_formatting
+            for rule in r.rules
+        ]
         assert any(f == '"PASS"' and fill.endswith("C6EFCE") for _, f, fill in rules)
         assert any(f == '"FAIL"' and fill.endswith("FFC7CE") for _, f, fill in rules)
     overall = fresh[sc.SHEET_SUMMARY][sc.OVERALL_FORMULA.local]
@@ -226,8 +235,14 @@ def test_report_page_setup(fresh: Workbook) -> None:
     assert ws.print_area == f"'Report'!$A$1:$L${sc.REPORT_NOTES.ref.last_row}"
     assert ws.oddHeader.left.text and ws.oddHeader.right.text == "&D"
     assert ws.oddFooter.right.text == "Page &P of &N"
-    for name in (sc.SHEET_MESSAGES, sc.SHEET_SUMMARY, sc.SHEET_ENVELOPES, sc.SHEET_MODES,
-                 sc.SHEET_INTERACTION, sc.SHEET_LOG):
+    for name in (
+        sc.SHEET_MESSAGES,
+        sc.SHEET_SUMMARY,
+        sc.SHEET_ENVELOPES,
+        sc.SHEET_MODES,
+        sc.SHEET_INTERACTION,
+        sc.SHEET_LOG,
+    ):
         assert fresh[name].print_area, name
 
 

@@ -56,8 +56,9 @@ def test_first_frequency_of_spans_equals_the_solver() -> None:
     assert chain == pytest.approx(udfs.ttbi_first_frequency(25.0, 80.0, 30.0), rel=1e-9)
 
 
-@pytest.mark.parametrize("material", ["steel", "composite", "prestressed", "reinforced",
-                                      "filler beam"])
+@pytest.mark.parametrize(
+    "material", ["steel", "composite", "prestressed", "reinforced", "filler beam"]
+)
 @pytest.mark.parametrize("L", [5.0, 15.0, 20.0, 40.0])
 def test_damping_table_6_6(material: str, L: float) -> None:
     assert udfs.ttbi_damping(material, L) == 100 * zeta_table_6_6(material, L)
@@ -81,20 +82,23 @@ def test_phi2_phi3(L: float) -> None:
     assert udfs.ttbi_phi3(L) == Phi3(L)
 
 
-@pytest.mark.parametrize(("L", "V", "n", "cont", "comfort"), [
-    (20.0, 200.0, 1, False, "very good"),
-    (20.0, 320.0, 1, False, "good"),
-    (25.0, 300.0, 3, True, "acceptable"),
-    (40.0, 160.0, 3, False, "very good"),
-])
+@pytest.mark.parametrize(
+    ("L", "V", "n", "cont", "comfort"),
+    [
+        (20.0, 200.0, 1, False, "very good"),
+        (20.0, 320.0, 1, False, "good"),
+        (25.0, 300.0, 3, True, "acceptable"),
+        (40.0, 160.0, 3, False, "very good"),
+    ],
+)
 def test_deflection_limit(L: float, V: float, n: int, cont: bool, comfort: str) -> None:
     from solver.eurocode.en1990_a2 import b_v
 
     want = delta_limit_comfort(L, V / 3.6, n, cont, b_v(comfort))
-    assert udfs.ttbi_deflection_limit(L, V, float(n), cont, comfort) == \
-        pytest.approx(1e3 * want.delta_max, rel=1e-12)
-    assert udfs.ttbi_deflection_limit_provisional(L, V, float(n), cont, comfort) is \
-        want.provisional
+    assert udfs.ttbi_deflection_limit(L, V, float(n), cont, comfort) == pytest.approx(
+        1e3 * want.delta_max, rel=1e-12
+    )
+    assert udfs.ttbi_deflection_limit_provisional(L, V, float(n), cont, comfort) is want.provisional
     assert udfs.ttbi_deflection_l600(L) == pytest.approx(1e3 * L / 600, rel=1e-12)
 
 
@@ -115,19 +119,22 @@ def test_frequency_limits(L: float) -> None:
     assert udfs.ttbi_n0_within(2 * n0_upper(L), L) is False
 
 
-@pytest.mark.parametrize(("call", "needle"), [
-    (lambda: udfs.ttbi_first_frequency(-20.0, 100.0, 36.0), "spans = -20.0: expected > 0"),
-    (lambda: udfs.ttbi_first_frequency(20.0, 100.0, 0.0), "mass = 0.0: expected > 0"),
-    (lambda: udfs.ttbi_first_frequency(20.0, "stiff", 36.0), "EI = 'stiff'"),
-    (lambda: udfs.ttbi_first_frequency([None, None], 100.0, 36.0), "all cells empty"),
-    (lambda: udfs.ttbi_damping("wood", 20.0), "material = 'wood'"),
-    (lambda: udfs.ttbi_damping("steel", None), "L = (empty cell)"),
-    (lambda: udfs.ttbi_deflection_limit(20.0, 320.0, 1.5), "whole number"),
-    (lambda: udfs.ttbi_deflection_limit(20.0, 320.0, 1, "maybe"), "TRUE/FALSE"),
-    (lambda: udfs.ttbi_deflection_limit(20.0, 500.0), "V = 500.0: expected <= 350 [km/h]"),
-    (lambda: udfs.ttbi_n0_lower(150.0), "4 <= L <= 100"),
-    (lambda: udfs.ttbi_resonance_speeds(5.0, 0.0), "D = 0.0"),
-])
+@pytest.mark.parametrize(
+    ("call", "needle"),
+    [
+        (lambda: udfs.ttbi_first_frequency(-20.0, 100.0, 36.0), "spans = -20.0: expected > 0"),
+        (lambda: udfs.ttbi_first_frequency(20.0, 100.0, 0.0), "mass = 0.0: expected > 0"),
+        (lambda: udfs.ttbi_first_frequency(20.0, "stiff", 36.0), "EI = 'stiff'"),
+        (lambda: udfs.ttbi_first_frequency([None, None], 100.0, 36.0), "all cells empty"),
+        (lambda: udfs.ttbi_damping("wood", 20.0), "material = 'wood'"),
+        (lambda: udfs.ttbi_damping("steel", None), "L = (empty cell)"),
+        (lambda: udfs.ttbi_deflection_limit(20.0, 320.0, 1.5), "whole number"),
+        (lambda: udfs.ttbi_deflection_limit(20.0, 320.0, 1, "maybe"), "TRUE/FALSE"),
+        (lambda: udfs.ttbi_deflection_limit(20.0, 500.0), "V = 500.0: expected <= 350 [km/h]"),
+        (lambda: udfs.ttbi_n0_lower(150.0), "4 <= L <= 100"),
+        (lambda: udfs.ttbi_resonance_speeds(5.0, 0.0), "D = 0.0"),
+    ],
+)
 def test_bad_arguments_give_text(call: object, needle: str) -> None:
     """A bad cell gives 'ttbi error: name = value: expected …', never an exception."""
     got = call()  # type: ignore[operator]

@@ -440,18 +440,14 @@ def test_hslm_element_damping_definition_unchanged() -> None:
 
 
 @pytest.mark.parametrize(("number", "zeta_p"), [(1, 0.30), (1, 0.45), (10, 0.45)])
-def test_hslm_modal_damping_definition_reaches_the_modal_ratios(
-    number: int, zeta_p: float
-) -> None:
+def test_hslm_modal_damping_definition_reaches_the_modal_ratios(number: int, zeta_p: float) -> None:
     """damping_definition = "modal" tunes cp, cs on the two-mass uniform-bounce model.
     Independent references, on the whole assembled train (clamped wheels): (1)
     scipy.linalg.eig of its state matrix — the 0.7 Hz mode has ζs = 0.15 and the in-phase
     bogie bounce mode ζp; (2) a free-decay simulation by the exact matrix exponential from
     a uniform body displacement, whose logarithmic decrement δ = 2π ζ / √(1 − ζ²) after the
     bogie mode has died out gives ζs."""
-    rules = dataclasses.replace(
-        HSLM_VEHICLE_RULES, damping_definition="modal", zeta_primary=zeta_p
-    )
+    rules = dataclasses.replace(HSLM_VEHICLE_RULES, damping_definition="modal", zeta_primary=zeta_p)
     props = hslm_vehicle_properties(number, rules=rules)
     c = props.central
     assert bounce_damping_ratios(c.mc, c.mb, c.kp, c.ks, c.cp, c.cs) == pytest.approx(

@@ -32,14 +32,14 @@ from solver.model.bridge import Bridge, BridgeMesh, Support, mesh_bridge
 from solver.model.trains import Train, hslm_a, hslm_a_all, user_train
 from solver.moving_force.direct import _load_history, direct_moving_force, modal_damping_matrix
 from solver.moving_force.modal import ModalBasis, compute_modes
-from solver.moving_force.static import influence_nodal, static_train_envelope
-from solver.moving_force.sweep import (
+from solver.moving_force.solver import (
     MovingForceSolver,
     SweepSettings,
     deck_points,
     hold_matrices,
     sweep,
 )
+from solver.moving_force.static import influence_nodal, static_train_envelope
 
 EI = 2.4317e10  # [N m²]
 MASS = 15000.0  # [kg/m]

@@ -1,4 +1,4 @@
-"""The workbook subcommands of ``ttbi`` (registered by :func:`register`).
+"""The workbook subcommands of ``ttbi`` (their parser is in :mod:`ttbi_excel.cli.main`).
 
 ::
 
@@ -151,7 +151,7 @@ def cmd_report(args: argparse.Namespace) -> int:
             name = str(tables["summary"].set_index("item")["value"].get("Project", src.stem))
             done.append(f"Markdown : {report.export_markdown(tables, args.md, name)}")
     if args.pdf is not None:
-        sheets = [s.strip() for s in args.sheets.split(",") if s.strip()]
+        sheets = [s.strip() for s in (args.sheets or sc.SHEET_REPORT).split(",") if s.strip()]
         pdf = Path(args.pdf) if args.pdf else src.with_suffix(".pdf")
         try:
             done.append(f"PDF      : {report.export_pdf(src, pdf, sheets)}")
@@ -204,66 +204,3 @@ def cmd_install(args: argparse.Namespace) -> int:
         "'ttbi' ribbon tab"
     )
     return EXIT_OK
-
-
-def register(sub: Any) -> None:
-    """Add ``template``, ``run``, ``report`` and ``excel`` to the ``ttbi`` subparsers."""
-    p = sub.add_parser("template", help="write a fresh ttbi workbook template (.xlsx)")
-    p.add_argument("out", help="file to write, e.g. my_bridge.xlsx")
-    p.add_argument("--force", action="store_true", help="overwrite an existing file")
-    p.set_defaults(func=cmd_template)
-
-    p = sub.add_parser("run", help="run a ttbi workbook headless (results in IN_results.xlsx)")
-    p.add_argument("workbook", help="the filled-in workbook (.xlsx or .xlsm)")
-    p.add_argument("-o", "--out", help="results workbook (default IN_results.xlsx)")
-    p.add_argument(
-        "--in-place",
-        action="store_true",
-        help="write the results (or the Messages) into the input workbook",
-    )
-    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
-    p.add_argument("--strict", action="store_true", help="exit with code 1 when a check fails")
-    p.set_defaults(func=cmd_run)
-
-    p = sub.add_parser("report", help="PDF (LibreOffice), CSV and Markdown of a results workbook")
-    p.add_argument("workbook", help="a results workbook written by ttbi run")
-    p.add_argument(
-        "--pdf",
-        nargs="?",
-        const="",
-        default=None,
-        metavar="PDF",
-        help="render the Report sheet to PDF (default name: WORKBOOK.pdf)",
-    )
-    p.add_argument(
-        "--sheets",
-        default=sc.SHEET_REPORT,
-        help=f"comma-separated sheets for the PDF (default {sc.SHEET_REPORT})",
-    )
-    p.add_argument("--csv", metavar="DIR", help="write the report tables as CSV files")
-    p.add_argument("--md", metavar="FILE", help="write the report tables as Markdown")
-    p.set_defaults(func=cmd_report)
-
-    p = sub.add_parser("excel", help="the Excel add-in: build-addin, install")
-    xsub = p.add_subparsers(dest="excel_command", required=True, metavar="ACTION")
-    q = xsub.add_parser(
-        "build-addin", help="build the ttbi ribbon add-in from the installed xlwings' ribbon add-in"
-    )
-    q.add_argument(
-        "out",
-        nargs="?",
-        default=None,
-        help="directory, or a path ending in ttbi_excel.excel.addin.xlam (default: here)",
-    )
-    q.add_argument(
-        "--interpreter",
-        metavar="PY",
-        help="Python for the button, written into "
-        "the add-in's configuration sheet (e.g. a venv's pythonw.exe)",
-    )
-    q.set_defaults(func=cmd_build_addin)
-    q = xsub.add_parser("install", help="build the add-in and install it into Excel (Windows only)")
-    q.add_argument(
-        "--interpreter", metavar="PY", help="Python for the button (default: this one, pythonw.exe)"
-    )
-    q.set_defaults(func=cmd_install)

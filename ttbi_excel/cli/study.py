@@ -30,7 +30,7 @@ from typing import Any
 import pandas as pd
 from tqdm import tqdm
 
-from solver.executors import EXECUTORS, make_executor
+from solver.executors import make_executor
 from solver.studies.parametric import StudyProgress, StudyResult, format_duration, run_study
 from ttbi_excel.io.errors import (
     EXIT_FAIL,
@@ -261,31 +261,3 @@ def cmd_study(args: argparse.Namespace) -> int:
     if args.strict and (len(failures) or eurocode_fail):
         return EXIT_FAIL
     return EXIT_OK
-
-
-def register(sub: Any) -> None:
-    """Add ``study`` to the ``ttbi`` subparsers."""
-    p = sub.add_parser("study", help="run a parametric study file over many bridges (resumes)")
-    p.add_argument(
-        "study", help="study file (TOML, docs/studies.md) or workbook with a Study sheet (.xlsx)"
-    )
-    p.add_argument(
-        "--executor", choices=EXECUTORS, help="where cases run (default: [run] or local)"
-    )
-    p.add_argument("--workers", type=int, help="local processes (0 = all cores)")
-    p.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://host:8786")
-    p.add_argument("--results", help="results table (default STUDY.results.sqlite)")
-    p.add_argument("--retry-failed", action="store_true", help="run failed cases again")
-    p.add_argument("-o", "--out", help="folder for the CSV tables (default STUDY_results/)")
-    p.add_argument(
-        "--xlsx",
-        help="results workbook with charts (default for a workbook: WORKBOOK_study_results.xlsx)",
-    )
-    p.add_argument("--json", action="store_true", help="print machine-readable results")
-    p.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
-    p.add_argument(
-        "--strict",
-        action="store_true",
-        help="exit with code 1 when a case failed or a bridge fails its checks",
-    )
-    p.set_defaults(func=cmd_study)

@@ -66,8 +66,13 @@ class Ref:
 
     def sub(self, i: int, j: int, n_rows: int, n_cols: int) -> Ref:
         """The sub-range at 0-based offset (i, j) of the given size."""
-        return Ref(self.sheet, self.row + i, self.col + j, self.row + i + n_rows - 1,
-                   self.col + j + n_cols - 1)
+        return Ref(
+            self.sheet,
+            self.row + i,
+            self.col + j,
+            self.row + i + n_rows - 1,
+            self.col + j + n_cols - 1,
+        )
 
     def __str__(self) -> str:
         return f"{self.sheet}!{self.local}"

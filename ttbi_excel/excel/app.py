@@ -40,7 +40,7 @@ from solver.design.rules import hslm_a_number
 from solver.design.service import run_design
 from solver.interaction.study import InteractionStudy
 from solver.moving_force.check import EurocodeCheckResult
-from solver.moving_force.sweep import ProgressCallback
+from solver.moving_force.solver import ProgressCallback
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel import writer as wr
 from ttbi_excel.excel.convert import Conversion, Message, convert_inputs
@@ -105,8 +105,9 @@ class RunOutcome:
             raise InputError(source, self.problems)
 
 
-def run_passed(conv: Conversion, result: EurocodeCheckResult,
-               interaction: wr.InteractionRun | None) -> bool:
+def run_passed(
+    conv: Conversion, result: EurocodeCheckResult, interaction: wr.InteractionRun | None
+) -> bool:
     """The verdict Analysis ▸ Method asks for: the moving-force checks, the interaction
     checks (comparisons aside; False when a requested study has no result), or both."""
     ok_inter = interaction is not None and interaction.passed
@@ -136,8 +137,9 @@ def _output_names() -> tuple[dict[str, sc.Ref], dict[str, str]]:
     return wanted, what
 
 
-def _write_messages(port: WorkbookPort, messages: list[Message], status: str,
-                    available: set[str]) -> None:
+def _write_messages(
+    port: WorkbookPort, messages: list[Message], status: str, available: set[str]
+) -> None:
     rows = wr.message_rows(messages)
     cap = sc.MESSAGES.n_rows
     if len(rows) > cap:
@@ -148,8 +150,9 @@ def _write_messages(port: WorkbookPort, messages: list[Message], status: str,
     wr.write_blocks(port, blocks, cells)
 
 
-def _labelled(progress: ProgressCallback | None, port: WorkbookPort,
-              label: str) -> ProgressCallback | None:
+def _labelled(
+    progress: ProgressCallback | None, port: WorkbookPort, label: str
+) -> ProgressCallback | None:
     """The progress callback of one stage of the run, labelled.
 
     ``progress`` is called as it is; a port with a status bar (a ``status(text)`` method:
@@ -168,8 +171,12 @@ def _labelled(progress: ProgressCallback | None, port: WorkbookPort,
     return report
 
 
-def _status_text(conv: Conversion, result: EurocodeCheckResult,
-                 interaction: wr.InteractionRun | None, passed: bool) -> str:
+def _status_text(
+    conv: Conversion,
+    result: EurocodeCheckResult,
+    interaction: wr.InteractionRun | None,
+    passed: bool,
+) -> str:
     """``OK — PASS`` / ``OK — FAIL (what fails)`` of a completed run."""
     fails = []
     n_mf = sum(not c.passed for c in result.checks)
@@ -222,8 +229,7 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
         )
         msgs = [*errors, *others]
         _write_messages(port, msgs, status, available)
-        return RunOutcome("input_error", tuple(msgs), conv, None,
-                          time.perf_counter() - t0, status)
+        return RunOutcome("input_error", tuple(msgs), conv, None, time.perf_counter() - t0, status)
     case = conv.case
     assert case is not None
     messages = list(conv.messages)
@@ -237,26 +243,44 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
             return _labelled(progress, port, f"interaction HSLM-A{train}")
 
         def log_study(study: InteractionStudy) -> InteractionStudy:
-            log.info("interaction study: HSLM-A%s, %d speeds, %d realisations", study.train,
-                     len(study.speeds), study.n_realisations)
+            log.info(
+                "interaction study: HSLM-A%s, %d speeds, %d realisations",
+                study.train,
+                len(study.speeds),
+                study.n_realisations,
+            )
             return study
 
-        design = run_design(design_case, progress=progress,
-                            interaction_progress=interaction_progress, prepare=log_study)
+        design = run_design(
+            design_case,
+            progress=progress,
+            interaction_progress=interaction_progress,
+            prepare=log_study,
+        )
         result = design.check
         messages += [Message("WARNING", "", "", w) for w in result.warnings]
         if design.interaction is not None:
             name = f"HSLM-A{design.train}"
-            acc = max(float(np.nanmax(result.sweep.max_acceleration[i]))
-                      for i, t in enumerate(result.sweep.train_names)
-                      if hslm_a_number(str(t)) == design.train)
-            messages.append(Message(
-                "NOTE", "", "", f"interaction train {name}: the critical HSLM-A train of the "
-                f"moving-force check (the train of its deciding limit; its largest deck "
-                f"acceleration {acc:.3f} m/s²)"))
+            acc = max(
+                float(np.nanmax(result.sweep.max_acceleration[i]))
+                for i, t in enumerate(result.sweep.train_names)
+                if hslm_a_number(str(t)) == design.train
+            )
+            messages.append(
+                Message(
+                    "NOTE",
+                    "",
+                    "",
+                    f"interaction train {name}: the critical HSLM-A train of the "
+                    f"moving-force check (the train of its deciding limit; its largest deck "
+                    f"acceleration {acc:.3f} m/s²)",
+                )
+            )
             interaction = wr.InteractionRun(design.interaction, design.interaction_checks)
-            messages += [Message("WARNING", sc.SHEET_INTERACTION, "", w)
-                         for w in wr.interaction_warnings(interaction)]
+            messages += [
+                Message("WARNING", sc.SHEET_INTERACTION, "", w)
+                for w in wr.interaction_warnings(interaction)
+            ]
         info = wr.RunInfo(started, time.perf_counter() - t0, port.label, versions())
         env_warnings = wr.envelope_rows(result)[2]
         messages += [Message("WARNING", str(sc.ENVELOPE.ref.sheet), "", w) for w in env_warnings]
@@ -268,8 +292,11 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
         raise
     cut = wr.write_blocks(port, blocks, cells)
     for name in cut:
-        messages.append(Message("WARNING", name, "", "the block is full: further rows are not "
-                                "shown in the workbook"))
+        messages.append(
+            Message(
+                "WARNING", name, "", "the block is full: further rows are not shown in the workbook"
+            )
+        )
     port.set_page_header(
         sc.SHEET_REPORT,
         wr.header_text(f"ttbi — {case.name}"),
@@ -282,8 +309,9 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
         + f"; run {info.stamp}, {info.run_time:.1f} s; results on the Summary sheet"
     )
     _write_messages(port, messages, status, available)
-    return RunOutcome("ok", tuple(messages), conv, result, time.perf_counter() - t0, status,
-                      interaction)
+    return RunOutcome(
+        "ok", tuple(messages), conv, result, time.perf_counter() - t0, status, interaction
+    )
 
 
 def results_path(src: str | Path) -> Path:

@@ -94,8 +94,7 @@ def convert(
             *(str(f) for f in files),
         ]
         try:
-            proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
-                                  check=False)
+            proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, check=False)
         except subprocess.TimeoutExpired as exc:
             raise LibreOfficeError(f"LibreOffice timed out after {timeout:g} s") from exc
     out = [outdir / f"{Path(f).stem}.{ext}" for f in files]
@@ -215,9 +214,14 @@ def report_tables(port: WorkbookPort) -> dict[str, pd.DataFrame]:
         for r in data:
             if r[i] is None:
                 continue
-            recs.append({"train": train, "speed_kmh": r[i],
-                         "max_deck_acceleration_ms2": r[i + 1],
-                         "max_deck_displacement_mm": r[i + 2]})
+            recs.append(
+                {
+                    "train": train,
+                    "speed_kmh": r[i],
+                    "max_deck_acceleration_ms2": r[i + 1],
+                    "max_deck_displacement_mm": r[i + 2],
+                }
+            )
     tables["envelope"] = pd.DataFrame(recs)
     inter = _block_frame(port, sc.INTERACTION)
     if not inter.empty:  # the interaction analysis ran
@@ -237,8 +241,9 @@ def markdown_table(df: pd.DataFrame) -> str:
     """A GitHub-flavoured Markdown table of a DataFrame."""
     head = "| " + " | ".join(str(c) for c in df.columns) + " |"
     sep = "|" + "|".join(" --- " for _ in df.columns) + "|"
-    body = ["| " + " | ".join(_md_cell(v) for v in row) + " |"
-            for row in df.itertuples(index=False)]
+    body = [
+        "| " + " | ".join(_md_cell(v) for v in row) + " |" for row in df.itertuples(index=False)
+    ]
     return "\n".join([head, sep, *body])
 
 
@@ -252,8 +257,9 @@ MARKDOWN_SECTIONS = (
 )
 
 
-def export_markdown(tables: dict[str, pd.DataFrame], path: str | Path,
-                    title: str = "ttbi design check") -> Path:
+def export_markdown(
+    tables: dict[str, pd.DataFrame], path: str | Path, title: str = "ttbi design check"
+) -> Path:
     """Write the report tables (without the long envelopes) as one Markdown file."""
     parts = [f"# {title}", ""]
     for key, heading in MARKDOWN_SECTIONS:

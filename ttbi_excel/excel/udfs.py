@@ -143,15 +143,21 @@ def _numbers(name: str, v: Any, unit: str) -> list[float]:
 @xw.arg("spans", ndim=1, doc="span lengths [m]: a cell or a row/column of cells")
 @xw.arg("EI", doc="bending stiffness [GN·m²], every span")
 @xw.arg("mass", doc="mass per length [t/m], track included, every span")
-@xw.arg("continuous", doc="TRUE: continuous over inner supports (default); FALSE: simply "
-        "supported spans")
+@xw.arg(
+    "continuous",
+    doc="TRUE: continuous over inner supports (default); FALSE: simply supported spans",
+)
 @_cell_errors
 def ttbi_first_frequency(spans: Any, EI: Any, mass: Any, continuous: Any = True) -> Any:
     """First natural frequency [Hz] of a uniform bridge (finite-element eigen-analysis)."""
     lengths = _numbers("spans", spans, "m")
-    bridge = Bridge.uniform(lengths, EI=_positive("EI", EI, "GN·m²") * 1e9,
-                            mass=_positive("mass", mass, "t/m") * 1e3, damping=0.0,
-                            continuous=_flag("continuous", continuous))
+    bridge = Bridge.uniform(
+        lengths,
+        EI=_positive("EI", EI, "GN·m²") * 1e9,
+        mass=_positive("mass", mass, "t/m") * 1e3,
+        damping=0.0,
+        continuous=_flag("continuous", continuous),
+    )
     return float(compute_modes(bridge, n_modes=1).frequencies[0])
 
 
@@ -196,11 +202,13 @@ def _comfort(L: Any, V: Any, n_spans: Any, continuous: Any, comfort: Any) -> Any
     v = _positive("V", V, "km/h")
     top = ms_to_kmh(float(np.max(FIGURE_A2_3_DEFAULT.speeds)))
     if v > top * (1 + 1e-12):
-        raise ValueError(f"V = {V!r}: expected <= {top:g} [km/h], the highest Figure A2.3 "
-                         "curve")
+        raise ValueError(f"V = {V!r}: expected <= {top:g} [km/h], the highest Figure A2.3 curve")
     return delta_limit_comfort(
-        _number("L", L, "m"), kmh_to_ms(v),
-        _integer("n_spans", n_spans), _flag("continuous", continuous), b_v(comfort),
+        _number("L", L, "m"),
+        kmh_to_ms(v),
+        _integer("n_spans", n_spans),
+        _flag("continuous", continuous),
+        b_v(comfort),
     )
 
 
@@ -211,8 +219,9 @@ def _comfort(L: Any, V: Any, n_spans: Any, continuous: Any, comfort: Any) -> Any
 @xw.arg("continuous", doc="TRUE for a continuous deck (default FALSE)")
 @xw.arg("comfort", doc="very good (default), good or acceptable")
 @_cell_errors
-def ttbi_deflection_limit(L: Any, V: Any, n_spans: Any = 1, continuous: Any = False,
-                          comfort: Any = "very good") -> Any:
+def ttbi_deflection_limit(
+    L: Any, V: Any, n_spans: Any = 1, continuous: Any = False, comfort: Any = "very good"
+) -> Any:
     """Deflection limit for passenger comfort δ [mm] (EN 1990 A2.4.4.3.2, Figure A2.3).
 
     With ttbi's default Figure A2.3 curves; above 220 km/h they are provisional
@@ -228,9 +237,9 @@ def ttbi_deflection_limit(L: Any, V: Any, n_spans: Any = 1, continuous: Any = Fa
 @xw.arg("continuous", doc="TRUE for a continuous deck (default FALSE)")
 @xw.arg("comfort", doc="very good (default), good or acceptable")
 @_cell_errors
-def ttbi_deflection_limit_provisional(L: Any, V: Any, n_spans: Any = 1,
-                                      continuous: Any = False,
-                                      comfort: Any = "very good") -> Any:
+def ttbi_deflection_limit_provisional(
+    L: Any, V: Any, n_spans: Any = 1, continuous: Any = False, comfort: Any = "very good"
+) -> Any:
     """TRUE when TTBI_DEFLECTION_LIMIT uses a provisional Figure A2.3 curve."""
     return bool(_comfort(L, V, n_spans, continuous, comfort).provisional)
 

@@ -13,7 +13,7 @@ from typing import Any
 
 from solver.eurocode.en1990_a2 import COMFORT_LEVELS
 from solver.moving_force.check import EurocodeCheckInput
-from solver.moving_force.sweep import SweepSettings
+from solver.moving_force.solver import SweepSettings
 from solver.units import kmh_to_ms
 from ttbi_excel.io.casefile.bridge import _BridgeReader
 from ttbi_excel.io.casefile.case import Case
