@@ -56,6 +56,92 @@ def _refined(best: float, prev: float, nxt: float, bt: int, bound: float) -> flo
     return best + min(corr, bound * best)
 
 
+@numba.njit(cache=True, inline="always")
+def _free_vibration_done(
+    q: FloatArray,
+    qd: FloatArray,
+    sigma: FloatArray,
+    omega: FloatArray,
+    omega_d: FloatArray,
+    amp: FloatArray,
+    phi_x: FloatArray,
+    bu: FloatArray,
+    ba: FloatArray,
+    tu: IntArray,
+    ta: IntArray,
+    t: int,
+) -> bool:
+    """True once no mode's decaying amplitude can raise a maximum at any output point.
+
+    ``amp`` is work space (each mode's amplitude); ``bu``/``ba`` are the maxima of the deck
+    displacement [m] and acceleration [m/s²] so far, ``tu``/``ta`` the steps they were met.
+    """
+    n_modes = q.shape[0]
+    for j in range(n_modes):
+        amp[j] = math.sqrt(q[j] ** 2 + ((qd[j] + sigma[j] * q[j]) / omega_d[j]) ** 2)
+    for p in range(phi_x.shape[0]):
+        if tu[p] == t or ta[p] == t:
+            return False
+        bound_u = 0.0
+        bound_a = 0.0
+        for j in range(n_modes):
+            bound_u += abs(phi_x[p, j]) * amp[j]
+            bound_a += abs(phi_x[p, j]) * omega[j] * omega[j] * amp[j]
+        if bound_u > bu[p] or bound_a > ba[p]:
+            return False
+    return True
+
+
+@numba.njit(cache=True, inline="always")
+def _advance(
+    q: FloatArray,
+    qd: FloatArray,
+    F: FloatArray,
+    S: FloatArray,
+    Phi: FloatArray,
+    W: FloatArray,
+    i: int,
+    k: int,
+    t: int,
+) -> None:
+    """One exact step of every mode of train ``i`` at speed ``k`` (load cubic in time), in place."""
+    n_steps = F.shape[1]
+    for j in range(q.shape[0]):
+        if t + 1 < n_steps:
+            f0 = F[i, t, j]
+            s0 = S[i, t, j]
+            f1 = F[i, t + 1, j]
+            s1 = S[i, t + 1, j]
+        elif t < n_steps:
+            f0 = F[i, t, j]
+            s0 = S[i, t, j]
+            f1 = 0.0
+            s1 = 0.0
+        else:
+            f0 = 0.0
+            s0 = 0.0
+            f1 = 0.0
+            s1 = 0.0
+        q0 = q[j]
+        v0 = qd[j]
+        q[j] = (
+            Phi[k, j, 0, 0] * q0
+            + Phi[k, j, 0, 1] * v0
+            + W[k, j, 0, 0] * f0
+            + W[k, j, 1, 0] * s0
+            + W[k, j, 2, 0] * f1
+            + W[k, j, 3, 0] * s1
+        )
+        qd[j] = (
+            Phi[k, j, 1, 0] * q0
+            + Phi[k, j, 1, 1] * v0
+            + W[k, j, 0, 1] * f0
+            + W[k, j, 1, 1] * s0
+            + W[k, j, 2, 1] * f1
+            + W[k, j, 3, 1] * s1
+        )
+
+
 @numba.njit(cache=True, parallel=True)
 def envelope_band(
     F: FloatArray,
@@ -139,59 +225,11 @@ def envelope_band(
                 _track(abs(a), t, ba, pa, na, la, ta, p)
             if t >= n_cap[k]:
                 break
-            if t >= n_on:
-                # free vibration: stop once no mode's decaying amplitude can raise a maximum
-                for j in range(n_modes):
-                    amp[j] = math.sqrt(q[j] ** 2 + ((qd[j] + sigma[j] * q[j]) / omega_d[j]) ** 2)
-                done = True
-                for p in range(n_p):
-                    if tu[p] == t or ta[p] == t:
-                        done = False
-                        break
-                    bound_u = 0.0
-                    bound_a = 0.0
-                    for j in range(n_modes):
-                        bound_u += abs(phi_x[p, j]) * amp[j]
-                        bound_a += abs(phi_x[p, j]) * omega[j] * omega[j] * amp[j]
-                    if bound_u > bu[p] or bound_a > ba[p]:
-                        done = False
-                        break
-                if done:
-                    break
-            for j in range(n_modes):
-                if t + 1 < n_steps:
-                    f0 = F[i, t, j]
-                    s0 = S[i, t, j]
-                    f1 = F[i, t + 1, j]
-                    s1 = S[i, t + 1, j]
-                elif t < n_steps:
-                    f0 = F[i, t, j]
-                    s0 = S[i, t, j]
-                    f1 = 0.0
-                    s1 = 0.0
-                else:
-                    f0 = 0.0
-                    s0 = 0.0
-                    f1 = 0.0
-                    s1 = 0.0
-                q0 = q[j]
-                v0 = qd[j]
-                q[j] = (
-                    Phi[k, j, 0, 0] * q0
-                    + Phi[k, j, 0, 1] * v0
-                    + W[k, j, 0, 0] * f0
-                    + W[k, j, 1, 0] * s0
-                    + W[k, j, 2, 0] * f1
-                    + W[k, j, 3, 0] * s1
-                )
-                qd[j] = (
-                    Phi[k, j, 1, 0] * q0
-                    + Phi[k, j, 1, 1] * v0
-                    + W[k, j, 0, 1] * f0
-                    + W[k, j, 1, 1] * s0
-                    + W[k, j, 2, 1] * f1
-                    + W[k, j, 3, 1] * s1
-                )
+            if t >= n_on and _free_vibration_done(
+                q, qd, sigma, omega, omega_d, amp, phi_x, bu, ba, tu, ta, t
+            ):
+                break  # free vibration: no mode's decaying amplitude can raise a maximum
+            _advance(q, qd, F, S, Phi, W, i, k, t)
             t += 1
         for p in range(n_p):
             if refine:
