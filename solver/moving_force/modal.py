@@ -18,6 +18,7 @@ import scipy.sparse.linalg as spla
 from numpy.typing import ArrayLike, NDArray
 
 from solver._threads import single_threaded_blas
+from solver.limits import WorkLimitError
 from solver.model.bridge import Bridge, BridgeMesh, mesh_bridge
 
 __all__ = [
@@ -167,6 +168,11 @@ def compute_modes(
         k = min(max(6, 3), n_free)
         w2, vecs = _eigen(mesh, k)
         freqs = np.sqrt(np.abs(w2)) / (2 * np.pi)
+        if freqs.size == 0 or not np.all(np.isfinite(freqs)):
+            raise WorkLimitError(
+                "the eigen-analysis found no finite natural frequency: check the units of EI "
+                "[N m²] and mass [kg/m] (their ratio sets the frequencies)"
+            )
         cutoff = default_cutoff_frequency(freqs) if f_max is None else float(f_max)
         if not (cutoff > 0):
             raise ValueError(f"f_max = {f_max!r}: expected a positive frequency [Hz]")

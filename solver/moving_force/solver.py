@@ -31,6 +31,7 @@ import scipy.signal as sig
 import scipy.sparse.linalg as spla
 from numpy.typing import ArrayLike, NDArray
 
+from solver.limits import MAX_LOAD_STEPS, MAX_TABLE_ENTRIES, WorkLimitError
 from solver.model.bridge import Bridge
 from solver.model.trains import Train
 from solver.moving_force._kernel import envelope_band
@@ -365,11 +366,26 @@ class MovingForceSolver:
             modal = basis.nodal_shapes @ (self._phi_x / self._omega**2).T
             self._residual = G - modal  # (n_dof, n_points)
 
+    def _check_work(self, n_steps: int, n_entries: int, dx: float) -> None:
+        """Refuse a speed band whose passages or load tables exceed :mod:`solver.limits`."""
+        if n_steps <= MAX_LOAD_STEPS and n_entries <= MAX_TABLE_ENTRIES:
+            return
+        f_top = float(self.basis.frequencies.max())
+        raise WorkLimitError(
+            f"a passage would take {n_steps} load steps of {dx:.3g} m ({n_entries:.3g} table "
+            f"entries; limits {MAX_LOAD_STEPS} steps, {MAX_TABLE_ENTRIES:.3g} entries): the "
+            f"highest mode, {f_top:.4g} Hz, sampled {self.settings.samples_per_period:g} times "
+            f"per period, on {self.basis.bridge.length:g} m of bridge. Check the units of EI "
+            "[N m²], mass [kg/m] and the spans [m], or lower f_max / n_modes"
+        )
+
     def _tables(self, trains: Sequence[Train], dx: float) -> _Tables:
         L = self.basis.bridge.length
         n_on = max(front_positions_count(t, L, dx) for t in trains)
         shapes = self.basis.nodal_shapes
         n_modes = shapes.shape[1]
+        n_fields = n_modes + (0 if self._residual is None else self._residual.shape[1])
+        self._check_work(n_on, len(trains) * (n_fields + n_modes) * n_on, dx)
         nodal = shapes if self._residual is None else np.hstack((shapes, self._residual))
         table = np.empty((len(trains), nodal.shape[1], n_on))
         S = np.empty((len(trains), n_modes, n_on))

@@ -67,12 +67,12 @@ CASES = (
     Case(
         "text span length",
         _tables(in_spans=[_span(length="twenty", type="slab", height=1.6, tracks=2)]),
-        ((SPAN1, "'twenty'", "a number > 0 [m]"),),
+        ((SPAN1, "'twenty'", "a number > 0.5 and <= 1000 [m]"),),
     ),
     Case(
         "negative span",
         _tables(in_spans=[_span(length=-20.0, type="slab", height=1.6, tracks=2)]),
-        ((SPAN1, "-20", "a number > 0 [m]"),),
+        ((SPAN1, "-20", "a number > 0.5 and <= 1000 [m]"),),
     ),
     Case(
         "empty spans table",

@@ -61,8 +61,8 @@ def _describe(case: Case, basis: ModalBasis, stream: TextIO) -> None:
 
 
 def cmd_modes(args: argparse.Namespace) -> int:
-    """``ttbi modes``: frequencies and shapes of the bridge of a case."""
-    case = load_case(args.case)
+    """``ttbi modes``: frequencies and shapes of the bridge of a case (no speeds needed)."""
+    case = load_case(args.case, for_modes=True)
     inp = case.check
     basis = compute_modes(inp.bridge, f_max=inp.f_max, n_modes=inp.n_modes)
     modes = rt.modes_table(basis)

@@ -27,6 +27,7 @@ from collections.abc import Sequence
 from importlib.metadata import PackageNotFoundError, version
 
 from solver.executors import EXECUTORS
+from solver.limits import WorkLimitError
 from ttbi_excel.io.errors import EXIT_INPUT, EXIT_INTERNAL, InputError
 
 
@@ -184,6 +185,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args.func(args))
     except InputError as exc:
         print(exc.message(), file=sys.stderr)
+        return EXIT_INPUT
+    except WorkLimitError as exc:
+        source = getattr(args, "case", None) or getattr(args, "workbook", None) or "ttbi"
+        print(f"{source}: the analysis is too large to run: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

@@ -14,6 +14,7 @@ from typing import Any
 
 from solver.design.rules import CONCRETE_PRESTRESSED_FROM, damping_material
 from solver.eurocode.en1991_2 import TABLE_6_6, delta_zeta, zeta_table_6_6
+from solver.limits import MAX_ELEMENTS, MAX_SPANS
 from solver.model.bridge import Bridge, Segment, Span, Support
 from solver.model.sections import (
     BALLASTED_TRACK_MASS_PER_TRACK,
@@ -62,6 +63,17 @@ _SECTION_FIELDS: dict[str, set[str]] = {
 
 _SECTION_COMMON = {"type", "tracks", "track_mass"}
 """The keys every section may hold (besides those of its type, :data:`_SECTION_FIELDS`)."""
+
+
+SPAN_RANGE_M = (0.5, 1000.0)
+"""Span lengths a case may give [m]: ``(lo, hi]``."""
+EI_RANGE = (1e3, 1e16)
+"""Bending stiffness a case may give [N m²]: ``(lo, hi]``."""
+MASS_RANGE = (1.0, 1e7)
+"""Mass per length a case may give [kg/m]: ``(lo, hi]``."""
+_SPAN_HINT = "spans are in m"
+_EI_HINT = "EI is in N m²: 1 kN m² = 1e3 N m², 1 MN m² = 1e6 N m²"
+_MASS_HINT = "mass is in kg/m: 1 t/m = 1000 kg/m"
 
 
 class _BridgeReader(_KeyReader):
@@ -146,7 +158,13 @@ class _BridgeReader(_KeyReader):
         if not isinstance(spans_v, list) or not spans_v:
             self.p.add("[bridge] spans", spans_v, "a list of one or more span lengths [m]")
             return None
-        spans = [self.number(f"[bridge] spans[{i}]", v, "m") for i, v in enumerate(spans_v)]
+        if len(spans_v) > MAX_SPANS:
+            self.p.add("[bridge] spans", f"({len(spans_v)} spans)", f"at most {MAX_SPANS} spans")
+            return None
+        spans = [
+            self.number(f"[bridge] spans[{i}]", v, "m", *SPAN_RANGE_M, hint=_SPAN_HINT)
+            for i, v in enumerate(spans_v)
+        ]
         if any(s is None for s in spans):
             return None
         L = [float(s) for s in spans if s is not None]
@@ -174,8 +192,10 @@ class _BridgeReader(_KeyReader):
                 self.section_notes.append(f"span {i + 1}: {got[2]}")
                 kinds.append(got[3])
         else:
-            EI = self.per_span("[bridge] EI", b.get("EI"), n, "N m²")
-            mass = self.per_span("[bridge] mass", b.get("mass"), n, "kg/m")
+            EI = self.per_span("[bridge] EI", b.get("EI"), n, "N m²", *EI_RANGE, hint=_EI_HINT)
+            mass = self.per_span(
+                "[bridge] mass", b.get("mass"), n, "kg/m", *MASS_RANGE, hint=_MASS_HINT
+            )
         if EI is None or mass is None:
             return None
         span_objs = [Span.uniform(L[i], EI[i], mass[i]) for i in range(n)]
@@ -193,6 +213,14 @@ class _BridgeReader(_KeyReader):
         zeta = self.damping(b, L, kinds)
         el = b.get("element_length", 1.0)
         el_v = self.number("[bridge] element_length", el, "m")
+        if el_v is not None and sum(L) / el_v > MAX_ELEMENTS:
+            self.p.add(
+                "[bridge] element_length",
+                el,
+                f"at least {sum(L) / MAX_ELEMENTS:.3g} m: {sum(L):g} m of bridge in elements of "
+                f"{el_v:g} m would be more than {MAX_ELEMENTS} elements",
+            )
+            el_v = None
         if zeta is None or el_v is None:
             return None
         try:
@@ -202,7 +230,7 @@ class _BridgeReader(_KeyReader):
                 continuous=continuous,
                 supports=supports,
                 element_length=el_v,
-                name=str(self.data.get("project", {}).get("name", "")),
+                name=self.project_name(),
             )
         except ValueError as exc:
             self.p.add("[bridge]", "(bridge)", str(exc))

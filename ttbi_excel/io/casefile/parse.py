@@ -12,6 +12,8 @@ from pathlib import Path
 from typing import Any
 
 from solver.eurocode.en1990_a2 import COMFORT_LEVELS
+from solver.eurocode.en1991_2 import ALPHA_VALUES
+from solver.limits import MAX_MODES
 from solver.moving_force.check import EurocodeCheckInput
 from solver.moving_force.solver import SweepSettings
 from solver.units import kmh_to_ms
@@ -20,16 +22,23 @@ from ttbi_excel.io.casefile.case import Case
 from ttbi_excel.io.casefile.figure import _FigureReader
 from ttbi_excel.io.casefile.interaction import _InteractionReader
 from ttbi_excel.io.casefile.reader import _KEYS
-from ttbi_excel.io.casefile.trains import _TrainReader
+from ttbi_excel.io.casefile.trains import DEFAULT_SPEED_MIN_KMH, _TrainReader
 from ttbi_excel.io.errors import InputError, InputProblem
+
+ALPHA_RANGE = (0.5, 2.0)
+"""Classification factors α a case may give [-] (the standard's values lie within)."""
 
 
 class _Reader(_BridgeReader, _TrainReader, _InteractionReader, _FigureReader):
     """A case mapping, read table by table into a :class:`Case`; every problem is collected
     and raised at once."""
 
-    def read(self) -> Case:
-        """The whole case; raises :class:`InputError` with every problem found."""
+    def read(self, for_modes: bool = False) -> Case:
+        """The whole case; raises :class:`InputError` with every problem found.
+
+        ``for_modes``: the case serves the bridge's modes only, so it needs no speed range
+        (without one, the check input holds a single placeholder speed).
+        """
         self.unknown_keys(self.data, _KEYS[""], "")
         proj = self.table(self.data, "project", "[project]")
         self.unknown_keys(proj, _KEYS["project"], "[project]")
@@ -40,7 +49,10 @@ class _Reader(_BridgeReader, _TrainReader, _InteractionReader, _FigureReader):
         track = self.choice("[analysis] track", a.get("track"), ("slab", "ballasted"), "slab")
         bridge = self.bridge(track)
         trains = self.trains(None if bridge is None else bridge.span_lengths.tolist())
-        sp = self.speeds(a)
+        if for_modes and "speed_kmh" not in a and "line_speed_kmh" not in a:
+            sp: tuple[list[float], float] | None = ([DEFAULT_SPEED_MIN_KMH], DEFAULT_SPEED_MIN_KMH)
+        else:
+            sp = self.speeds(a)
         comfort = self.choice(
             "[analysis] comfort", a.get("comfort"), tuple(COMFORT_LEVELS), "very good"
         )
@@ -51,11 +63,20 @@ class _Reader(_BridgeReader, _TrainReader, _InteractionReader, _FigureReader):
         f_max_v = None if f_max is None else self.number("[analysis] f_max", f_max, "Hz")
         n_modes = a.get("n_modes")
         if n_modes is not None and (
-            isinstance(n_modes, bool) or not isinstance(n_modes, int) or n_modes < 1
+            isinstance(n_modes, bool)
+            or not isinstance(n_modes, int)
+            or not 1 <= n_modes <= MAX_MODES
         ):
-            self.p.add("[analysis] n_modes", n_modes, "an integer >= 1")
+            self.p.add("[analysis] n_modes", n_modes, f"an integer 1..{MAX_MODES}")
             n_modes = None
-        alpha = self.number("[analysis] alpha", a.get("alpha", 1.0), "-")
+        alpha = self.number(
+            "[analysis] alpha",
+            a.get("alpha", 1.0),
+            "-",
+            *ALPHA_RANGE,
+            lo_open=False,
+            hint="EN 1991-2 6.3.2(3) gives " + ", ".join(f"{v:g}" for v in ALPHA_VALUES),
+        )
         pps = a.get("points_per_span", 10)
         if isinstance(pps, bool) or not isinstance(pps, int) or not 2 <= pps <= 200:
             self.p.add("[analysis] points_per_span", pps, "an integer 2..200 (intervals per span)")
@@ -108,25 +129,41 @@ class _Reader(_BridgeReader, _TrainReader, _InteractionReader, _FigureReader):
         )
 
 
-def parse_case(data: Mapping[str, Any], source: str = "case") -> Case:
-    """Check a parsed case mapping and build the solver input.
+def parse_case(data: Mapping[str, Any], source: str = "case", for_modes: bool = False) -> Case:
+    """Check a parsed case mapping and build the solver input (``for_modes``: for the modes
+    only, no speed range needed).
 
     Raises
     ------
     InputError
         With every problem found (field, value, expectation).
     """
-    return _Reader(data, source).read()
+    return _Reader(data, source).read(for_modes)
 
 
 def read_toml(path: str | Path) -> dict[str, Any]:
     """Read a TOML input file; an unreadable file or bad syntax is an :class:`InputError`."""
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        raw = p.read_bytes()
     except OSError as exc:
         raise InputError(
             str(p), [InputProblem(str(p), "(file)", f"a readable file ({exc.strerror})")]
+        ) from None
+    try:
+        # TOML is UTF-8; a byte-order mark (as some Windows editors write) is accepted
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        encoding = "UTF-16" if raw[:2] in (b"\xff\xfe", b"\xfe\xff") else "not UTF-8"
+        raise InputError(
+            str(p),
+            [
+                InputProblem(
+                    str(p),
+                    f"(text {encoding}, byte {exc.start + 1})",
+                    "a UTF-8 text file (TOML is UTF-8): save it as UTF-8 in the editor",
+                )
+            ],
         ) from None
     try:
         return tomllib.loads(text)
@@ -134,14 +171,18 @@ def read_toml(path: str | Path) -> dict[str, Any]:
         raise InputError(
             str(p), [InputProblem(str(p), "(TOML syntax)", f"valid TOML: {exc}")]
         ) from None
+    except RecursionError:
+        raise InputError(
+            str(p), [InputProblem(str(p), "(nesting)", "tables and arrays nested less deeply")]
+        ) from None
 
 
-def load_case(path: str | Path) -> Case:
-    """Read and check a TOML case file.
+def load_case(path: str | Path, for_modes: bool = False) -> Case:
+    """Read and check a TOML case file (``for_modes``: for the modes only, no speeds needed).
 
     Raises
     ------
     InputError
         If the file cannot be read or parsed, or holds invalid input (all problems listed).
     """
-    return parse_case(read_toml(path), Path(path).name)
+    return parse_case(read_toml(path), Path(path).name, for_modes)

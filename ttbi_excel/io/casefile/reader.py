@@ -109,6 +109,11 @@ class _KeyReader:
         t = self.data.get(table)
         return t.get(key) if isinstance(t, dict) else None
 
+    def project_name(self) -> str:
+        """``[project] name`` ("" when absent or when ``project`` is not a table)."""
+        proj = self.data.get("project")
+        return str(proj.get("name", "")) if isinstance(proj, dict) else ""
+
     def number(
         self,
         where: str,
@@ -117,9 +122,10 @@ class _KeyReader:
         lo: float = 0.0,
         hi: float = math.inf,
         lo_open: bool = True,
+        hint: str = "",
     ) -> float | None:
         """A number in (lo, hi] (or [lo, hi] when ``lo_open`` is False) [unit]; None after
-        reporting."""
+        reporting (with ``hint``, e.g. a likely unit slip, after the expected range)."""
         ok = _is_number(value)
         if ok:
             v = float(value)  # type: ignore[arg-type]
@@ -128,23 +134,33 @@ class _KeyReader:
             rng = f"{'>' if lo_open else '>='} {lo:g}" + (
                 f" and <= {hi:g}" if hi < math.inf else ""
             )
-            self.p.add(where, value, f"a number {rng} [{unit}]")
+            self.p.add(where, value, f"a number {rng} [{unit}]" + (f" ({hint})" if hint else ""))
             return None
         return float(value)  # type: ignore[arg-type]
 
     def per_span(
-        self, where: str, value: object, n: int, unit: str, lo: float = 0.0
+        self,
+        where: str,
+        value: object,
+        n: int,
+        unit: str,
+        lo: float = 0.0,
+        hi: float = math.inf,
+        hint: str = "",
     ) -> list[float] | None:
         """One value for all ``n`` spans or one per span [unit]; None after reporting."""
         if isinstance(value, list):
             if len(value) != n:
                 self.p.add(where, value, f"one value or {n} values (one per span) [{unit}]")
                 return None
-            vals = [self.number(f"{where}[{i}]", v, unit, lo) for i, v in enumerate(value)]
+            vals = [
+                self.number(f"{where}[{i}]", v, unit, lo, hi, hint=hint)
+                for i, v in enumerate(value)
+            ]
             return (
                 None if any(v is None for v in vals) else [float(v) for v in vals if v is not None]
             )
-        v = self.number(where, value, unit, lo)
+        v = self.number(where, value, unit, lo, hi, hint=hint)
         return None if v is None else [v] * n
 
     def boolean(self, where: str, value: object, default: bool) -> bool:

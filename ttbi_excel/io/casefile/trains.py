@@ -12,6 +12,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from solver.design.rules import maximum_design_speed
+from solver.limits import MAX_AXLES, MAX_SPEEDS
 from solver.model.trains import Train, hslm_b_for_span, train_names, trains_by_name, user_train
 from ttbi_excel.io.casefile.reader import _KEYS, _is_number, _KeyReader
 
@@ -20,6 +21,11 @@ DEFAULT_SPEED_MIN_KMH = 144.0
 
 DEFAULT_SPEED_STEP_KMH = 5.0
 """Default speed step [km/h]."""
+
+
+SPEED_MAX_KMH = 1000.0
+"""Highest speed a case may give [km/h]."""
+_SPEED_HINT = "speeds are in km/h"
 
 
 class _TrainReader(_KeyReader):
@@ -62,6 +68,12 @@ class _TrainReader(_KeyReader):
                 )
                 continue
             cl = t.get("coach_length")
+            if cl is not None and not (_is_number(cl) and cl > 0):
+                self.p.add(f"{where} coach_length", cl, "a positive length [m]")
+                continue
+            if len(pos) > MAX_AXLES:
+                self.p.add(f"{where} positions", f"({len(pos)} axles)", f"at most {MAX_AXLES}")
+                continue
             try:
                 out[name] = user_train(
                     name,
@@ -122,11 +134,23 @@ class _TrainReader(_KeyReader):
         """Speeds [km/h] and the line speed [km/h]."""
         sp = a.get("speed_kmh", {})
         line = a.get("line_speed_kmh")
-        line_v = None if line is None else self.number("[analysis] line_speed_kmh", line, "km/h")
+        line_v = (
+            None
+            if line is None
+            else self.number(
+                "[analysis] line_speed_kmh", line, "km/h", 0.0, SPEED_MAX_KMH, hint=_SPEED_HINT
+            )
+        )
         if line is not None and line_v is None:
             return None
         if isinstance(sp, list):
-            vals = [self.number(f"[analysis] speed_kmh[{i}]", v, "km/h") for i, v in enumerate(sp)]
+            if len(sp) > MAX_SPEEDS:
+                self.p.add("[analysis] speed_kmh", f"({len(sp)} speeds)", f"at most {MAX_SPEEDS}")
+                return None
+            vals = [
+                self.number(f"[analysis] speed_kmh[{i}]", v, "km/h", 0.0, SPEED_MAX_KMH)
+                for i, v in enumerate(sp)
+            ]
             if not vals:
                 self.p.add("[analysis] speed_kmh", sp, "one or more speeds [km/h]")
                 return None
@@ -136,7 +160,12 @@ class _TrainReader(_KeyReader):
         elif isinstance(sp, dict):
             self.unknown_keys(sp, _KEYS["speed_kmh"], "[analysis] speed_kmh")
             lo = self.number(
-                "[analysis] speed_kmh min", sp.get("min", DEFAULT_SPEED_MIN_KMH), "km/h"
+                "[analysis] speed_kmh min",
+                sp.get("min", DEFAULT_SPEED_MIN_KMH),
+                "km/h",
+                0.0,
+                SPEED_MAX_KMH,
+                hint=_SPEED_HINT,
             )
             default_max = None if line_v is None else maximum_design_speed(line_v)
             hi_raw = sp.get("max", default_max)
@@ -147,7 +176,9 @@ class _TrainReader(_KeyReader):
                     "a maximum speed [km/h], or line_speed_kmh (then max = 1.2 × line speed)",
                 )
                 return None
-            hi = self.number("[analysis] speed_kmh max", hi_raw, "km/h")
+            hi = self.number(
+                "[analysis] speed_kmh max", hi_raw, "km/h", 0.0, SPEED_MAX_KMH, hint=_SPEED_HINT
+            )
             step = self.number(
                 "[analysis] speed_kmh step", sp.get("step", DEFAULT_SPEED_STEP_KMH), "km/h"
             )
@@ -161,6 +192,14 @@ class _TrainReader(_KeyReader):
                 )
                 return None
             n = math.floor((hi - lo) / step + 1e-9)
+            if n + 1 > MAX_SPEEDS:
+                self.p.add(
+                    "[analysis] speed_kmh step",
+                    step,
+                    f"at least {(hi - lo) / (MAX_SPEEDS - 1):.3g} km/h: {lo:g}–{hi:g} km/h in "
+                    f"steps of {step:g} km/h would be {n + 1} speeds (at most {MAX_SPEEDS})",
+                )
+                return None
             speeds = [lo + i * step for i in range(n + 1)]
             if hi - speeds[-1] > 1e-9 * max(hi, 1.0):
                 speeds.append(hi)
