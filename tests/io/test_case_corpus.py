@@ -106,7 +106,7 @@ MAKERS: list[tuple[str, Callable[[], bytes], str]] = [
     ("EI_str", _sub("EI = 2.4317e10", 'EI = "big"'), "[bridge] EI"),
     ("mass_bool", _sub("mass = 15000", "mass = false"), "[bridge] mass"),
     ("damping_str", _sub("damping = 0.01", 'damping = "lots"'), "damping"),
-    ("trains_number", _sub('trains = ["HSLM-A1"]', 'trains = 5'), "trains"),
+    ("trains_number", _sub('trains = ["HSLM-A1"]', "trains = 5"), "trains"),
     ("trains_unknown", _sub('trains = ["HSLM-A1"]', 'trains = ["ICE9"]'), "trains[0]"),
     ("trains_empty", _sub('trains = ["HSLM-A1"]', "trains = []"), "trains"),
     ("line_speed_str", _sub("line_speed_kmh = 250", 'line_speed_kmh = "250"'), "line_speed"),
