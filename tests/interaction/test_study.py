@@ -172,11 +172,7 @@ def test_case_file_interaction_section_and_errors() -> None:
         assert field in text
 
 
-def test_cli_check_with_interaction_json(tmp_path: Path) -> None:
-    """``ttbi check CASE --json`` with [interaction]: indices per speed in the output."""
-    text = Path(tmp_path / "c.toml")
-    text.write_text(
-        """
+_CLI_INTERACTION_CASE = """
 [bridge]
 spans = [20.0]
 EI = 2.4317e10
@@ -193,9 +189,35 @@ realisations = 1
 references = false
 step_length = 0.075
 workers = 1
-""",
-        encoding="utf-8",
-    )
+"""
+
+
+def test_cli_check_with_interaction_text(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``ttbi check CASE`` with [interaction] prints the interaction checks, the comparison
+    shown without a verdict, the contact loss in ms like its table, and the overall verdict last,
+    over every check that decides (moving force and interaction)."""
+    from ttbi_excel.cli.main import main
+
+    case = tmp_path / "c.toml"
+    case.write_text(_CLI_INTERACTION_CASE, encoding="utf-8")
+    assert main(["check", str(case), "-q", "-o", str(tmp_path / "out")]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    overall = [i for i, line in enumerate(lines) if line.startswith("Overall  :")]
+    interaction = [i for i, line in enumerate(lines) if line.startswith("Interaction :")]
+    assert len(overall) == 1 and len(interaction) == 1 and overall[0] > interaction[0]
+    loss = next(line for line in lines if "duration of contact loss" in line)
+    assert " ms = " in loss
+    unfiltered = next(line for line in lines if "ΔQ/Q0" in line and "unfiltered" in line)
+    assert unfiltered.startswith("comparison ") and "PASS" not in unfiltered
+    assert "FAIL" not in unfiltered
+
+
+def test_cli_check_with_interaction_json(tmp_path: Path) -> None:
+    """``ttbi check CASE --json`` with [interaction]: indices per speed in the output."""
+    text = Path(tmp_path / "c.toml")
+    text.write_text(_CLI_INTERACTION_CASE, encoding="utf-8")
     out = subprocess.run(
         [
             sys.executable,

@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -15,6 +16,7 @@ import pandas as pd
 from tqdm import tqdm
 
 from solver.design.service import DesignResult, InteractionInputError, run_design
+from solver.eurocode.checks import CheckResult
 from solver.moving_force.check import EurocodeCheckResult
 from solver.moving_force.modal import ModalBasis, compute_modes
 from solver.units import ms_to_kmh
@@ -120,6 +122,13 @@ class _Progress:
             self.bar.close()
 
 
+def _verdict(checks: Sequence[CheckResult]) -> str:
+    """PASS, or FAIL with how many of the checks that decide fail (comparisons aside)."""
+    deciding = [c for c in checks if c.decides]
+    n_fail = sum(not c.passed for c in deciding)
+    return "PASS" if n_fail == 0 else f"FAIL ({n_fail} of {len(deciding)} checks fail)"
+
+
 def _print_check(case: Case, result: EurocodeCheckResult, elapsed: float) -> None:
     inp = case.check
     sw = result.sweep
@@ -171,9 +180,7 @@ def _print_check(case: Case, result: EurocodeCheckResult, elapsed: float) -> Non
             {"value": ".4g", "limit": ".4g", "util": ".3f", "v [km/h]": ".1f", "x [m]": ".2f"},
         )
     )
-    n_fail = sum(not c.passed for c in result.checks)
-    verdict = "PASS" if n_fail == 0 else f"FAIL ({n_fail} of {len(result.checks)} checks fail)"
-    print(f"\nOverall  : {verdict}")
+    print(f"\nMoving force: {_verdict(result.checks)}")
     d = result.decision
     print(
         "Dynamic analysis required (EN 1991-2 Figure 6.9): "
@@ -249,6 +256,7 @@ def cmd_check(args: argparse.Namespace) -> int:
         _print_check(case, result, design.elapsed)
         if study is not None:
             _print_interaction(design)
+        print(f"\nOverall  : {_verdict(design.checks)}")
         print(f"Tables   : {out}/ ({', '.join(p.name for p in written)})")
     return EXIT_FAIL if args.strict and not design.passed else EXIT_OK
 
@@ -289,9 +297,12 @@ def _print_interaction(design: DesignResult) -> None:
             f"{r['deck_acceleration']:7.2f}"
         )
     for c in design.interaction_checks:
-        verdict = "PASS" if c.passed else "FAIL"
+        # a comparison is shown, never judged: its line carries no PASS/FAIL
+        verdict = "comparison" if not c.decides else ("PASS" if c.passed else "FAIL")
         speed = "" if c.speed is None else f" at {ms_to_kmh(c.speed):.1f} km/h"
+        scale, unit = (1e3, "ms") if c.unit == "s" else (1.0, "" if c.unit == "-" else c.unit)
         print(
-            f"{verdict:18} {c.name}: {c.value:.4g} / {c.limit:.4g} {c.unit} = "
-            f"{c.utilisation:.3f} — {c.train}{speed}"
+            f"{verdict:18} {c.name}: {scale * c.value:.4g} / {scale * c.limit:.4g}"
+            f"{' ' + unit if unit else ''} = {c.utilisation:.3f} — {c.train}{speed}"
         )
+    print(f"Interaction : {_verdict(design.interaction_checks)}")
