@@ -1,17 +1,23 @@
 """The workbook commands of ``ttbi``: template, run, report (CSV, Markdown, PDF errors),
 excel build-addin / install — outputs and exit codes (0 done, 1 a check fails with
---strict, 2 input or usage problems)."""
+--strict, 2 input or usage problems); unreadable files and outputs that cannot be written
+(the wider corpus of ``ttbi run``: tests/excel/test_workbook_corpus.py)."""
 
 from __future__ import annotations
 
+import errno
+import os
+import stat
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 import pytest
+from helpers.workbook_faults import encrypted_bytes, read_only_folder
 from openpyxl import load_workbook
 
 from ttbi_excel.cli.main import main
-from ttbi_excel.excel import report
+from ttbi_excel.excel import ports, report
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel.examples import EXAMPLES, build_example, fill_inputs
 
@@ -141,3 +147,109 @@ def test_excel_install_off_windows(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["excel", "install"]) == 2
     err = capsys.readouterr().err
     assert "Windows" in err and "build-addin" in err
+
+
+# ----------------------------------------------------------------------------- bad files, outputs
+@pytest.mark.parametrize(
+    ("content", "says"),
+    [
+        (b"", "(an empty file, 0 bytes)"),
+        (b"PK\x03\x04 cut", "incomplete zip archive"),
+        (b"speed;span\n320;20\n", "a text file"),
+        (encrypted_bytes(), "password to open"),
+    ],
+    ids=["empty", "cut short", "text", "encrypted"],
+)
+@pytest.mark.parametrize("command", ["report", "run", "study"])
+def test_unreadable_workbook_is_one_line(
+    command: str, content: bytes, says: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``ttbi run``, ``report`` and ``study`` on a file that is no readable workbook: exit 2,
+    one line naming the file and what is wrong (the same words for the three commands)."""
+    bad = tmp_path / "bad.xlsx"
+    bad.write_bytes(content)
+    args = {"report": ["--csv", str(tmp_path / "c")], "run": ["-q"], "study": ["-q"]}[command]
+    assert main([command, str(bad), *args]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"{bad}: ") and says in err and "\n" not in err
+    assert bad.read_bytes() == content
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.xlsx"]
+
+
+def test_report_outputs_checked_first(
+    results: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Every output of ``ttbi report`` is checked before anything is written: the workbook
+    itself, a folder for a file, a file for the CSV folder, another extension."""
+    before = results.read_bytes()
+    (tmp_path / "a.pdf").mkdir()
+    (tmp_path / "f").write_text("a file")
+    cases = [
+        (["--md", str(results)], f"--md {results}: '.xlsx'"),
+        (["--pdf", str(tmp_path / "a.pdf")], f"--pdf {tmp_path / 'a.pdf'}: (an existing folder)"),
+        (["--pdf", str(tmp_path / "r.xlsx")], "a file name ending in .pdf"),
+        (["--csv", str(tmp_path / "f")], f"--csv {tmp_path / 'f'}: (an existing file)"),
+    ]
+    for args, says in cases:
+        assert main(["report", str(results), *args]) == 2, args
+        err = capsys.readouterr().err
+        assert says in err and "Traceback" not in err, err
+    assert results.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.pdf", "f"]
+
+
+def test_report_full_disk(
+    results: Path,
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """A full disk while writing the Markdown or the CSV: exit 2 naming the option and path;
+    an earlier Markdown file stays whole."""
+    md = tmp_path / "r.md"
+    md.write_text("earlier report", encoding="utf-8")
+
+    def full(*args: Any, **kwargs: Any) -> Any:
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(Path, "write_text", full)
+    assert main(["report", str(results), "--md", str(md)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err == (
+        f"--md {md}: (could not write: No space left on device) — expected free space on the "
+        "drive (it is full); nothing was written"
+    )
+    monkeypatch.undo()
+    assert md.read_text(encoding="utf-8") == "earlier report"
+    monkeypatch.setattr(pd.DataFrame, "to_csv", full)
+    assert main(["report", str(results), "--csv", str(tmp_path / "c")]) == 2
+    assert f"--csv {tmp_path / 'c'}: (could not write: No space left" in capsys.readouterr().err
+
+
+def test_template_outputs(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``ttbi template OUT``: a folder, a read-only file (even with --force), a read-only
+    folder and a full disk are refused with the path; nothing is left behind."""
+    (tmp_path / "d.xlsx").mkdir()
+    ro = tmp_path / "ro.xlsx"
+    ro.write_bytes(b"kept")
+    os.chmod(ro, stat.S_IRUSR)
+    assert main(["template", str(tmp_path / "d.xlsx")]) == 2
+    assert "(an existing folder)" in capsys.readouterr().err
+    assert main(["template", str(ro), "--force"]) == 2
+    assert f"{ro}: (a read-only file)" in capsys.readouterr().err
+    assert ro.read_bytes() == b"kept"
+    with read_only_folder(tmp_path / "locked") as works:
+        if works:
+            assert main(["template", str(tmp_path / "locked" / "t.xlsx")]) == 2
+            assert "cannot write in the folder" in capsys.readouterr().err
+
+    def full(wb: Any, path: str) -> None:
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(ports, "_save", full)
+    assert main(["template", str(tmp_path / "t.xlsx")]) == 2
+    err = capsys.readouterr().err
+    assert f"{tmp_path / 't.xlsx'}: (could not write: No space left on device)" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["d.xlsx", "locked", "ro.xlsx"]

@@ -2,17 +2,17 @@
 found and what is expected, in the Messages area and on the CLI; no result written; the
 input file byte-identical unless the user asked to write into it.
 
-Each case starts from the 20 m slab example and breaks one thing, as an engineer might.
+Each case starts from the 20 m slab example and breaks one thing, as an engineer might (the
+cases: ``helpers.workbook_faults``; the wider corpus of faults: ``test_workbook_corpus``).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import pytest
+from helpers.workbook_faults import CASES, Case
 from openpyxl import load_workbook
 
 from ttbi_excel.cli.main import main
@@ -20,122 +20,6 @@ from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel.app import run_file
 from ttbi_excel.excel.examples import EXAMPLES, build_example, fill_inputs
 from ttbi_excel.excel.ports import OpenpyxlPort
-
-
-def _span(**kw: Any) -> list[Any]:
-    return [kw.get(c.key) for c in sc.SPANS.columns]
-
-
-def _where(name: str) -> str:
-    f = sc.input_field(name)
-    return f"{f.sheet}!{f.ref.local}"
-
-
-SPAN1 = sc.SPANS.ref.cell(0, 0)  # Bridge!C20: length of span 1
-
-
-@dataclass(frozen=True)
-class Case:
-    id: str
-    change: Callable[[OpenpyxlPort], None]
-    expected: tuple[tuple[str, str, str], ...]
-    """(where, part of the value shown, part of the expectation), one per problem."""
-
-
-def _fields(**values: Any) -> Callable[[OpenpyxlPort], None]:
-    return lambda p: fill_inputs(p, values)
-
-
-def _tables(**rows: Any) -> Callable[[OpenpyxlPort], None]:
-    return lambda p: fill_inputs(p, {}, rows)
-
-
-def _drop_sheet(name: str) -> Callable[[OpenpyxlPort], None]:
-    return lambda p: p.wb.remove(p.wb[name])
-
-
-def _drop_name(name: str) -> Callable[[OpenpyxlPort], None]:
-    return lambda p: p.wb.defined_names.pop(name)
-
-
-CASES = (
-    Case(
-        "text in a number cell",
-        _fields(in_line_speed="fast"),
-        ((_where("in_line_speed"), "'fast'", "a number > 0 [km/h]"),),
-    ),
-    Case(
-        "text span length",
-        _tables(in_spans=[_span(length="twenty", type="slab", height=1.6, tracks=2)]),
-        ((SPAN1, "'twenty'", "a number > 0 [m]"),),
-    ),
-    Case(
-        "negative span",
-        _tables(in_spans=[_span(length=-20.0, type="slab", height=1.6, tracks=2)]),
-        ((SPAN1, "-20", "a number > 0 [m]"),),
-    ),
-    Case(
-        "empty spans table",
-        _tables(in_spans=[]),
-        ((str(sc.SPANS.ref.column(0)), "(empty)", "one or more span lengths"),),
-    ),
-    Case(
-        "deleted input sheet",
-        _drop_sheet(sc.SHEET_TRACK),
-        (("Track (sheet)", "(sheet missing)", "the sheet 'Track'"),),
-    ),
-    Case(
-        "deleted result sheet",
-        _drop_sheet(sc.SHEET_SUMMARY),
-        (("Summary (sheet)", "(sheet missing)", "needed to write the results"),),
-    ),
-    Case(
-        "deleted defined name",
-        _drop_name("in_speed_step"),
-        ((_where("in_speed_step"), "(defined name missing)", "in_speed_step"),),
-    ),
-    Case(
-        "deleted table name",
-        _drop_name("in_spans"),
-        ((str(sc.SPANS.ref), "(defined name missing)", "in_spans"),),
-    ),
-    Case(
-        "unknown train",
-        _tables(in_trains=[["HSLM-A11"]]),
-        ((sc.TRAINS.ref.cell(0, 0), "'HSLM-A11'", "a train name: HSLM-A"),),
-    ),
-    Case(
-        "speed range upside down",
-        _fields(in_speed_min=400.0, in_speed_max=200.0),
-        (
-            (
-                f"{_where('in_speed_min')}:{sc.input_field('in_speed_max').ref.local}",
-                "(min = 400, max = 200)",
-                "max >= min",
-            ),
-        ),
-    ),
-    Case(
-        "several at once",
-        _fields(
-            in_line_speed="fast",
-            in_speed_min=400.0,
-            in_speed_max=200.0,
-            in_speed_step=-5.0,
-            in_realisations="many",
-        ),
-        (
-            (_where("in_line_speed"), "'fast'", "a number > 0"),
-            (
-                f"{_where('in_speed_min')}:{sc.input_field('in_speed_max').ref.local}",
-                "(min = 400, max = 200)",
-                "max >= min",
-            ),
-            (_where("in_speed_step"), "-5", "a number > 0 [km/h]"),
-            (_where("in_realisations"), "'many'", "an integer >= 1"),
-        ),
-    ),
-)
 
 
 @pytest.fixture(scope="module")

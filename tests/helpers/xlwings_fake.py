@@ -2,8 +2,9 @@
 where it matters to the port: ``range(ref).value`` gives a scalar for one cell and a 1-D list
 for one row or column unless ``options(ndim=2)``; numbers come back as floats (Excel stores
 doubles); a text written with a leading apostrophe is stored without it; formulas are not
-evaluated (``None``); defined names carry ``refers_to`` with a leading ``=``; sheet-scope
-names are named ``Sheet!name``.
+evaluated (``None``); a cell error (``#DIV/0!``) reads as None unless
+``options(err_to_str=True)``; defined names carry ``refers_to`` with a leading ``=``;
+sheet-scope names are named ``Sheet!name``.
 """
 
 from __future__ import annotations
@@ -16,10 +17,12 @@ from openpyxl import Workbook
 from openpyxl.utils.cell import range_boundaries
 
 
-def _excel_value(cell: Any) -> Any:
+def _excel_value(cell: Any, err_to_str: bool = False) -> Any:
     v = cell.value
     if cell.data_type == "f":
         return None  # the fake does not calculate
+    if cell.data_type == "e":
+        return str(v) if err_to_str else None
     if isinstance(v, bool) or v is None or isinstance(v, str | datetime):
         return v
     if isinstance(v, int | float):
@@ -30,23 +33,26 @@ def _excel_value(cell: Any) -> Any:
 class FakeRange:
     """``sheet.range(ref)``: value get/set, ``options(ndim=2)``, ``clear_contents()``."""
 
-    def __init__(self, sheet: FakeSheet, ref: str, ndim: int | None = None) -> None:
+    def __init__(
+        self, sheet: FakeSheet, ref: str, ndim: int | None = None, err_to_str: bool = False
+    ) -> None:
         self.sheet = sheet
         self.ref = ref
         self.ndim = ndim
+        self.err_to_str = err_to_str
         c0, r0, c1, r1 = range_boundaries(ref)
         assert c0 is not None and r0 is not None
         self.c0, self.r0 = c0, r0
         self.c1, self.r1 = (c1 or c0), (r1 or r0)
 
-    def options(self, ndim: int | None = None, **_: Any) -> FakeRange:
-        return FakeRange(self.sheet, self.ref, ndim)
+    def options(self, ndim: int | None = None, err_to_str: bool = False, **_: Any) -> FakeRange:
+        return FakeRange(self.sheet, self.ref, ndim, err_to_str)
 
     @property
     def value(self) -> Any:
         ws = self.sheet.ws
         rows = [
-            [_excel_value(ws.cell(r, c)) for c in range(self.c0, self.c1 + 1)]
+            [_excel_value(ws.cell(r, c), self.err_to_str) for c in range(self.c0, self.c1 + 1)]
             for r in range(self.r0, self.r1 + 1)
         ]
         if self.ndim == 2:

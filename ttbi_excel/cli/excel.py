@@ -28,6 +28,7 @@ from solver.units import ms_to_kmh
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.io import tables as rt
 from ttbi_excel.io.errors import EXIT_FAIL, EXIT_INPUT, EXIT_OK, InputError, InputProblem
+from ttbi_excel.io.outputs import check_output_dir, check_output_file, write_error
 
 
 class _Bar:
@@ -53,17 +54,19 @@ class _Bar:
 
 
 def cmd_template(args: argparse.Namespace) -> int:
-    """``ttbi template OUT.xlsx``."""
+    """``ttbi template OUT.xlsx``: a new file (an existing one only with ``--force``)."""
     from ttbi_excel.excel.template import write_template
 
     out = Path(args.out)
-    if out.suffix.lower() != ".xlsx":
-        raise InputError(str(out), [InputProblem(str(out), repr(out.suffix), "a .xlsx file")])
-    if out.exists() and not args.force:
+    if out.suffix.lower() == ".xlsx" and out.is_file() and not args.force:
         raise InputError(
             str(out), [InputProblem(str(out), "(file exists)", "a new file, or --force")]
         )
-    write_template(out)
+    check_output_file(out, "", (".xlsx",))
+    try:
+        write_template(out)
+    except OSError as exc:
+        raise write_error(out, "", exc) from None
     print(f"ttbi template {sc.TEMPLATE_VERSION} written to {out}")
     return EXIT_OK
 
@@ -73,15 +76,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     from ttbi_excel.excel.app import run_file
 
     src = Path(args.workbook)
-    if not src.is_file():
-        raise InputError(str(src), [InputProblem(str(src), "(no such file)", "a workbook file")])
     if args.in_place and args.out:
         raise InputError(str(src), [InputProblem("-o/--in-place", "(both given)", "one of them")])
     bar = _Bar(enabled=not args.quiet)
     try:
         outcome, saved = run_file(src, args.out, in_place=args.in_place, progress=bar)
-    except ValueError as exc:
-        raise InputError(str(src), [InputProblem(str(src), "(output)", str(exc))]) from None
     finally:
         bar.close()
     if not outcome.ok:
@@ -127,38 +126,67 @@ def cmd_run(args: argparse.Namespace) -> int:
     return EXIT_FAIL if args.strict and not outcome.passed else EXIT_OK
 
 
+MARKDOWN_SUFFIXES = (".md", ".markdown", ".txt")
+"""Names ``ttbi report --md`` writes (anything else is refused: ``--md results.xlsx`` would
+replace a workbook with text)."""
+
+
 def cmd_report(args: argparse.Namespace) -> int:
-    """``ttbi report OUT.xlsx``: PDF of the Report sheet, CSV and Markdown tables."""
+    """``ttbi report OUT.xlsx``: PDF of the Report sheet, CSV and Markdown tables.
+
+    Every output is checked before anything is read or written (an existing folder for a
+    file, a file for the CSV folder, the workbook itself, a read-only file or folder, the
+    extension); a write that fails (a full disk) is an input problem naming the option.
+    """
     from ttbi_excel.excel import report
-    from ttbi_excel.excel.ports import OpenpyxlPort
+    from ttbi_excel.excel.ports import OpenpyxlPort, load_file
 
     src = Path(args.workbook)
-    if not src.is_file():
-        raise InputError(str(src), [InputProblem(str(src), "(no such file)", "a workbook file")])
+    # an unreadable file is an input problem here; for the PDF alone, in export_pdf
+    load = load_file(src) if args.csv or args.md else None
     if args.pdf is None and not args.csv and not args.md:
         args.pdf = ""
+    pdf = None
+    if args.pdf is not None:
+        pdf = Path(args.pdf) if args.pdf else src.with_suffix(".pdf")
+        check_output_file(pdf, "--pdf", (".pdf",), inputs=(src,))
+    if args.csv:
+        check_output_dir(args.csv, "--csv")
+    if args.md:
+        check_output_file(args.md, "--md", MARKDOWN_SUFFIXES, inputs=(src,))
     done = []
-    if args.csv or args.md:
-        port = OpenpyxlPort.open(src)
+    if load is not None:
+        port = OpenpyxlPort(load, src.name, src)
         try:
             tables = report.report_tables(port)
         except (ValueError, KeyError) as exc:
-            raise InputError(src.name, [InputProblem(src.name, "(no results)", str(exc))]) from None
+            raise InputError(
+                str(src), [InputProblem(str(src), "(no results)", str(exc).strip("'\""))]
+            ) from None
         if args.csv:
-            paths = rt.export_csv(tables, args.csv)
+            try:
+                paths = rt.export_csv(tables, args.csv)
+            except OSError as exc:
+                raise write_error(args.csv, "--csv", exc) from None
             done.append(f"CSV      : {Path(args.csv)}/ ({', '.join(p.name for p in paths)})")
         if args.md:
             name = str(tables["summary"].set_index("item")["value"].get("Project", src.stem))
-            done.append(f"Markdown : {report.export_markdown(tables, args.md, name)}")
-    if args.pdf is not None:
+            try:
+                done.append(f"Markdown : {report.export_markdown(tables, args.md, name)}")
+            except OSError as exc:
+                raise write_error(args.md, "--md", exc) from None
+    if pdf is not None:
         sheets = [s.strip() for s in (args.sheets or sc.SHEET_REPORT).split(",") if s.strip()]
-        pdf = Path(args.pdf) if args.pdf else src.with_suffix(".pdf")
         try:
             done.append(f"PDF      : {report.export_pdf(src, pdf, sheets)}")
         except report.LibreOfficeError as exc:
             raise InputError(src.name, [InputProblem("--pdf", "(LibreOffice)", str(exc))]) from None
         except ValueError as exc:
-            raise InputError(src.name, [InputProblem("--sheets", args.sheets, str(exc))]) from None
+            option = "--sheets" if args.sheets else "--pdf"
+            shown = args.sheets if args.sheets else f"(the default sheet {sc.SHEET_REPORT})"
+            raise InputError(src.name, [InputProblem(option, shown, str(exc))]) from None
+        except OSError as exc:
+            raise write_error(pdf, "--pdf", exc) from None
     print("\n".join(done))
     return EXIT_OK
 

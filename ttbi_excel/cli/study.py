@@ -116,14 +116,9 @@ def _load(args: argparse.Namespace) -> StudyFile:
     from ttbi_excel.excel.ports import OpenpyxlPort
     from ttbi_excel.excel.study_sheet import read_study
 
-    if not src.is_file():
-        raise InputError(str(src), [InputProblem(str(src), "(no such file)", "a workbook file")])
-    try:
-        port = OpenpyxlPort.open(src)  # read only: the workbook is never saved
-    except Exception as exc:
-        raise InputError(
-            str(src), [InputProblem(str(src), "(unreadable)", f"an .xlsx workbook ({exc})")]
-        ) from None
+    # read only: the workbook is never saved; a file that is no readable workbook (missing,
+    # empty, cut short, encrypted, another format) is an InputError naming it
+    port = OpenpyxlPort.open(src)
     return read_study(port, src)
 
 

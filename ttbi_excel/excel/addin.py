@@ -53,10 +53,12 @@ from typing import TYPE_CHECKING, Any
 from xml.etree import ElementTree
 from xml.sax.saxutils import escape
 
+from openpyxl.utils.cell import range_boundaries
+
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel import writer as wr
 from ttbi_excel.excel.app import RunOutcome, run_workbook
-from ttbi_excel.excel.ports import Rows
+from ttbi_excel.excel.ports import Formulas, Rows
 from ttbi_excel.excel.schema import CellValue
 from ttbi_excel.io.errors import InputError
 
@@ -154,9 +156,18 @@ class XlwingsPort:
         return out
 
     def read(self, sheet: str, ref: str) -> Rows:
-        """Values of a range as rows (numbers come back as floats, as Excel stores them)."""
-        value = self.book.sheets[sheet].range(ref).options(ndim=2).value
+        """Values of a range as rows (numbers come back as floats, as Excel stores them; a
+        cell error as its text, ``"#DIV/0!"``, where xlwings would give None)."""
+        value = self.book.sheets[sheet].range(ref).options(ndim=2, err_to_str=True).value
         return [[_plain(v) for v in row] for row in value]
+
+    def formulas(self, sheet: str, ref: str) -> Formulas:
+        """None for every cell: Excel calculates a formula as it is entered, so a live
+        workbook never lacks a formula's value (its errors come through :meth:`read`)."""
+        c0, r0, c1, r1 = range_boundaries(ref)
+        n_rows = 1 if r0 is None or r1 is None else r1 - r0 + 1
+        n_cols = 1 if c0 is None or c1 is None else c1 - c0 + 1
+        return [[None] * n_cols for _ in range(n_rows)]
 
     def write(self, sheet: str, anchor: str, rows: Sequence[Sequence[CellValue]]) -> None:
         """Write rows from ``anchor`` in one call; text is written as text (``'`` prefix)."""

@@ -45,8 +45,9 @@ from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel import writer as wr
 from ttbi_excel.excel.convert import Conversion, Message, convert_inputs
 from ttbi_excel.excel.ports import OpenpyxlPort, WorkbookPort
-from ttbi_excel.excel.reader import read_inputs, resolve_names
+from ttbi_excel.excel.reader import read_inputs, resolve_names, ttbi_sheets_problem
 from ttbi_excel.io.errors import InputError, InputProblem
+from ttbi_excel.io.outputs import check_output_file, write_error
 
 log = logging.getLogger(__name__)
 
@@ -71,6 +72,9 @@ class RunOutcome:
     interaction : InteractionRun or None
         The interaction study and its checks (Limits sheet limits); None when the method
         does not ask for it, or on input errors.
+    written : bool
+        Anything was written into the workbook (False for a workbook that is no ttbi
+        workbook, or has neither Messages nor status: then it must not be saved).
     """
 
     status: Literal["ok", "input_error"]
@@ -80,6 +84,7 @@ class RunOutcome:
     run_time: float
     status_text: str
     interaction: wr.InteractionRun | None = None
+    written: bool = True
 
     @property
     def ok(self) -> bool:
@@ -139,7 +144,9 @@ def _output_names() -> tuple[dict[str, sc.Ref], dict[str, str]]:
 
 def _write_messages(
     port: WorkbookPort, messages: list[Message], status: str, available: set[str]
-) -> None:
+) -> bool:
+    """Write the Messages area and the status cell (those of them the workbook has); True
+    when anything was written."""
     rows = wr.message_rows(messages)
     cap = sc.MESSAGES.n_rows
     if len(rows) > cap:
@@ -148,6 +155,7 @@ def _write_messages(
     blocks = {sc.MESSAGES.name: rows} if sc.MESSAGES.name in available else {}
     cells = {sc.STATUS_NAME: status} if sc.STATUS_NAME in available else {}
     wr.write_blocks(port, blocks, cells)
+    return bool(blocks or cells)
 
 
 def _labelled(
@@ -213,7 +221,10 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
     started = datetime.now()
     inp = read_inputs(port)
     wanted, what = _output_names()
-    found_out, out_problems, _ = resolve_names(port, wanted, what)
+    foreign = ttbi_sheets_problem(port)  # another workbook: nothing of it is written
+    found_out, out_problems, _ = (
+        ({}, [], set()) if foreign is not None else resolve_names(port, wanted, what)
+    )
     conv = convert_inputs(inp)
     errors = conv.errors + [
         Message("ERROR", p.where, p.value, f"{p.expected} (needed to write the results)")
@@ -228,8 +239,16 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
             f"written ({started:%Y-%m-%d %H:%M})"
         )
         msgs = [*errors, *others]
-        _write_messages(port, msgs, status, available)
-        return RunOutcome("input_error", tuple(msgs), conv, None, time.perf_counter() - t0, status)
+        written = _write_messages(port, msgs, status, available)
+        return RunOutcome(
+            "input_error",
+            tuple(msgs),
+            conv,
+            None,
+            time.perf_counter() - t0,
+            status,
+            written=written,
+        )
     case = conv.case
     assert case is not None
     messages = list(conv.messages)
@@ -320,6 +339,54 @@ def results_path(src: str | Path) -> Path:
     return p.with_name(f"{p.stem}_results{p.suffix}")
 
 
+def check_results_path(
+    src: str | Path, dst: str | Path | None = None, *, in_place: bool = False, option: str = "-o"
+) -> Path:
+    """Where the results of ``src`` go, checked before the run (a run can take minutes).
+
+    An existing results file is replaced (a run after changing the inputs replaces its
+    results); refused are: another extension than the input's (an ``.xlsx`` stays ``.xlsx``,
+    an ``.xlsm`` ``.xlsm``: openpyxl writes the format it read), an existing folder, the
+    input itself (unless ``in_place``), a read-only file, a folder that cannot be written.
+
+    Parameters
+    ----------
+    src : path
+        The input workbook.
+    dst : path, optional
+        The results workbook (default :func:`results_path`).
+    in_place : bool
+        The results go into ``src``.
+    option : str
+        The option named in messages (the CLI's ``-o``).
+
+    Returns
+    -------
+    Path
+
+    Raises
+    ------
+    InputError
+        One problem naming the option and the path.
+    """
+    src = Path(src)
+    if in_place:
+        return check_output_file(src, "--in-place", (src.suffix.lower(),))
+    target = Path(dst) if dst is not None else results_path(src)
+    shown = option if dst is not None else f"{option} (default)"
+    return check_output_file(
+        target,
+        shown,
+        (src.suffix.lower(),),
+        inputs=(src,),
+        input_hint="use --in-place to write into the input workbook",
+        suffix_hint=(
+            ", the input's format (the results are a workbook; ttbi report RESULTS.xlsx "
+            "--csv DIR writes its tables as CSV)"
+        ),
+    )
+
+
 def run_file(
     src: str | Path,
     dst: str | Path | None = None,
@@ -344,20 +411,24 @@ def run_file(
     outcome : RunOutcome
     saved : Path or None
         The file written (None when nothing was written: input problems, not in place).
+
+    Raises
+    ------
+    InputError
+        The input file is not a readable workbook, or the output cannot be written (checked
+        before the run, :func:`check_results_path`, and when saving: a full disk): one
+        problem naming the file.
     """
     src = Path(src)
-    if in_place:
-        target = src
-    else:
-        target = Path(dst) if dst is not None else results_path(src)
-        if target.resolve() == src.resolve():
-            raise ValueError(
-                f"output {target} is the input workbook: use --in-place to write into it"
-            )
     port = OpenpyxlPort.open(src)
+    target = check_results_path(src, dst, in_place=in_place)
     outcome = run_workbook(port, progress)
     if outcome.ok and outcome.conversion.case is not None:
         port.wb.properties.title = f"ttbi results — {outcome.conversion.case.name}"
-    if outcome.ok or in_place:
-        return outcome, port.save(target)
+    if outcome.ok or (in_place and outcome.written):
+        try:
+            return outcome, port.save(target)
+        except OSError as exc:
+            option = "--in-place" if in_place else "-o" if dst is not None else "-o (default)"
+            raise write_error(target, option, exc) from None
     return outcome, None

@@ -6,18 +6,134 @@ and table through its defined name, reads it, and reports structural problems �
 sheet, a deleted or broken defined name, a table whose width changed, a template of another
 major version. What the values mean, and whether they are valid, is
 :mod:`ttbi_excel.excel.convert`'s business (which hands them to the case-file parser).
+
+It also refuses what a cell holds when it is no value at all (:func:`read_cells`): a formula
+whose value the workbook does not hold (saved without recalculation) and a cell error
+(``#DIV/0!``, ``#REF!``, …). Such a cell would otherwise read as blank, and a blank input
+means its default: the run would go on with a value the engineer never chose.
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel._refs import Ref, parse_ref
-from ttbi_excel.excel.ports import WorkbookPort
+from ttbi_excel.excel.ports import Rows, WorkbookPort
 from ttbi_excel.io.errors import InputProblem
 
 CellValue = sc.CellValue
+
+CELL_ERRORS: dict[str, str] = {
+    "#DIV/0!": "a division by zero",
+    "#REF!": "a reference to a cell that was deleted",
+    "#NAME?": "an unknown function or name",
+    "#VALUE!": "a value of the wrong kind",
+    "#N/A": "a value not available (e.g. a lookup that found nothing)",
+    "#NUM!": "an invalid number",
+    "#NULL!": "ranges that do not intersect",
+    "#SPILL!": "an array result that cannot spill",
+    "#CALC!": "a calculation Excel cannot do",
+    "#GETTING_DATA": "a value still being fetched",
+    "#FIELD!": "a field that does not exist",
+    "#BLOCKED!": "a blocked external value",
+    "#CONNECT!": "an external source that does not answer",
+    "#BUSY!": "a value still being computed",
+    "#UNKNOWN!": "a data type Excel does not know",
+}
+"""Excel's cell errors (as text, as a port reads them) → what they mean."""
+_LO_ERROR = re.compile(r"Err:\d{3}")
+"""LibreOffice's own error codes (Err:502), shown as text when it cannot map them."""
+
+_FORMULA_NOT_COMPUTED = (
+    "a value: the workbook was saved without calculating its formulas (e.g. by a script); "
+    "open it in Excel or LibreOffice and save it, or type the value into the cell"
+)
+
+
+def cell_error(v: CellValue) -> str | None:
+    """The cell error ``v`` is (``"#DIV/0!"``), or None for a value."""
+    if not isinstance(v, str):
+        return None
+    s = v.strip()
+    return s if s.upper() in CELL_ERRORS or _LO_ERROR.fullmatch(s) else None
+
+
+_LINK = re.compile(r"\[(?:\d+|[^\[\]]*\.(?:xlsx|xlsm|xlsb|xls|ods))\]", re.IGNORECASE)
+"""A reference to another workbook: ``[1]`` as the file stores it, ``[rates.xlsx]`` as Excel
+shows it (a table's structured reference, ``Table1[Span]``, is none)."""
+
+
+def _is_link(formula: str) -> bool:
+    """A formula referring to another workbook (``=[rates.xlsx]Sheet1!A1``)."""
+    return _LINK.search(formula) is not None
+
+
+def read_cells(port: WorkbookPort, ref: Ref) -> tuple[Rows, list[InputProblem]]:
+    """Read a range and refuse every cell that holds no value.
+
+    Parameters
+    ----------
+    port : WorkbookPort
+    ref : Ref
+        The range in the workbook.
+
+    Returns
+    -------
+    rows : list of list
+        The values; a refused cell reads as None.
+    problems : list of InputProblem
+        One per refused cell, at its ``Sheet!Cell``: a formula whose value the workbook does
+        not hold (the formula shown), a cell error (its meaning).
+    """
+    rows = port.read(ref.sheet, ref.local)
+    formulas = port.formulas(ref.sheet, ref.local)
+    problems: list[InputProblem] = []
+    for i, row in enumerate(rows):
+        for j, v in enumerate(row):
+            f = formulas[i][j] if i < len(formulas) and j < len(formulas[i]) else None
+            where = ref.cell(i, j)
+            err = cell_error(v)
+            if err is not None:
+                meaning = CELL_ERRORS.get(err.upper(), "a LibreOffice error code")
+                shown = f"{err} ({f.text})" if f is not None else err
+                problems.append(
+                    InputProblem(
+                        where,
+                        shown,
+                        f"a value, not the error {err} ({meaning}): correct the formula or "
+                        "type the value into the cell",
+                    )
+                )
+                row[j] = None
+            elif f is not None and not f.computed and v is None:
+                if _is_link(f.text):
+                    expected = (
+                        "a value: the formula refers to another workbook whose value this one "
+                        "does not hold; open it in Excel with the linked workbook at hand "
+                        "(Data ▸ Edit Links ▸ Update Values) and save it, or type the value"
+                    )
+                else:
+                    expected = _FORMULA_NOT_COMPUTED
+                problems.append(InputProblem(where, f"{f.text} (formula not calculated)", expected))
+    return rows, problems
+
+
+def ttbi_sheets_problem(port: WorkbookPort) -> InputProblem | None:
+    """A problem at the workbook when it has none of the ttbi template's input sheets (another
+    workbook altogether); None for a ttbi workbook, however damaged."""
+    names = port.sheet_names()
+    inputs = [sc.SHEET_START, *sc.INPUT_SHEETS]
+    if sc.VERSION_NAME in port.defined_names() or any(s in names for s in inputs):
+        return None
+    shown = ", ".join(names[:6]) + (", …" if len(names) > 6 else "")
+    return InputProblem(
+        port.label,
+        f"(no ttbi input sheets; its sheets: {shown})",
+        f"a ttbi workbook, with the sheets {', '.join(inputs[:4])}, …; start from a "
+        "template (ttbi template NEW.xlsx) and copy the inputs into it",
+    )
 
 
 @dataclass(frozen=True)
@@ -68,6 +184,10 @@ class WorkbookInput:
     unreadable : set of str
         ``Sheet!Cell`` addresses (template positions) of inputs that could not be read;
         problems the converter finds there are consequences and are dropped.
+    refused : set of str
+        ``Sheet!Cell`` of cells that hold no value (:func:`read_cells`; reported in
+        ``problems``, read as blank): problems found at them, or at a range holding them,
+        are consequences and are dropped.
     template_version : str or None
     """
 
@@ -76,6 +196,7 @@ class WorkbookInput:
     tables: dict[str, TableValue] = field(default_factory=dict)
     problems: list[InputProblem] = field(default_factory=list)
     unreadable: set[str] = field(default_factory=set)
+    refused: set[str] = field(default_factory=set)
     template_version: str | None = None
 
 
@@ -176,6 +297,10 @@ def read_inputs(port: WorkbookPort) -> WorkbookInput:
         Values with their addresses, and the structural problems found.
     """
     out = WorkbookInput(label=port.label)
+    foreign = ttbi_sheets_problem(port)
+    if foreign is not None:
+        out.problems.append(foreign)
+        return out
     wanted: dict[str, Ref] = {sc.VERSION_NAME: sc.VERSION_CELL}
     what: dict[str, str] = {sc.VERSION_NAME: "the template version cell"}
     for f in sc.INPUT_FIELDS:
@@ -209,9 +334,18 @@ def read_inputs(port: WorkbookPort) -> WorkbookInput:
     for f in sc.INPUT_FIELDS:
         ref = found.get(f.name)
         if ref is not None:
-            out.fields[f.name] = FieldValue(f, port.read(ref.sheet, ref.local)[0][0], ref)
+            rows, refused = read_cells(port, ref)
+            out.fields[f.name] = FieldValue(f, rows[0][0], ref)
+            _refuse(out, refused)
     for t in sc.INPUT_TABLES:
         ref = found.get(t.name)
         if ref is not None:
-            out.tables[t.name] = TableValue(t, port.read(ref.sheet, ref.local), ref)
+            rows, refused = read_cells(port, ref)
+            out.tables[t.name] = TableValue(t, rows, ref)
+            _refuse(out, refused)
     return out
+
+
+def _refuse(out: WorkbookInput, problems: list[InputProblem]) -> None:
+    out.problems.extend(problems)
+    out.refused |= {p.where for p in problems}

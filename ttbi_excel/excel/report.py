@@ -11,6 +11,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import subprocess
@@ -19,11 +20,11 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import pandas as pd
-from openpyxl import load_workbook
 
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel._refs import parse_ref
-from ttbi_excel.excel.ports import WorkbookPort, save_atomic
+from ttbi_excel.excel.ports import WorkbookPort, load_file, save_atomic
+from ttbi_excel.excel.reader import ttbi_sheets_problem
 
 SOFFICE_NAMES = ("soffice", "libreoffice")
 
@@ -130,10 +131,21 @@ def export_pdf(
     -------
     Path
         The PDF.
+
+    Raises
+    ------
+    InputError
+        The workbook is not a readable file (:func:`~ttbi_excel.excel.ports.load_file`).
+    ValueError
+        A sheet that the workbook does not have.
+    LibreOfficeError
+        LibreOffice is missing or the conversion failed.
+    OSError
+        The PDF could not be written.
     """
     src = Path(workbook)
     dst = Path(pdf) if pdf is not None else src.with_suffix(".pdf")
-    wb = load_workbook(src)
+    wb = load_file(src)
     unknown = [s for s in sheets if s not in wb.sheetnames]
     if unknown:
         raise ValueError(f"sheets {unknown!r}: expected sheets of the workbook {wb.sheetnames}")
@@ -167,9 +179,14 @@ REPORT_TABLES: dict[str, sc.ResultBlock] = {
 
 
 def _block_frame(port: WorkbookPort, block: sc.ResultBlock) -> pd.DataFrame:
-    ref = parse_ref(port.defined_names()[block.name])
-    if ref is None:
-        raise ValueError(f"defined name {block.name} is broken")
+    text = port.defined_names().get(block.name)
+    ref = None if text is None else parse_ref(text)
+    if ref is None or ref.sheet not in port.sheet_names():
+        found = "missing" if text is None else f"= {text}"
+        raise ValueError(
+            f"the result block {block.name} of a ttbi workbook (its defined name is {found}; "
+            "run the workbook again from a fresh template)"
+        )
     rows = port.read(ref.sheet, ref.local)
     rows = [r for r in rows if any(v is not None and v != "" for v in r)]
     return pd.DataFrame(rows, columns=list(block.headers))
@@ -191,19 +208,24 @@ def report_tables(port: WorkbookPort) -> dict[str, pd.DataFrame]:
     ------
     ValueError
         When the workbook holds no results (never run, or the last run had input problems
-        and wrote nothing).
+        and wrote nothing), is no ttbi workbook, or lacks a result block.
     """
+    foreign = ttbi_sheets_problem(port)
+    if foreign is not None:
+        raise ValueError(
+            f"a results workbook written by ttbi run, not another workbook {foreign.value}"
+        )
     tables: dict[str, pd.DataFrame] = {}
     info = _block_frame(port, sc.SUMMARY_INFO)
     tables["summary"] = info.rename(columns={"Item": "item", "Value": "value"})
     for stem, block in REPORT_TABLES.items():
         tables[stem] = _block_frame(port, block)
     if tables["checks"].empty:
-        raise ValueError(f"{port.label}: no results in the workbook (run it first: ttbi run)")
-    names = parse_ref(port.defined_names()[sc.ENV_TRAINS.name])
-    env = parse_ref(port.defined_names()[sc.ENVELOPE.name])
+        raise ValueError("a workbook with results: it has none (run it first: ttbi run)")
+    names = parse_ref(port.defined_names().get(sc.ENV_TRAINS.name, ""))
+    env = parse_ref(port.defined_names().get(sc.ENVELOPE.name, ""))
     if names is None or env is None:
-        raise ValueError("defined names of the envelope blocks are broken")
+        raise ValueError("the envelope blocks of a ttbi workbook (their defined names are broken)")
     train_row = port.read(names.sheet, names.local)[0]
     data = port.read(env.sheet, env.local)
     recs = []
@@ -270,5 +292,12 @@ def export_markdown(
             parts += [f"## {heading}", "", markdown_table(df), ""]
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
-    p.write_text("\n".join(parts), encoding="utf-8")
+    tmp = p.with_name(f".{p.name}.tmp")
+    try:  # through a temporary file: a failed write leaves an earlier report whole
+        tmp.write_text("\n".join(parts), encoding="utf-8")
+        os.replace(tmp, p)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
+        raise
     return p

@@ -26,7 +26,7 @@ from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel._refs import Ref, parse_ref
 from ttbi_excel.excel.convert import Loc, show, translate
 from ttbi_excel.excel.ports import WorkbookPort
-from ttbi_excel.excel.reader import resolve_names
+from ttbi_excel.excel.reader import read_cells, resolve_names, ttbi_sheets_problem
 from ttbi_excel.io.errors import InputError, InputProblem
 from ttbi_excel.io.studyfile import StudyFile, parse_study
 
@@ -86,6 +86,10 @@ class _Sheet:
             what[f.name] = f"the study input {f.label!r}"
         wanted[sc.STUDY_LISTS.name] = sc.STUDY_LISTS.ref
         what[sc.STUDY_LISTS.name] = f"the table {sc.STUDY_LISTS.title!r}"
+        foreign = ttbi_sheets_problem(self.port)
+        if foreign is not None:
+            self.problems.append(foreign)
+            return
         found, problems, _ = resolve_names(self.port, wanted, what)
         if sc.SHEET_STUDY not in self.port.sheet_names():
             problems = [p for p in problems if p.where == f"{sc.SHEET_STUDY} (sheet)"] or problems
@@ -100,10 +104,14 @@ class _Sheet:
             ]
         self.problems.extend(problems)
         for name, ref in found.items():
+            if name == sc.VERSION_NAME:
+                continue
+            rows, refused = read_cells(self.port, ref)  # formulas without a value, errors
+            self.problems.extend(refused)
             if name == sc.STUDY_LISTS.name:
-                self.lists = (self.port.read(ref.sheet, ref.local), ref)
-            elif name != sc.VERSION_NAME:
-                self.values[name] = (self.port.read(ref.sheet, ref.local)[0][0], ref)
+                self.lists = (rows, ref)
+            else:
+                self.values[name] = (rows[0][0], ref)
 
     # -- one cell ------------------------------------------------------------------------
     def field(self, name: str) -> tuple[sc.CellValue, str, sc.InputField] | None:
@@ -357,7 +365,7 @@ def read_study(port: WorkbookPort, path: Path | None = None) -> StudyFile:
     """
     sheet = _Sheet(port)
     sheet.read()
-    if any(p.where.endswith("(sheet)") for p in sheet.problems):
+    if any(p.where.endswith("(sheet)") or p.where == port.label for p in sheet.problems):
         raise InputError(port.label, sheet.problems)
     mapping = study_mapping(sheet)
     if not mapping["study"].get("name"):

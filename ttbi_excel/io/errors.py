@@ -51,8 +51,14 @@ class InputError(Exception):
         super().__init__(self.message())
 
     def message(self) -> str:
-        """All problems, one per line, headed by the input's name."""
+        """All problems, one per line, headed by the input's name.
+
+        A single problem with the input as a whole (its ``where`` is the input's name: an
+        unreadable file, an output path) is one line: ``name: value — expected …``.
+        """
         n = len(self.problems)
+        if n == 1 and self.problems[0].where == self.source:
+            return str(self.problems[0])
         head = f"{self.source}: {n} input problem{'s' if n != 1 else ''}"
         return "\n".join([head, *(f"  - {p}" for p in self.problems)])
 

@@ -92,6 +92,17 @@ def convert_inputs(inp: WorkbookInput) -> Conversion:
     Conversion
         ``case`` is None when any ERROR message is present.
     """
+    if inp.problems and not inp.fields and not inp.tables:
+        # nothing could be read (another workbook, every input sheet gone): only the reasons
+        return Conversion(
+            case=None,
+            mapping={},
+            locations={},
+            messages=[Message("ERROR", p.where, p.value, p.expected) for p in inp.problems],
+            method=sc.METHOD_EUROCODE,
+            interaction=None,
+            report={},
+        )
     bld = _Builder(inp)
     mapping: dict[str, Any] = {}
     report = bld.project(mapping)
@@ -102,10 +113,22 @@ def convert_inputs(inp: WorkbookInput) -> Conversion:
     settings = bld.interaction(method, mapping)
     bld.echo_all()
     structural = [Message("ERROR", p.where, p.value, p.expected) for p in inp.problems]
-    own = [m for m in bld.msgs if m.level == "ERROR"]
-    reported = [r for m in own if (r := parse_ref(m.where)) is not None]
+    refused = [r for w in inp.refused if (r := parse_ref(w)) is not None]
+    # a refused cell (a formula without its value, a cell error) reads as blank: what the
+    # builder finds there, or at a range holding it, follows from the reported problem
+    own = [
+        m
+        for m in bld.msgs
+        if m.level == "ERROR" and not _inside(m.where, refused) and m.where not in inp.refused
+    ]
+    reported = [r for m in own if (r := parse_ref(m.where)) is not None] + refused
     own_cells = {m.where for m in own}
-    unreadable = [r for w in inp.unreadable if (r := parse_ref(w)) is not None]
+    unreadable = [r for w in inp.unreadable if (r := parse_ref(w)) is not None] + refused
+    # the case-file keys of refused cells: a problem that names one (a speed range left
+    # without the line speed it defaults from) follows from the refused cell too
+    refused_keys = {
+        key.split()[-1] for key, loc in bld.locs.items() if loc.where in inp.refused and " " in key
+    }
     case: Case | None = None
     parsed: list[Message] = []
     try:
@@ -117,6 +140,7 @@ def convert_inputs(inp: WorkbookInput) -> Conversion:
                 _inside(msg.where, unreadable)
                 or _contains_reported(msg.where, reported)
                 or msg.where in own_cells
+                or any(k in p.expected for k in refused_keys)
             ):
                 continue
             parsed.append(msg)
