@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import datetime as _dt
-import os
 import statistics
 import subprocess
 import sys
@@ -62,7 +61,7 @@ def main(argv: list[str] | None = None) -> None:
         for _ in range(args.repeat):
             for name, cmd in cases.items():
                 times[name].append(_wall(cmd))
-    print(f"# {machine()}, {os.cpu_count()} cores, {_dt.date.today().isoformat()}")
+    print(f"# {machine()}, {_dt.date.today().isoformat()}")
     print(f"# python -m benchmarks.bench_startup --repeat {args.repeat}")
     print("| command | median [s] | min [s] |")
     print("|---|---|---|")

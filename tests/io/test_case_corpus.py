@@ -236,3 +236,21 @@ def test_bad_case_file(case: Bad, tmp_path: Path, capsys: pytest.CaptureFixture[
     assert "internal error" not in err
     assert case.named in err, err
     assert path.read_bytes() == case.data
+
+
+@pytest.mark.parametrize("command", ["check", "modes"])
+def test_output_folder_that_is_a_file(
+    command: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``-o`` naming an existing file: exit 2 before anything runs, the option and the path
+    named, the file and the case untouched."""
+    case = tmp_path / "ok.toml"
+    case.write_text(BASE, encoding="utf-8")
+    target = tmp_path / "results.txt"
+    target.write_text("mine", encoding="utf-8")
+    code = main([command, str(case), "-o", str(target)])
+    err = capsys.readouterr().err
+    assert code == 2 and "Traceback" not in err
+    assert "-o" in err and str(target) in err
+    assert target.read_text(encoding="utf-8") == "mine"
+    assert case.read_text(encoding="utf-8") == BASE

@@ -29,6 +29,15 @@ from ttbi_excel.io.errors import (
     InputError,
     InputProblem,
 )
+from ttbi_excel.io.outputs import check_output_dir, write_error
+
+
+def _export(tables: dict[str, pd.DataFrame], out: Path) -> list[Path]:
+    """Write the CSV tables into ``out``; a failed write is an input problem naming ``-o``."""
+    try:
+        return rt.export_csv(tables, out)
+    except OSError as exc:
+        raise write_error(out, "-o", exc) from None
 
 
 def _out_dir(case_path: Path, out: str | None) -> Path:
@@ -65,11 +74,11 @@ def _describe(case: Case, basis: ModalBasis, stream: TextIO) -> None:
 def cmd_modes(args: argparse.Namespace) -> int:
     """``ttbi modes``: frequencies and shapes of the bridge of a case (no speeds needed)."""
     case = load_case(args.case, for_modes=True)
+    out = check_output_dir(_out_dir(Path(args.case), args.out), "-o")
     inp = case.check
     basis = compute_modes(inp.bridge, f_max=inp.f_max, n_modes=inp.n_modes)
     modes = rt.modes_table(basis)
-    out = _out_dir(Path(args.case), args.out)
-    written = rt.export_csv({"modes": modes, "mode_shapes": rt.mode_shapes_table(basis)}, out)
+    written = _export({"modes": modes, "mode_shapes": rt.mode_shapes_table(basis)}, out)
     if args.json:
         json.dump(
             {
@@ -209,6 +218,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     """``ttbi check``: the moving-force HSLM design check of a case (and its interaction
     study when the case asks for one), through the design service."""
     case = load_case(args.case)
+    out = check_output_dir(_out_dir(Path(args.case), args.out), "-o")
     progress = _Progress(enabled=not args.quiet)
     bars: list[_Progress] = []
 
@@ -227,7 +237,6 @@ def cmd_check(args: argparse.Namespace) -> int:
         for bar in bars:
             bar.close()
     result, study = design.check, design.interaction
-    out = _out_dir(Path(args.case), args.out)
     tables = {
         "checks": rt.checks_table(result),
         "envelope": rt.envelope_table(result),
@@ -238,7 +247,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     if study is not None:
         tables["interaction_passages"] = study.passages
         tables["interaction_envelope"] = study.envelope()
-    written = rt.export_csv(tables, out)
+    written = _export(tables, out)
     if args.json:
         payload = {
             "ttbi_version": ttbi_version(),
