@@ -1,10 +1,11 @@
 """Parametric studies over many bridges: the design sizing (:mod:`sizing`), the study
 definition, its cases, stages and run (:mod:`parametric`) and the results table
-(:mod:`store`).
+(:mod:`store`) with its lock (:mod:`lock`).
 """
 
 from __future__ import annotations
 
+from solver.studies.lock import LockHolder, ResultsLock, ResultsLockedError
 from solver.studies.parametric import (
     REFERENCES,
     STAGES,
@@ -38,6 +39,7 @@ from solver.studies.sizing import (
 from solver.studies.store import (
     STATUS_DONE,
     STATUS_FAILED,
+    ResultsFileError,
     ResultsStore,
 )
 
@@ -53,7 +55,11 @@ __all__ = [
     "BridgeVariant",
     "EurocodeOptions",
     "InteractionOptions",
+    "LockHolder",
     "ParametricStudy",
+    "ResultsFileError",
+    "ResultsLock",
+    "ResultsLockedError",
     "ResultsStore",
     "SizingError",
     "SizingOptions",

@@ -18,8 +18,16 @@ Table ``cases`` (one row per case; the columns are documented in ``docs/studies.
 - its results (``deck_acceleration``, ``delta_q_filtered``, …), in SI units unless the column
   name gives the unit.
 
-Table ``meta`` holds key/value text: the study name, its definition and the ttbi version.
-Columns are added as new result fields appear, so one file can hold every stage of a study.
+Table ``meta`` holds key/value text: the study name, its definition and the ttbi version,
+and the marker ``format = "ttbi study results 1"`` that tells a results table from any other
+SQLite database. Columns are added as new result fields appear, so one file can hold every
+stage of a study; adding them is idempotent (a column another connection has just added is
+fine).
+
+A file that is not a results table is never changed: an SQLite database with other tables,
+or without the marker, a file that is not SQLite at all, or a damaged one raise
+:class:`ResultsFileError`, which names the file. One writer at a time is the business of
+:mod:`solver.studies.lock`.
 """
 
 from __future__ import annotations
@@ -28,16 +36,21 @@ import math
 import os
 import re
 import sqlite3
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
+from contextlib import contextmanager
 from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["STATUS_DONE", "STATUS_FAILED", "ResultsStore"]
+__all__ = ["FORMAT", "STATUS_DONE", "STATUS_FAILED", "ResultsFileError", "ResultsStore"]
 
 STATUS_DONE = "done"
 STATUS_FAILED = "failed"
 
+FORMAT = "ttbi study results 1"
+"""The marker of a results table: ``meta`` key ``format``."""
+
+_TABLES = ("cases", "meta")
 _BASE_COLUMNS = (
     ("case_id", "TEXT PRIMARY KEY"),
     ("stage", "TEXT"),
@@ -48,6 +61,39 @@ _BASE_COLUMNS = (
     ("worker", "TEXT"),
 )
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_SQLITE_HEADER = b"SQLite format 3\x00"
+_LEFT = "it is left as it is: name another file for the results"
+
+
+class ResultsFileError(RuntimeError):
+    """The results file is not a ttbi results table, or cannot be read or written.
+
+    Attributes
+    ----------
+    path : Path
+    problem : str
+        What the file is, for people: ``"not an SQLite database; …"`` (the message reads
+        ``"PATH: the file is PROBLEM"``).
+    """
+
+    def __init__(self, path: Path, problem: str) -> None:
+        self.path = path
+        self.problem = problem
+        super().__init__(f"{path}: the file is {problem}")
+
+
+def _file_problem(exc: sqlite3.Error) -> str | None:
+    """What an SQLite error says about the file, or None when it is not about the file."""
+    code = getattr(exc, "sqlite_errorcode", -1) & 0xFF
+    if code in (11, 26):  # SQLITE_CORRUPT, SQLITE_NOTADB
+        return f"damaged ({exc}); restore it from a copy, or move it away to start the study afresh"
+    if code in (5, 6):  # SQLITE_BUSY, SQLITE_LOCKED
+        return f"locked by another program ({exc}); close that program and run again"
+    if code == 13:  # SQLITE_FULL
+        return f"on a full disk ({exc})"
+    if code in (3, 8, 10, 14):  # SQLITE_PERM, SQLITE_READONLY, SQLITE_IOERR, SQLITE_CANTOPEN
+        return f"not readable or not writable ({exc})"
+    return None
 
 
 def _sql_type(value: object) -> str:
@@ -77,6 +123,13 @@ class ResultsStore:
     ----------
     path : str or Path
         The file, conventionally ``<study>.results.sqlite``.
+
+    Raises
+    ------
+    FileNotFoundError
+        The folder does not exist.
+    ResultsFileError
+        The file is not a results table (another database, not SQLite, damaged).
     """
 
     def __init__(self, path: str | os.PathLike[str]) -> None:
@@ -85,14 +138,87 @@ class ResultsStore:
             raise FileNotFoundError(
                 f"results = {str(self.path)!r}: the folder {str(self.path.parent)!r} does not exist"
             )
+        self._check_header()
         self._con = sqlite3.connect(self.path, timeout=30.0)
-        cols = ", ".join(f'"{n}" {t}' for n, t in _BASE_COLUMNS)
-        with self._con:
-            self._con.execute(f"CREATE TABLE IF NOT EXISTS cases ({cols})")
-            self._con.execute("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT)")
-        self._columns = self._read_columns()
+        try:
+            with self._guard():
+                self._open()
+        except BaseException:
+            self._con.close()
+            raise
 
     # ------------------------------------------------------------------ schema
+    @contextmanager
+    def _guard(self) -> Iterator[None]:
+        """Errors about the file (damaged, locked, full) as :class:`ResultsFileError`."""
+        try:
+            yield
+        except (sqlite3.DatabaseError, pd.errors.DatabaseError) as exc:
+            inner = exc if isinstance(exc, sqlite3.Error) else exc.__cause__
+            problem = _file_problem(inner) if isinstance(inner, sqlite3.Error) else None
+            if problem is None:
+                raise
+            raise ResultsFileError(self.path, problem) from None
+
+    def _check_header(self) -> None:
+        """A non-empty file must start as SQLite does (read before SQLite touches it)."""
+        try:
+            with open(self.path, "rb") as f:
+                head = f.read(len(_SQLITE_HEADER))
+        except FileNotFoundError:
+            return
+        except OSError as exc:
+            raise ResultsFileError(self.path, f"not readable ({exc})") from None
+        if head and head != _SQLITE_HEADER:
+            raise ResultsFileError(
+                self.path, f"not an SQLite database, so not a ttbi results table; {_LEFT}"
+            )
+
+    def _tables(self) -> set[str]:
+        rows = self._con.execute(
+            "SELECT name FROM sqlite_master WHERE type IN ('table', 'view') "
+            "AND name NOT LIKE 'sqlite_%'"
+        )
+        return {r[0] for r in rows}
+
+    def _open(self) -> None:
+        """Create the tables in an empty database; check that a filled one is ours."""
+        if not self._tables():
+            # one transaction, so a second process creating the same file at the same time
+            # finds either nothing or the finished tables
+            self._con.execute("BEGIN IMMEDIATE")
+            try:
+                if not self._tables():
+                    cols = ", ".join(f'"{n}" {t}' for n, t in _BASE_COLUMNS)
+                    self._con.execute(f"CREATE TABLE cases ({cols})")
+                    self._con.execute("CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT)")
+                    self._con.execute("INSERT INTO meta VALUES ('format', ?)", (FORMAT,))
+                self._con.commit()
+            except BaseException:
+                self._con.rollback()
+                raise
+        tables = self._tables()
+        foreign = sorted(tables - set(_TABLES))
+        marker = (
+            self._con.execute("SELECT value FROM meta WHERE key = 'format'").fetchone()
+            if "meta" in tables
+            else None
+        )
+        if foreign or marker is None or not str(marker[0]).startswith("ttbi study results"):
+            what = (
+                f"with other tables ({', '.join(foreign)})"
+                if foreign
+                else "without the ttbi marker (table meta, format = 'ttbi study results …')"
+            )
+            raise ResultsFileError(
+                self.path, f"an SQLite database {what}, not a ttbi results table; {_LEFT}"
+            )
+        if "cases" not in tables:
+            cols = ", ".join(f'"{n}" {t}' for n, t in _BASE_COLUMNS)
+            with self._con:
+                self._con.execute(f"CREATE TABLE IF NOT EXISTS cases ({cols})")
+        self._columns = self._read_columns()
+
     def _read_columns(self) -> set[str]:
         return {row[1] for row in self._con.execute("PRAGMA table_info(cases)")}
 
@@ -100,11 +226,26 @@ class ResultsStore:
         missing = [k for k in record if k not in self._columns]
         if not missing:
             return
-        with self._con:
+        for k in missing:
+            if not _NAME.match(k):
+                raise ValueError(f"result field {k!r}: expected a plain identifier")
+        # check and add in one write transaction; another connection may have added a
+        # column since this one read them
+        self._con.execute("BEGIN IMMEDIATE")
+        try:
+            have = self._read_columns()
             for k in missing:
-                if not _NAME.match(k):
-                    raise ValueError(f"result field {k!r}: expected a plain identifier")
-                self._con.execute(f'ALTER TABLE cases ADD COLUMN "{k}" {_sql_type(record[k])}')
+                if k in have:
+                    continue
+                try:
+                    self._con.execute(f'ALTER TABLE cases ADD COLUMN "{k}" {_sql_type(record[k])}')
+                except sqlite3.OperationalError as exc:
+                    if "duplicate column name" not in str(exc):
+                        raise
+            self._con.commit()
+        except BaseException:
+            self._con.rollback()
+            raise
         self._columns = self._read_columns()
 
     # ------------------------------------------------------------------ writing
@@ -112,17 +253,18 @@ class ResultsStore:
         """Store one finished case (replacing an earlier row of the same ``case_id``)."""
         if not record.get("case_id"):
             raise ValueError("a result record needs a 'case_id'")
-        self._ensure_columns(record)
         names = list(record)
         cols = ", ".join(f'"{n}"' for n in names)
         marks = ", ".join("?" for _ in names)
         values = [_sql_value(record[n]) for n in names]
-        with self._con:
-            self._con.execute(f"INSERT OR REPLACE INTO cases ({cols}) VALUES ({marks})", values)
+        with self._guard():
+            self._ensure_columns(record)
+            with self._con:
+                self._con.execute(f"INSERT OR REPLACE INTO cases ({cols}) VALUES ({marks})", values)
 
     def set_meta(self, items: Mapping[str, str]) -> None:
         """Store study metadata (text values)."""
-        with self._con:
+        with self._guard(), self._con:
             self._con.executemany(
                 "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)", list(items.items())
             )
@@ -130,19 +272,25 @@ class ResultsStore:
     # ------------------------------------------------------------------ reading
     def meta(self) -> dict[str, str]:
         """The metadata table as a dict."""
-        return dict(self._con.execute("SELECT key, value FROM meta").fetchall())
+        with self._guard():
+            return dict(self._con.execute("SELECT key, value FROM meta").fetchall())
 
     def statuses(self) -> dict[str, str]:
         """``case_id`` → status of every stored case."""
-        return dict(self._con.execute("SELECT case_id, status FROM cases").fetchall())
+        with self._guard():
+            return dict(self._con.execute("SELECT case_id, status FROM cases").fetchall())
 
     def frame(
         self, case_ids: Iterable[str] | None = None, stage: str | None = None
     ) -> pd.DataFrame:
         """The stored rows (all, those of one ``stage``, and/or those of ``case_ids``)."""
         where, args = ("", ()) if stage is None else (" WHERE stage = ?", (stage,))
-        df = pd.read_sql_query(f"SELECT * FROM cases{where} ORDER BY rowid", self._con, params=args)
-        for _, name, kind, *_rest in self._con.execute("PRAGMA table_info(cases)"):
+        with self._guard():
+            df = pd.read_sql_query(
+                f"SELECT * FROM cases{where} ORDER BY rowid", self._con, params=args
+            )
+            info = list(self._con.execute("PRAGMA table_info(cases)"))
+        for _, name, kind, *_rest in info:
             if kind == "REAL" and name in df:
                 df[name] = pd.to_numeric(df[name], errors="coerce").astype(float)
         if case_ids is not None:

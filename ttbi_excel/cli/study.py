@@ -4,17 +4,24 @@ docs/excel.md).
 ::
 
     ttbi study STUDY.toml [--executor serial|local|dask] [--workers N]
-                          [--scheduler tcp://host:8786] [--results FILE] [--retry-failed]
+                          [--scheduler tcp://host:8786] [--trust-scheduler]
+                          [--results FILE] [--retry-failed] [--wait]
                           [-o DIR] [--xlsx OUT.xlsx] [--json] [-q] [--strict]
     ttbi study WORKBOOK.xlsx [same options]
 
 Every finished case is stored at once in the study's results table (SQLite, default
 ``STUDY.results.sqlite`` beside the file); running the same command again runs only the
-cases that are missing. The summary per bridge, every case and the failures are written as
-CSV to ``STUDY_results/``; ``--xlsx`` also writes them as a workbook with charts
-(:mod:`ttbi_excel.excel.study_export`). A workbook is read from its Study sheet (every problem at
-its ``Sheet!Cell``) and never changed: the results go to ``WORKBOOK_study_results.xlsx``
-(or ``--xlsx``), with no CSV unless ``-o`` is given.
+cases that are missing. One run at a time writes a results table: a second run says which
+run holds it and exits with 2, or waits for it with ``--wait``. A Dask scheduler named only
+in the file is used only with ``--scheduler`` or ``--trust-scheduler`` (Dask exchanges
+pickled data). A study stopped by its executor (a lost scheduler) keeps every finished case
+and exits with 2, saying how to resume (docs/reliability.md).
+
+The summary per bridge, every case and the failures are written as CSV to
+``STUDY_results/``; ``--xlsx`` also writes them as a workbook with charts
+(:mod:`ttbi_excel.excel.study_export`). A workbook is read from its Study sheet (every
+problem at its ``Sheet!Cell``) and never changed: the results go to
+``WORKBOOK_study_results.xlsx`` (or ``--xlsx``), with no CSV unless ``-o`` is given.
 """
 
 from __future__ import annotations
@@ -30,10 +37,13 @@ from typing import Any
 import pandas as pd
 from tqdm import tqdm
 
-from solver.executors import make_executor
+from solver.executors import ExecutorError, make_executor
+from solver.studies.lock import ResultsLockedError
 from solver.studies.parametric import StudyProgress, StudyResult, format_duration, run_study
+from solver.studies.store import ResultsFileError
 from ttbi_excel.io.errors import (
     EXIT_FAIL,
+    EXIT_INPUT,
     EXIT_INTERRUPTED,
     EXIT_OK,
     InputError,
@@ -112,7 +122,7 @@ def _is_workbook(path: Path) -> bool:
 def _load(args: argparse.Namespace) -> StudyFile:
     src = Path(args.study)
     if not _is_workbook(src):
-        return load_study(src)
+        return load_study(src, scheduler=args.scheduler or "")
     from ttbi_excel.excel.ports import OpenpyxlPort
     from ttbi_excel.excel.study_sheet import read_study
 
@@ -125,6 +135,97 @@ def _load(args: argparse.Namespace) -> StudyFile:
             str(src), [InputProblem(str(src), "(unreadable)", f"an .xlsx workbook ({exc})")]
         ) from None
     return read_study(port, src)
+
+
+def _option(args: argparse.Namespace, name: str) -> str | None:
+    """``"--wait"`` when the parser has the option ``name`` (else None: not offered)."""
+    return "--" + name.replace("_", "-") if hasattr(args, name) else None
+
+
+def _trusted_scheduler(sf: StudyFile, args: argparse.Namespace, workbook: bool) -> None:
+    """A scheduler named only in the study file (or sheet) needs the engineer's word.
+
+    Dask exchanges pickled data, which can run code on either side: connect only to a
+    scheduler named on the command line (``--scheduler``), or confirmed with
+    ``--trust-scheduler``.
+    """
+    if args.scheduler or getattr(args, "trust_scheduler", False):
+        return
+    where = "Study sheet: scheduler" if workbook else "[run] scheduler"
+    flag = _option(args, "trust_scheduler")
+    confirm = f" (or {flag})" if flag else ""
+    raise InputError(
+        sf.source,
+        [
+            InputProblem(
+                where,
+                repr(sf.run.scheduler),
+                "a scheduler you name yourself: Dask exchanges pickled data, which can run "
+                "code on this machine, so ttbi connects only to a scheduler given on the "
+                f"command line: --scheduler {sf.run.scheduler}{confirm} (docs/reliability.md)",
+            )
+        ],
+    )
+
+
+def _note(text: str) -> None:
+    print(f"Note     : {text}", file=sys.stderr)
+
+
+def _xlsx_target(args: argparse.Namespace, sf: StudyFile, src: Path, workbook: bool) -> Path | None:
+    """The results workbook to write (``--xlsx``; by default one for a workbook), checked."""
+    if args.xlsx:
+        xlsx = Path(args.xlsx)
+    elif workbook:
+        xlsx = src.with_name(src.stem + "_study_results.xlsx")
+    else:
+        return None
+    if xlsx.suffix.lower() != ".xlsx":
+        raise InputError(sf.source, [InputProblem("--xlsx", str(xlsx), "a .xlsx file")])
+    if xlsx.resolve() == src.resolve():
+        raise InputError(
+            sf.source,
+            [InputProblem("--xlsx", str(xlsx), "another file than the input workbook")],
+        )
+    if not xlsx.parent.exists():
+        raise InputError(
+            sf.source, [InputProblem("--xlsx", str(xlsx), "a file in an existing folder")]
+        )
+    return xlsx
+
+
+def _stopped(
+    exc: ResultsLockedError | ResultsFileError | ExecutorError,
+    args: argparse.Namespace,
+    sf: StudyFile,
+    results: Path,
+    results_key: str,
+) -> int:
+    """Say why a study could not run or go on (every finished case is kept): exit code 2."""
+    if isinstance(exc, ResultsFileError):
+        raise InputError(
+            sf.source,
+            [
+                InputProblem(
+                    results_key,
+                    str(exc.path),
+                    f"a ttbi results table or a new file (the file is {exc.problem})",
+                )
+            ],
+        ) from None
+    if isinstance(exc, ResultsLockedError):
+        flag = _option(args, "wait")
+        wait = f", or add {flag} to wait for it (this run then runs what is still missing)"
+        text = f"{exc}\nRun the same command again when that run has ended{wait if flag else ''}."
+    else:
+        text = (
+            f"\n{sf.source}: the study stopped: {exc}.\n"
+            f"Every finished case is kept in {results}: start the executor again (a Dask "
+            "scheduler and its workers), or choose another one (e.g. --executor local), and "
+            "run the same command to resume."
+        )
+    print(text, file=sys.stderr)
+    return EXIT_INPUT
 
 
 def cmd_study(args: argparse.Namespace) -> int:
@@ -146,32 +247,17 @@ def cmd_study(args: argparse.Namespace) -> int:
                 )
             ],
         )
+    if executor_name == "dask":
+        _trusted_scheduler(sf, args, workbook)
     workers = run.workers if args.workers is None else args.workers
     results = Path(args.results) if args.results else run.results
+    results_key = "--results" if args.results else "[run] results"
     if not results.parent.exists():
         raise InputError(
             sf.source,
-            [InputProblem("--results", str(results), "a file in an existing folder")],
+            [InputProblem(results_key, str(results), "a file in an existing folder")],
         )
-    xlsx = (
-        Path(args.xlsx)
-        if args.xlsx
-        else src.with_name(src.stem + "_study_results.xlsx")
-        if workbook
-        else None
-    )
-    if xlsx is not None:
-        if xlsx.suffix.lower() != ".xlsx":
-            raise InputError(sf.source, [InputProblem("--xlsx", str(xlsx), "a .xlsx file")])
-        if xlsx.resolve() == src.resolve():
-            raise InputError(
-                sf.source,
-                [InputProblem("--xlsx", str(xlsx), "another file than the input workbook")],
-            )
-        if not xlsx.parent.exists():
-            raise InputError(
-                sf.source, [InputProblem("--xlsx", str(xlsx), "a file in an existing folder")]
-            )
+    xlsx = _xlsx_target(args, sf, src, workbook)
     quiet = args.quiet or args.json
     if not quiet:
         print(f"ttbi study — {sf.study.name} ({sf.source})")
@@ -199,6 +285,8 @@ def cmd_study(args: argparse.Namespace) -> int:
                 ex,
                 progress=bar,
                 retry_failed=args.retry_failed or run.retry_failed,
+                wait=bool(getattr(args, "wait", False)),
+                notify=_note,
             )
     except KeyboardInterrupt:
         bar.close()
@@ -208,6 +296,9 @@ def cmd_study(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return EXIT_INTERRUPTED
+    except (ResultsLockedError, ResultsFileError, ExecutorError) as exc:
+        bar.close()
+        return _stopped(exc, args, sf, results, results_key)
     finally:
         signal.signal(signal.SIGTERM, previous)
     bar.close()

@@ -104,7 +104,8 @@ class RunOptions:
     workers : int
         Local processes (0 = all cores).
     scheduler : str
-        Dask scheduler address.
+        Dask scheduler address named in the file. Dask exchanges pickled data, so the
+        command line connects to it only when asked to (docs/reliability.md).
     results : Path
         The results table (default ``<study file>.results.sqlite`` beside the file).
     retry_failed : bool
@@ -129,9 +130,12 @@ class StudyFile:
 
 
 class _StudyReader(_Reader):
-    def __init__(self, data: Mapping[str, Any], source: str, path: Path | None) -> None:
+    def __init__(
+        self, data: Mapping[str, Any], source: str, path: Path | None, scheduler: str = ""
+    ) -> None:
         super().__init__(data, source)
         self.path = path
+        self.cli_scheduler = scheduler
 
     # -- helpers -------------------------------------------------------------------------
     def number_list(self, where: str, value: object, unit: str) -> list[float]:
@@ -332,7 +336,7 @@ class _StudyReader(_Reader):
                 f"{w} scheduler", scheduler, "a Dask scheduler address such as 'tcp://host:8786'"
             )
             scheduler = ""
-        if executor == "dask" and not scheduler:
+        if executor == "dask" and not scheduler and not self.cli_scheduler:
             self.p.add(
                 f"{w} scheduler",
                 scheduler,
@@ -388,19 +392,31 @@ class _StudyReader(_Reader):
 
 
 def parse_study(
-    data: Mapping[str, Any], source: str = "study", path: Path | None = None
+    data: Mapping[str, Any], source: str = "study", path: Path | None = None, scheduler: str = ""
 ) -> StudyFile:
     """Check a parsed study mapping and build the solver's study.
+
+    Parameters
+    ----------
+    data : mapping
+        The parsed study file.
+    source : str
+        Its name in messages.
+    path : Path, optional
+        The file (the results table defaults to a file beside it).
+    scheduler : str
+        A Dask scheduler given on the command line: ``executor = "dask"`` then needs no
+        ``[run] scheduler`` (``RunOptions.scheduler`` stays the file's).
 
     Raises
     ------
     InputError
         With every problem found (key, value, expectation).
     """
-    return _StudyReader(data, source, path).read_study()
+    return _StudyReader(data, source, path, scheduler).read_study()
 
 
-def load_study(path: str | Path) -> StudyFile:
-    """Read and check a TOML study file."""
+def load_study(path: str | Path, scheduler: str = "") -> StudyFile:
+    """Read and check a TOML study file (``scheduler``: as for :func:`parse_study`)."""
     p = Path(path)
-    return parse_study(read_toml(p), p.name, p)
+    return parse_study(read_toml(p), p.name, p, scheduler)

@@ -1,6 +1,8 @@
 """Running a study: the stages in order, each on an executor, every finished case stored at
 once; later stages read the sized heights and the critical trains back from the results
-table (:func:`run_study`, :class:`StudyProgress`, :class:`StudyResult`).
+table (:func:`run_study`, :class:`StudyProgress`, :class:`StudyResult`). A run holds the
+lock of its results table (:mod:`solver.studies.lock`), so two runs never run the same
+cases; a case whose worker process dies is stored as failed and the others go on.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from typing import Any
 import pandas as pd
 
 from solver.executors import LocalExecutor
+from solver.studies.lock import ResultsLock
 from solver.studies.parametric.cases import (
     StudyCase,
     eurocode_cases,
@@ -26,9 +29,15 @@ from solver.studies.parametric.cases import (
     sizing_cases,
 )
 from solver.studies.parametric.definition import ParametricStudy, _canonical
-from solver.studies.parametric.stages import execute_case
+from solver.studies.parametric.stages import crashed_case, execute_case
 from solver.studies.parametric.summary import critical_train, summarise
-from solver.studies.store import STATUS_DONE, STATUS_FAILED, ResultsStore
+from solver.studies.store import (
+    FORMAT,
+    STATUS_DONE,
+    STATUS_FAILED,
+    ResultsFileError,
+    ResultsStore,
+)
 
 __all__ = [
     "StudyProgress",
@@ -179,12 +188,35 @@ def default_results_path(study_file: str | os.PathLike[str]) -> Path:
     return p.with_name(p.stem + ".results.sqlite")
 
 
+def _open_table(
+    results: str | os.PathLike[str], wait: bool, notify: Callable[[str], None]
+) -> tuple[ResultsLock, ResultsStore]:
+    """Take the lock of the results table, then open the table (the lock is released again
+    if the file is not a results table)."""
+    lock = ResultsLock(results)
+    try:
+        lock.acquire(wait=wait, notify=notify)
+    except OSError as exc:  # a read-only folder, say
+        raise ResultsFileError(
+            lock.path, f"not writable ({exc}); the results table needs its lock file beside it"
+        ) from None
+    try:
+        for note in lock.notes:
+            notify(note)
+        return lock, ResultsStore(results)
+    except BaseException:
+        lock.release()
+        raise
+
+
 def run_study(
     study: ParametricStudy,
     results: str | os.PathLike[str],
     executor: Any = None,
     progress: Callable[[StudyProgress], None] | None = None,
     retry_failed: bool = False,
+    wait: bool = False,
+    notify: Callable[[str], None] | None = None,
 ) -> StudyResult:
     """Run every case of ``study`` that is not yet in the results table.
 
@@ -200,27 +232,50 @@ def run_study(
         Called with a :class:`StudyProgress` after every case.
     retry_failed : bool
         Run failed cases again (by default a failed case counts as finished).
+    wait : bool
+        Wait while another run holds the results table, then run what it left missing
+        (by default :class:`~solver.studies.lock.ResultsLockedError` is raised at once).
+    notify : callable, optional
+        Called with a sentence when the run waits for the table or takes over the lock
+        left by a run that ended without releasing it (default: the log).
 
     Returns
     -------
     StudyResult
+
+    Raises
+    ------
+    solver.studies.lock.ResultsLockedError
+        Another run holds the results table (and ``wait`` is false).
+    solver.studies.store.ResultsFileError
+        The file is not a ttbi results table, or it is damaged.
+    solver.executors.ExecutorError
+        The executor cannot go on (a Dask scheduler that no longer answers); every case
+        finished before is stored.
     """
     t0 = time.perf_counter()
+    tell = notify if notify is not None else log.warning
     own = executor is None
     ex = executor if executor is not None else LocalExecutor()
-    store = ResultsStore(results)
+    try:
+        lock, store = _open_table(results, wait, tell)
+    except BaseException:
+        if own:
+            ex.close()
+        raise
     skipped: list[str] = []
     ran = 0
     done_ids: list[str] = []
     try:
+        # read first: a damaged table is found before anything is written into it
+        statuses = store.statuses()
         store.set_meta(
             {
                 "study": study.name,
                 "definition": json.dumps(_canonical(study), sort_keys=True),
-                "format": "ttbi study results 1",
+                "format": FORMAT,
             }
         )
-        statuses = store.statuses()
         n_bridges = len(study.bridges)
         n_trains = len(study.eurocode.trains) if study.eurocode else 0
         total = (
@@ -250,7 +305,8 @@ def run_study(
             stage = cases[0].stage
             report(stage, math.nan)
             wall0 = time.perf_counter()
-            for n, (case, row) in enumerate(ex.map_unordered(execute_case, todo), start=1):
+            done = ex.map_unordered(execute_case, todo, crashed=crashed_case)
+            for n, (case, row) in enumerate(done, start=1):
                 store.write(row)
                 statuses[case.id] = str(row["status"])
                 done_ids.append(case.id)
@@ -278,6 +334,7 @@ def run_study(
         frame = store.frame(done_ids)
     finally:
         store.close()
+        lock.release()
         if own:
             ex.close()
     return StudyResult(

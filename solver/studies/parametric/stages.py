@@ -43,7 +43,7 @@ from solver.studies.sizing import size_section
 from solver.studies.store import STATUS_DONE, STATUS_FAILED
 from solver.units import ms_to_kmh
 
-__all__ = ["execute_case"]
+__all__ = ["crashed_case", "execute_case"]
 
 log = logging.getLogger(__name__)
 
@@ -222,4 +222,18 @@ def execute_case(case: StudyCase) -> dict[str, object]:
     row["elapsed_s"] = time.perf_counter() - t0
     row["finished_utc"] = datetime.now(UTC).isoformat(timespec="seconds")
     row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
+    return row
+
+
+def crashed_case(case: StudyCase, error: str) -> dict[str, object]:
+    """The row of a case whose worker process died while running it (a failed case).
+
+    ``error`` says how the worker ended (``"worker process died: killed by SIGKILL …"``);
+    the case counts as finished like any failed case, and ``retry_failed`` runs it again.
+    """
+    row = case_columns(case)
+    row["status"], row["error"] = STATUS_FAILED, error
+    row["elapsed_s"] = math.nan
+    row["finished_utc"] = datetime.now(UTC).isoformat(timespec="seconds")
+    row["worker"] = ""
     return row
