@@ -119,9 +119,8 @@ def test_a_second_run_is_refused_or_waits_and_every_case_runs_once(tmp_path, cap
         assert "the results table is in use by another run" in err
         assert f"process {first.pid} on host " in err and " since " in err
         assert "UTC (main.py study" in err  # the holder's command
-        # --wait (the option of the parser, docs/cli.md)
-        args = build_parser().parse_args(["study", str(f), "-q", "--json"])
-        args.wait = True
+        assert "or add --wait to wait for it" in err
+        args = build_parser().parse_args(["study", str(f), "-q", "--json", "--wait"])
         assert study_cli.cmd_study(args) == 0
         captured = capsys.readouterr()
         second = json.loads(captured.out)
@@ -488,8 +487,8 @@ def test_a_scheduler_named_only_in_the_study_file_needs_the_command_line(
     assert calls == []  # no connection was tried
     assert main(["study", str(f), "-q", "--scheduler", "tcp://10.9.8.7:8786"]) == 2
     assert calls == [("dask", 0, "tcp://10.9.8.7:8786")]
-    args = build_parser().parse_args(["study", str(f), "-q"])
-    args.trust_scheduler = True  # the option of the parser (docs/cli.md)
+    assert "(or --trust-scheduler)" in err
+    args = build_parser().parse_args(["study", str(f), "-q", "--trust-scheduler"])
     with pytest.raises(study_cli.InputError, match="recorded"):
         study_cli.cmd_study(args)
     assert calls[-1] == ("dask", 0, "tcp://10.9.8.7:8786")

@@ -95,6 +95,16 @@ def _study_command(sub: argparse._SubParsersAction) -> None:
         action="store_true",
         help="exit with code 1 when a case failed or a bridge fails its checks",
     )
+    p.add_argument(
+        "--wait",
+        action="store_true",
+        help="wait while another run holds the results table, then run what is missing",
+    )
+    p.add_argument(
+        "--trust-scheduler",
+        action="store_true",
+        help="connect to the Dask scheduler the study file names",
+    )
     p.set_defaults(func=_Command("study", "cmd_study"))
 
 

@@ -132,11 +132,6 @@ def _load(args: argparse.Namespace) -> StudyFile:
     return read_study(port, src)
 
 
-def _option(args: argparse.Namespace, name: str) -> str | None:
-    """``"--wait"`` when the parser has the option ``name`` (else None: not offered)."""
-    return "--" + name.replace("_", "-") if hasattr(args, name) else None
-
-
 def _trusted_scheduler(sf: StudyFile, args: argparse.Namespace, workbook: bool) -> None:
     """A scheduler named only in the study file (or sheet) needs the engineer's word.
 
@@ -144,11 +139,10 @@ def _trusted_scheduler(sf: StudyFile, args: argparse.Namespace, workbook: bool) 
     scheduler named on the command line (``--scheduler``), or confirmed with
     ``--trust-scheduler``.
     """
-    if args.scheduler or getattr(args, "trust_scheduler", False):
+    if args.scheduler or args.trust_scheduler:
         return
     where = "Study sheet: scheduler" if workbook else "[run] scheduler"
-    flag = _option(args, "trust_scheduler")
-    confirm = f" (or {flag})" if flag else ""
+    confirm = " (or --trust-scheduler)"
     raise InputError(
         sf.source,
         [
@@ -209,9 +203,10 @@ def _stopped(
             ],
         ) from None
     if isinstance(exc, ResultsLockedError):
-        flag = _option(args, "wait")
-        wait = f", or add {flag} to wait for it (this run then runs what is still missing)"
-        text = f"{exc}\nRun the same command again when that run has ended{wait if flag else ''}."
+        text = (
+            f"{exc}\nRun the same command again when that run has ended, or add --wait to wait "
+            "for it (this run then runs what is still missing)."
+        )
     else:
         text = (
             f"\n{sf.source}: the study stopped: {exc}.\n"
@@ -280,7 +275,7 @@ def cmd_study(args: argparse.Namespace) -> int:
                 ex,
                 progress=bar,
                 retry_failed=args.retry_failed or run.retry_failed,
-                wait=bool(getattr(args, "wait", False)),
+                wait=args.wait,
                 notify=_note,
             )
     except KeyboardInterrupt:
