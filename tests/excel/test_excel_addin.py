@@ -313,6 +313,19 @@ def test_build_addin_refuses_another_file_name(tmp_path: Path) -> None:
         build_addin(tmp_path / "ttbi.xlam")
 
 
+def test_build_addin_into_a_new_folder_readable_by_others(tmp_path: Path) -> None:
+    """A folder that does not exist yet is created (it was refused with a wrong message), and
+    the add-in gets the permissions of any file the user writes (umask), not 0600."""
+    import os
+    import stat
+
+    built = build_addin(tmp_path / "new" / "addins")
+    assert built.path == tmp_path / "new" / "addins" / addin.ADDIN_FILE
+    umask = os.umask(0)
+    os.umask(umask)
+    assert stat.S_IMODE(built.path.stat().st_mode) == 0o666 & ~umask
+
+
 def test_install_is_windows_only() -> None:
     with pytest.raises(AddinError, match="Windows"):
         addin.install_addin()

@@ -574,8 +574,9 @@ def build_addin(dst: str | Path | None = None, interpreter: str | None = None) -
     Parameters
     ----------
     dst : path, optional
-        A directory (the add-in is written into it as :data:`ADDIN_FILE`) or a file path
-        ending in :data:`ADDIN_FILE`. Default: the current directory.
+        A directory (created when missing; the add-in is written into it as
+        :data:`ADDIN_FILE`) or a file path ending in :data:`ADDIN_FILE` (any other ``.xlam``
+        name is refused). Default: the current directory.
     interpreter : str, optional
         Python interpreter for the button (e.g. ``%USERPROFILE%\\ttbi\\.venv\\Scripts\\
         pythonw.exe``): enables the add-in's configuration sheet ``myaddin.conf`` with
@@ -595,8 +596,8 @@ def build_addin(dst: str | Path | None = None, interpreter: str | None = None) -
     configuration sheet and its name in ``xl/workbook.xml``.
     """
     target = Path.cwd() if dst is None else Path(dst)
-    if target.is_dir() or (dst is not None and str(dst).endswith(("/", os.sep))):
-        target = target / ADDIN_FILE
+    if target.is_dir() or target.suffix.lower() != ".xlam":
+        target = target / ADDIN_FILE  # a folder, created when missing
     if target.name != ADDIN_FILE:
         raise AddinError(
             f"{target.name}: the add-in file must be named {ADDIN_FILE} (the ribbon button "
@@ -633,6 +634,9 @@ def build_addin(dst: str | Path | None = None, interpreter: str | None = None) -
                 zi.compress_type = zipfile.ZIP_DEFLATED
                 zi.external_attr = info.external_attr
                 zout.writestr(zi, parts[info.filename])
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # as any file the user writes (mkstemp makes it 0600)
         os.replace(tmp, target)
     except BaseException:
         with contextlib.suppress(OSError):
