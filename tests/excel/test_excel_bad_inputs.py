@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from helpers.workbook_faults import CASES, Case
+from helpers.workbook_faults import CASES, Case, span_row
 from openpyxl import load_workbook
 
 from ttbi_excel.cli.main import main
@@ -163,4 +163,23 @@ def test_output_onto_the_input_is_refused(
     before = src.read_bytes()
     assert main(["run", str(src), "-o", str(src), "-q"]) == 2
     assert "--in-place" in capsys.readouterr().err
+    assert src.read_bytes() == before
+
+
+def test_an_analysis_too_large_to_run_is_an_input_problem(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A 1 m direct span of EI 1e7 GN·m² and 0.002 t/m (units slipped) would need 1e11 load steps
+    per passage: ``ttbi run`` exits 2 with the Messages naming the Bridge sheet and the inputs
+    to check, not an internal error (solver.limits.WorkLimitError); the input is unchanged."""
+    port = build_example(EXAMPLES[0])
+    fill_inputs(
+        port, {}, {"in_spans": [span_row(length=1.0, type="direct", EI=1e7, mass=0.002, tracks=2)]}
+    )
+    src = port.save(tmp_path / "light.xlsx")
+    before = src.read_bytes()
+    assert main(["run", str(src), "-q", "-o", str(tmp_path / "out.xlsx")]) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and "internal error" not in err
+    assert "Bridge" in err and "too large to run" in err and "load steps" in err and "EI" in err
     assert src.read_bytes() == before

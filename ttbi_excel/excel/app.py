@@ -39,6 +39,7 @@ import numpy as np
 from solver.design.rules import hslm_a_number
 from solver.design.service import run_design
 from solver.interaction.study import InteractionStudy
+from solver.limits import WorkLimitError
 from solver.moving_force.check import EurocodeCheckResult
 from solver.moving_force.solver import ProgressCallback
 from ttbi_excel.excel import schema as sc
@@ -305,6 +306,26 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
         messages += [Message("WARNING", str(sc.ENVELOPE.ref.sheet), "", w) for w in env_warnings]
         notes = [m.text for m in messages if m.level in ("WARNING", "NOTE")]
         blocks, cells, _ = wr.result_blocks(conv, result, info, messages, notes, interaction)
+    except WorkLimitError as exc:
+        # the inputs ask for more work than solver.limits allows (a unit slip, as a rule)
+        problem = Message(
+            "ERROR", sc.SHEET_BRIDGE, "(analysis too large to run)", f"a smaller analysis: {exc}"
+        )
+        status = (
+            f"INPUT PROBLEMS — 1 problem listed below: the analysis is too large to run; no "
+            f"results written ({started:%Y-%m-%d %H:%M})"
+        )
+        msgs = [problem, *(m for m in messages if m.level != "ERROR")]
+        written = _write_messages(port, msgs, status, available)
+        return RunOutcome(
+            "input_error",
+            tuple(msgs),
+            conv,
+            None,
+            time.perf_counter() - t0,
+            status,
+            written=written,
+        )
     except Exception as exc:
         status = f"FAILED — internal error: {type(exc).__name__}: {exc}"
         _write_messages(port, [*messages, Message("ERROR", "", "", status)], status, available)
