@@ -15,6 +15,7 @@ __all__ = [
     "MAX_ELEMENTS",
     "MAX_LOAD_STEPS",
     "MAX_MODES",
+    "MAX_PROFILE_POINTS",
     "MAX_SPANS",
     "MAX_SPEEDS",
     "MAX_TABLE_ENTRIES",
@@ -49,6 +50,10 @@ MAX_TRACK_ELEMENTS = 100_000
 
 MAX_TIME_STEPS = 2_000_000
 """Time steps of one interaction passage [-] (75 km of travel at 0.0375 m)."""
+
+MAX_PROFILE_POINTS = 2_000_000
+"""Points of one irregularity profile [-] (100 km at the 0.05 m step of synthesised profiles),
+read from a file or synthesised."""
 
 
 class WorkLimitError(ValueError):

@@ -494,6 +494,62 @@ def test_run_study_button_with_bad_inputs(tmp_path: Path) -> None:
     assert not (tmp_path / "x.sqlite").exists()
 
 
+def test_run_study_button_asks_before_it_connects_to_the_sheets_scheduler(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A Dask scheduler named only on the Study sheet: the Run-study button asks (Yes/No,
+    naming the address and why) before connecting, as `ttbi study` asks for --scheduler or
+    --trust-scheduler (docs/reliability.md, trust model). No: nothing connects, the problem
+    is at the scheduler's cell. Yes: the executor is made with that scheduler. Without a way
+    to ask, run_study_workbook refuses; a scheduler passed in (the command line's) needs no
+    question."""
+    from ttbi_excel.excel import study_sheet
+    from ttbi_excel.excel.study_sheet import run_study_workbook
+
+    address = "tcp://192.0.2.7:8786"
+    fields = {**TINY_FIELDS, "in_study_executor": "dask", "in_study_scheduler": address}
+    made: list[tuple[str, int, str]] = []
+
+    def no_scheduler(name: str, workers: int, scheduler: str) -> Any:
+        made.append((name, workers, scheduler))
+        raise RuntimeError(f"no scheduler answers at {scheduler}")
+
+    monkeypatch.setattr(study_sheet, "make_executor", no_scheduler)
+    wb = _workbook(fields, TINY_LISTS)
+    before = _inputs(wb)
+    book = _Book(wb)
+    book.app.answer = "no"
+    assert addin.run_study_active_workbook(book, results=tmp_path / "x.sqlite") is None
+    question, box = book.app.alerts
+    assert question["buttons"] == "yes_no" and address in question["prompt"]
+    assert "pickled" in question["prompt"]
+    assert f"{_where('in_study_scheduler')}: '{address}'" in box["prompt"]
+    assert made == [] and _inputs(wb) == before
+    assert not (tmp_path / "x.sqlite").exists()
+
+    book = _Book(_workbook(fields, TINY_LISTS))
+    book.app.answer = "yes"
+    assert addin.run_study_active_workbook(book, results=tmp_path / "x.sqlite") is None
+    assert [a["buttons"] for a in book.app.alerts] == ["yes_no", "ok"]
+    ((name, _, scheduler),) = made
+    assert (name, scheduler) == ("dask", address)
+
+    port = OpenpyxlPort(_workbook(fields, TINY_LISTS), "study.xlsx")
+    with pytest.raises(InputError) as err:
+        run_study_workbook(port, tmp_path / "study.xlsx", results=tmp_path / "y.sqlite")
+    (p,) = err.value.problems
+    assert p.where == _where("in_study_scheduler") and "--scheduler" in p.expected
+    made.clear()
+    with pytest.raises(InputError):  # the given scheduler does not answer: executor's cell
+        run_study_workbook(
+            port,
+            tmp_path / "study.xlsx",
+            results=tmp_path / "y.sqlite",
+            overrides={"scheduler": "tcp://127.0.0.1:8786"},
+        )
+    assert [m[2] for m in made] == ["tcp://127.0.0.1:8786"]
+
+
 def test_check_button_still_runs_the_check_elsewhere(monkeypatch: pytest.MonkeyPatch) -> None:
     """With any other sheet active the ribbon runs the single-bridge check."""
     import xlwings as xw

@@ -164,6 +164,27 @@ VALUES = [
         _field("in_lim_contact_loss", number(-5)),
         where("in_lim_contact_loss"),
     ),
+    # the workbook's own fields (no case-file key) have a range too: a unit slip on the Track
+    # or Limits sheet is named at its cell, not passed to the solver
+    Fault(
+        "rail modulus 1e300 GPa",
+        _field("in_rail_E", number(1e300)),
+        where("in_rail_E"),
+        says=("<= 1000 [GPa]",),
+    ),
+    Fault(
+        "pad spacing 600 (mm for m)",
+        _field("in_pad_spacing", number(600)),
+        where("in_pad_spacing"),
+        says=(">= 0.1 and <= 5 [m]",),
+    ),
+    Fault("bed width 0", _field("in_bed_width_bridge", number(0)), where("in_bed_width_bridge")),
+    Fault(
+        "car-body limit 1e6",
+        _field("in_lim_carbody", number(1e6)),
+        where("in_lim_carbody"),
+        says=("<= 20 [m/s²]",),
+    ),
     Fault("section type", _cells("Bridge", {_local(TYPE1): text("wood")}), TYPE1),
     Fault(
         "section height",

@@ -128,6 +128,8 @@ class FakeApp:
     def __init__(self) -> None:
         self.status_history: list[Any] = []
         self.alerts: list[dict[str, Any]] = []
+        self.answer = "no"
+        """The button a Yes/No (or OK/Cancel) box is answered with: "yes", "no", "cancel"."""
         self.screen_updating = True
 
     @property
@@ -146,8 +148,8 @@ class FakeApp:
         mode: str | None = None,
         callback: str | None = None,
     ) -> str:
-        self.alerts.append({"prompt": prompt, "title": title, "mode": mode})
-        return "ok"
+        self.alerts.append({"prompt": prompt, "title": title, "mode": mode, "buttons": buttons})
+        return "ok" if buttons == "ok" else self.answer
 
 
 class FakeBook:

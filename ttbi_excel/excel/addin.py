@@ -211,6 +211,26 @@ class XlwingsPort:
         except Exception as exc:
             log.warning("message box not shown: %s", exc)
 
+    def ask_yes_no(self, text: str, title: str) -> bool:
+        """A Yes/No message box (xlwings ``App.alert``); True only for Yes (False when the box
+        cannot be shown)."""
+        try:
+            answer = self.book.app.alert(text, title=title, buttons="yes_no", mode="critical")
+        except Exception as exc:
+            log.warning("message box not shown: %s", exc)
+            return False
+        return str(answer).lower() == "yes"
+
+    def confirm_scheduler(self, address: str) -> bool:
+        """The Run-study button's question before it connects to the Study sheet's Dask
+        scheduler (docs/reliability.md, trust model)."""
+        return self.ask_yes_no(
+            f"The Study sheet names the Dask scheduler {address}.\n\nDask exchanges pickled "
+            "data, which can run code on this computer: connect only to a scheduler you or "
+            "your IT run and trust.\n\nConnect to it and run the study?",
+            "ttbi — connect to a Dask scheduler?",
+        )
+
     def study_progress(self, p: StudyProgress) -> None:
         """Progress callback of a study: the study's own text (cases, elapsed, estimate)."""
         self.status(f"ttbi study — {p.text()}")
@@ -368,7 +388,13 @@ def run_study_active_workbook(book: Any, results: Path | None = None) -> StudyRu
         table = Path(tempfile.gettempdir()) / f"{Path(port.label).stem}.results.sqlite"
     try:
         try:
-            run = run_study_workbook(port, path, progress=port.study_progress, results=table)
+            run = run_study_workbook(
+                port,
+                path,
+                progress=port.study_progress,
+                results=table,
+                confirm_scheduler=port.confirm_scheduler,
+            )
         except InputError as exc:
             _problem_box(port, exc.problems, "Study sheet")
             return None

@@ -410,6 +410,7 @@ def run_study_workbook(
     progress: Callable[[StudyProgress], None] | None = None,
     results: Path | None = None,
     overrides: Mapping[str, Any] | None = None,
+    confirm_scheduler: Callable[[str], bool] | None = None,
 ) -> StudyRun:
     """Read the Study sheet and run the study (resuming from its results table).
 
@@ -424,6 +425,11 @@ def run_study_workbook(
         The results table (default ``<workbook>.results.sqlite``).
     overrides : dict, optional
         ``executor``, ``workers``, ``scheduler`` replacing the sheet's Run settings.
+    confirm_scheduler : callable, optional
+        Asked with the address before ttbi connects to a Dask scheduler named only on the
+        Study sheet (Dask exchanges pickled data, docs/reliability.md); True connects.
+        Without it, or when it answers False, such a scheduler is refused at its cell and
+        nothing runs. A scheduler given in ``overrides`` needs no confirmation.
 
     Raises
     ------
@@ -436,6 +442,8 @@ def run_study_workbook(
     executor = o.get("executor") or run.executor
     workers = run.workers if o.get("workers") is None else int(o["workers"])
     scheduler = o.get("scheduler") or run.scheduler
+    if executor == "dask" and not o.get("scheduler"):
+        _trusted(port, scheduler, confirm_scheduler)
     table = results or run.results
     if not table.parent.exists():
         raise InputError(
@@ -464,3 +472,18 @@ def run_study_workbook(
             port.label, [InputProblem(f"{where.sheet}!{where.local}", repr(executor), str(exc))]
         ) from None
     return StudyRun(sf, result, table)
+
+
+def _trusted(port: WorkbookPort, scheduler: str, confirm: Callable[[str], bool] | None) -> None:
+    """A scheduler named only on the Study sheet is used once the engineer confirms it."""
+    if confirm is not None and confirm(scheduler):
+        return
+    where = sc.study_field("in_study_scheduler").ref
+    problem = InputProblem(
+        f"{where.sheet}!{where.local}",
+        repr(scheduler),
+        "a scheduler you confirm: Dask exchanges pickled data, which can run code on this "
+        "machine, so ttbi connects only after the Run-study button's question is answered "
+        f"Yes (or `ttbi study WORKBOOK.xlsx --scheduler {scheduler}`; docs/reliability.md)",
+    )
+    raise InputError(port.label, [problem])

@@ -15,6 +15,7 @@ from numpy.typing import ArrayLike
 
 from solver._validate import positive, readonly_vector
 from solver.interaction.irregularity._common import _REL, FloatArray, _uniform_step
+from solver.limits import MAX_PROFILE_POINTS, WorkLimitError
 
 __all__ = [
     "Profile",
@@ -208,9 +209,20 @@ def require_coverage(profile: Profile, x_min: float, x_max: float, field: str = 
         )
 
 
+def check_profile_points(n: float, what: str) -> None:
+    """Refuse a profile of more than :data:`solver.limits.MAX_PROFILE_POINTS` points before it
+    is allocated or read further (``what`` names the inputs that set ``n``)."""
+    if not n <= MAX_PROFILE_POINTS:
+        raise WorkLimitError(
+            f"{what}: {n:.3g} profile points (limit {MAX_PROFILE_POINTS}): a shorter profile "
+            "or a coarser step is needed; check that lengths are in m"
+        )
+
+
 def smooth_profile(length: float, dx: float) -> Profile:
     """A perfectly smooth profile (r = 0 m) on ``0 ≤ x ≤ length`` [m] with step ≤ ``dx`` [m]."""
     positive("length", length, "m")
     positive("dx", dx, "m")
+    check_profile_points(length / dx + 1, f"length = {length:g} m, dx = {dx:g} m")
     n = max(1, math.ceil(length / dx - 1e-9))
     return Profile(np.linspace(0.0, length, n + 1), np.zeros(n + 1), None, "smooth (r = 0)")

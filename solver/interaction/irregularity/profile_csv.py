@@ -15,7 +15,8 @@ from types import MappingProxyType
 
 import numpy as np
 
-from solver.interaction.irregularity.profile import Profile
+from solver.interaction.irregularity.profile import Profile, check_profile_points
+from solver.limits import MAX_PROFILE_POINTS
 
 __all__ = [
     "read_profile_csv",
@@ -37,8 +38,10 @@ def read_profile_csv(path: str | os.PathLike[str]) -> Profile:
     Format: comma-separated; blank lines and lines starting with ``#`` are ignored; an
     optional header row names the columns, ``x`` or ``x_m`` (metres) and ``r`` / ``r_m``
     (metres) or ``r_mm`` (millimetres, converted to metres); without a header both columns
-    are in metres. x must increase strictly; at least two rows. ``r`` is positive downward.
-    Errors name the file, the line and the value.
+    are in metres. x must increase strictly; at least two rows, at most
+    :data:`solver.limits.MAX_PROFILE_POINTS` (reading stops there with a
+    :class:`~solver.limits.WorkLimitError`). ``r`` is positive downward. Errors name the
+    file, the line and the value.
     """
     name = os.fspath(path)
     factor = 1.0
@@ -68,6 +71,8 @@ def read_profile_csv(path: str | os.PathLike[str]) -> Profile:
                 )
             xs.append(x)
             rs.append(r * factor)
+            if len(xs) > MAX_PROFILE_POINTS:
+                check_profile_points(len(xs), f"{name}, line {lineno}")
     if len(xs) < 2:
         raise ValueError(f"{name}: expected at least 2 data rows (x, r), found {len(xs)}")
     return Profile(np.array(xs), np.array(rs), None, name)

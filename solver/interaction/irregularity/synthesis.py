@@ -26,7 +26,7 @@ from solver.interaction.irregularity._common import (
     _in_band,
 )
 from solver.interaction.irregularity.bands import D1, band_statistics
-from solver.interaction.irregularity.profile import Profile
+from solver.interaction.irregularity.profile import Profile, check_profile_points
 from solver.interaction.irregularity.psd import GermanPSD, TrackQuality
 
 __all__ = [
@@ -76,6 +76,7 @@ def _lines(
     positive("dx", dx, "m")
     _check_band("wavelength_min", "wavelength_max", wavelength_min, wavelength_max)
     ratio = length / dx
+    check_profile_points(ratio + 1, f"length = {length:g} m, dx = {dx:g} m")
     n = round(ratio)
     if abs(ratio - n) > 1e-6 * ratio or n < 2:
         raise ValueError(

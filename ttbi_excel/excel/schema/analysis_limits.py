@@ -367,6 +367,7 @@ _limits_fields, _limits_heads, _limits_end = _layout(
                 "Longest permitted loss of wheel–rail contact.",
                 None,
                 number_format="0.0",
+                maximum=1000.0,
             ),
         ),
         (
@@ -379,6 +380,7 @@ _limits_fields, _limits_heads, _limits_end = _layout(
                 "Comfort: largest car-body acceleration.",
                 None,
                 number_format="0.00",
+                maximum=20.0,
             ),
         ),
     ],

@@ -37,6 +37,7 @@ _track_fields, _track_heads, _ = _layout(
                 None,
                 min_open=False,
                 number_format="0.0000",
+                maximum=50.0,
                 scale=1e3,
                 case_unit="kg/m",
             ),
@@ -52,6 +53,7 @@ _track_fields, _track_heads, _ = _layout(
                 "Young's modulus of the rails.",
                 None,
                 number_format="0.0",
+                maximum=1000.0,
             ),
         ),
         (
@@ -64,6 +66,7 @@ _track_fields, _track_heads, _ = _layout(
                 "Cross-section area of both rails.",
                 None,
                 number_format="0.0",
+                maximum=2000.0,
             ),
         ),
         (
@@ -76,12 +79,20 @@ _track_fields, _track_heads, _ = _layout(
                 "Second moment of area of both rails.",
                 None,
                 number_format="0",
+                maximum=1e6,
             ),
         ),
         (
             "in_rail_density",
             _num(
-                "Rail density", "kg/m³", 7850.0, "7850", "Steel density.", None, number_format="0"
+                "Rail density",
+                "kg/m³",
+                7850.0,
+                "7850",
+                "Steel density.",
+                None,
+                number_format="0",
+                maximum=30000.0,
             ),
         ),
         (
@@ -94,6 +105,7 @@ _track_fields, _track_heads, _ = _layout(
                 "Concrete of the track slab.",
                 None,
                 number_format="0.0",
+                maximum=1000.0,
             ),
         ),
         (
@@ -106,6 +118,7 @@ _track_fields, _track_heads, _ = _layout(
                 "Cross-section area of the track slab.",
                 None,
                 number_format="0.000",
+                maximum=50.0,
             ),
         ),
         (
@@ -118,6 +131,7 @@ _track_fields, _track_heads, _ = _layout(
                 "Second moment of area of the track slab.",
                 None,
                 number_format="0.0000",
+                maximum=100.0,
             ),
         ),
         (
@@ -130,6 +144,7 @@ _track_fields, _track_heads, _ = _layout(
                 "Concrete density.",
                 None,
                 number_format="0",
+                maximum=30000.0,
             ),
         ),
         (
@@ -142,6 +157,7 @@ _track_fields, _track_heads, _ = _layout(
                 "Per rail support, both rails.",
                 "[interaction] pad_stiffness_MN_per_m",
                 number_format="0.0",
+                maximum=1e5,
             ),
         ),
         (
@@ -154,6 +170,7 @@ _track_fields, _track_heads, _ = _layout(
                 "Per rail support, both rails.",
                 None,
                 number_format="0.00",
+                maximum=1e5,
             ),
         ),
         (
@@ -166,6 +183,9 @@ _track_fields, _track_heads, _ = _layout(
                 "Distance between rail pads.",
                 None,
                 number_format="0.00",
+                minimum=0.1,
+                min_open=False,
+                maximum=5.0,
             ),
         ),
         (
@@ -178,6 +198,7 @@ _track_fields, _track_heads, _ = _layout(
                 "Elastic layer under the slab.",
                 None,
                 number_format="0.0",
+                maximum=1e5,
             ),
         ),
         (
@@ -190,6 +211,7 @@ _track_fields, _track_heads, _ = _layout(
                 "Width of the slab bed off the bridge.",
                 None,
                 number_format="0.00",
+                maximum=50.0,
             ),
         ),
         (
@@ -202,6 +224,7 @@ _track_fields, _track_heads, _ = _layout(
                 "Width of the mortar layer on the bridge.",
                 None,
                 number_format="0.00",
+                maximum=50.0,
             ),
         ),
     ],
