@@ -4,7 +4,8 @@ A user's EN 1990 Figure A2.3 table (``[[figure_a2_3]]`` in a case file, the Figu
 on the workbook's Limits sheet) replaces the built-in curves in the comfort checks. References:
 the figure value at (V, L) by hand (linear in L on each curve, then linear in V between the
 curves), and the solver called directly with the same table (a second path through the
-project).
+project). The user's damping, user trains and deck-acceleration limit, from a case file and
+from the workbook, against the solver called directly with the same input.
 """
 
 from __future__ import annotations
@@ -164,3 +165,93 @@ def test_workbook_with_the_old_default_figure_table_gets_the_built_in_curves() -
     table = conv.case.check.figure_a23
     assert table is not FIGURE_A2_3_DEFAULT
     assert any(c.provisional for c in table.curves)
+
+
+# ------------------------------------------------------- damping, user trains, acceleration limit
+USER_AXLES = ([0.0, 3.0, 14.0, 17.0, 28.0, 31.0], [170.0, 170.0, 170.0, 170.0, 170.0, 170.0])
+"""A user train [m], [kN]: three two-axle bogies."""
+
+
+def _case_text(**extra: str) -> str:
+    """The 20 m slab example with one train and a coarse grid (and ``extra`` lines per table)."""
+    bridge = extra.get("bridge", 'damping = "EN1991-2"')
+    analysis = extra.get("analysis", 'trains = ["HSLM-A1"]')
+    return (
+        '[project]\nname = "override"\n\n[bridge]\nspans = [20.0]\n'
+        'section = { type = "slab", height = 1.60, tracks = 2 }\nmaterial = "reinforced"\n'
+        f"{bridge}\n\n[analysis]\nline_speed_kmh = 320\n"
+        "speed_kmh = { min = 200, max = 384, step = 8 }\n"
+        f'track = "slab"\ncomfort = "very good"\n{analysis}\n' + extra.get("tail", "")
+    )
+
+
+def _workbook_outcome(tmp_path: Path, fields: dict, tables: dict):  # type: ignore[no-untyped-def]
+    port = build_example(EXAMPLES[0])
+    base = {"in_speed_min": 200.0, "in_speed_max": 384.0, "in_speed_step": 8.0}
+    fill_inputs(port, {**base, **fields}, {"in_trains": [["HSLM-A1"]], **tables})
+    src = port.save(tmp_path / "override.xlsx")
+    outcome, _ = run_file(src, tmp_path / "override_results.xlsx")
+    assert outcome.ok, [m.text for m in outcome.messages]
+    assert outcome.result is not None and outcome.conversion.case is not None
+    return outcome
+
+
+def _peak_acc(result) -> float:  # type: ignore[no-untyped-def]
+    return float(np.nanmax(result.sweep.max_acceleration))
+
+
+def test_user_damping_from_both_front_ends(tmp_path: Path) -> None:
+    """``damping = 0.02`` in a case file and *user value* 2 % on the Bridge sheet: both give
+    the solver's result for a bridge of damping 0.02 (the same check called directly), and
+    not the Table 6.6 value's (a second path through the project)."""
+    case = parse_case(tomllib.loads(_case_text(bridge="damping = 0.02")), "override.toml")
+    assert case.check.bridge.damping == 0.02
+    book = _workbook_outcome(tmp_path, {"in_damping": "user value", "in_damping_percent": 2.0}, {})
+    assert book.conversion.case.check.bridge.damping == pytest.approx(0.02, rel=1e-12)
+    direct = run_eurocode_check(case.check)
+    table = run_eurocode_check(parse_case(tomllib.loads(_case_text()), "default.toml").check)
+    assert _peak_acc(book.result) == pytest.approx(_peak_acc(direct), rel=1e-9)
+    assert _peak_acc(direct) < _peak_acc(table)  # more damping than Table 6.6's 1.5 %
+
+
+def test_user_train_from_both_front_ends(tmp_path: Path) -> None:
+    """A ``[[train]]`` table and the same train on the Trains sheet (name, axles, loads in kN)
+    run as the train the solver is given directly: same axles in N, same peak response."""
+    from solver.model.trains import Train
+
+    pos, loads = USER_AXLES
+    tail = f'\n[[train]]\nname = "My train"\npositions = {pos}\nloads_kN = {loads}\n'
+    case = parse_case(
+        tomllib.loads(_case_text(analysis='trains = ["My train"]', tail=tail)), "t.toml"
+    )
+    (train,) = case.check.trains
+    assert isinstance(train, Train)
+    np.testing.assert_allclose(train.loads, np.array(loads) * 1e3, rtol=1e-12)
+    book = _workbook_outcome(
+        tmp_path,
+        {},
+        {
+            "in_trains": [["My train"]],
+            "in_user_trains": [["My train", None]],
+            "in_user_axles": [["My train", x, q] for x, q in zip(pos, loads, strict=True)],
+        },
+    )
+    (wtrain,) = book.conversion.case.check.trains
+    np.testing.assert_allclose(wtrain.positions, train.positions, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(wtrain.loads, train.loads, rtol=1e-12)
+    direct = run_eurocode_check(replace(case.check, trains=(train,)))
+    assert _peak_acc(book.result) == pytest.approx(_peak_acc(direct), rel=1e-9)
+    assert _peak_acc(run_eurocode_check(case.check)) == pytest.approx(_peak_acc(direct), rel=1e-12)
+
+
+def test_user_acceleration_limit_from_both_front_ends(tmp_path: Path) -> None:
+    """``acceleration_limit = 3.0`` in a case file and 3.0 m/s² on the Limits sheet replace the
+    slab track's 5.0 m/s² in the deck-acceleration check (the value given, by definition)."""
+    case = parse_case(
+        tomllib.loads(_case_text(analysis='trains = ["HSLM-A1"]\nacceleration_limit = 3.0')),
+        "a.toml",
+    )
+    book = _workbook_outcome(tmp_path, {"in_acc_limit": 3.0}, {})
+    for result in (run_eurocode_check(case.check), book.result):
+        acc = [c for c in result.checks if "acceleration" in c.key]
+        assert acc and all(c.limit == pytest.approx(3.0, rel=1e-12) for c in acc)
