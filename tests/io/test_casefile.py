@@ -383,3 +383,27 @@ def test_listed_speeds_get_no_step_warning() -> None:
     step = "the speed step is larger than 5 km/h"
     assert not any(step in w for w in _warnings(listed.check, basis))
     assert any(step in w for w in _warnings(grid.check, basis))
+
+
+@pytest.mark.parametrize(
+    ("spans", "speeds", "expected"),
+    [
+        ([20.0], {"min": 150, "max": 384, "step": 8}, []),
+        ([20.0, 400.0], {"min": 150, "max": 384, "step": 8}, ["span 2 is 400 m"]),
+        ([20.0], {"min": 150, "max": 600, "step": 50}, ["a speed of 600 km/h"]),
+    ],
+)
+def test_a_legal_value_that_is_likely_a_unit_slip_gets_a_note(
+    spans: list[float], speeds: dict[str, float], expected: list[str]
+) -> None:
+    """A span over 300 m or a speed over 1.2 × 420 km/h is legal but almost surely a unit slip:
+    the case runs with a note asking to check the unit; ordinary values get none."""
+    data = {
+        "bridge": {"spans": spans, "EI": 1e11, "mass": 20000.0, "damping": 0.01},
+        "analysis": {"trains": ["HSLM-A1"], "speed_kmh": speeds, "line_speed_kmh": 320},
+    }
+    case = parse_case(data)
+    slips = [n for n in case.notes if "check that" in n]
+    assert len(slips) == len(expected)
+    for text, note in zip(expected, slips, strict=True):
+        assert text in note and ("in m" in note or "in km/h" in note)

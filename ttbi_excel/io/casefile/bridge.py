@@ -72,6 +72,9 @@ EI_RANGE = (1e3, 1e16)
 MASS_RANGE = (1.0, 1e7)
 """Mass per length a case may give [kg/m]: ``(lo, hi]``."""
 _SPAN_HINT = "spans are in m"
+SPAN_PLAUSIBLE_M = 300.0
+"""Longest span a railway bridge checked with the HSLM plausibly has [m]; a longer one is run
+with a note asking whether spans are in m."""
 _EI_HINT = "EI is in N m²: 1 kN m² = 1e3 N m², 1 MN m² = 1e6 N m²"
 _MASS_HINT = "mass is in kg/m: 1 t/m = 1000 kg/m"
 
@@ -180,6 +183,12 @@ class _BridgeReader(_KeyReader):
             return None
         L = [float(s) for s in spans if s is not None]
         n = len(L)
+        for i, s in enumerate(L):
+            if s > SPAN_PLAUSIBLE_M:
+                self.notes.append(
+                    f"span {i + 1} is {s:g} m, longer than {SPAN_PLAUSIBLE_M:g} m "
+                    "(few railway bridges span as far): check that spans are in m"
+                )
         # stiffness and mass: direct values or sections
         EI: list[float] | None = None
         mass: list[float] | None = None

@@ -34,6 +34,9 @@ DEFAULT_SPEED_STEP_KMH = 5.0
 SPEED_MAX_KMH = 1000.0
 """Highest speed a case may give [km/h]."""
 _SPEED_HINT = "speeds are in km/h"
+SPEED_PLAUSIBLE_KMH = 504.0
+"""Highest speed a check plausibly asks for [km/h]: 1.2 × 420 km/h, above the design speed of
+any high-speed line; a faster speed is run with a note asking whether it is in km/h."""
 
 
 class _TrainReader(_KeyReader):
@@ -258,4 +261,10 @@ class _TrainReader(_KeyReader):
         if line_v is None:
             line_v = max(speeds) / 1.2
             self.notes.append(f"line speed not given: taken as max speed / 1.2 = {line_v:.1f} km/h")
+        fast = max(max(speeds), line_v)
+        if fast > SPEED_PLAUSIBLE_KMH:
+            self.notes.append(
+                f"a speed of {fast:g} km/h is above 1.2 × 420 km/h = {SPEED_PLAUSIBLE_KMH:g} km/h, "
+                "faster than any high-speed line is designed for: check that speeds are in km/h"
+            )
         return speeds, line_v
