@@ -82,11 +82,15 @@ class ResultsFileError(RuntimeError):
         super().__init__(f"{path}: the file is {problem}")
 
 
+def _damaged(detail: str) -> str:
+    return f"damaged ({detail}); restore it from a copy, or move it away to start the study afresh"
+
+
 def _file_problem(exc: sqlite3.Error) -> str | None:
     """What an SQLite error says about the file, or None when it is not about the file."""
     code = getattr(exc, "sqlite_errorcode", -1) & 0xFF
     if code in (11, 26):  # SQLITE_CORRUPT, SQLITE_NOTADB
-        return f"damaged ({exc}); restore it from a copy, or move it away to start the study afresh"
+        return _damaged(str(exc))
     if code in (5, 6):  # SQLITE_BUSY, SQLITE_LOCKED
         return f"locked by another program ({exc}); close that program and run again"
     if code == 13:  # SQLITE_FULL
@@ -197,6 +201,8 @@ class ResultsStore:
             except BaseException:
                 self._con.rollback()
                 raise
+        else:
+            self._check_integrity()
         tables = self._tables()
         foreign = sorted(tables - set(_TABLES))
         marker = (
@@ -218,6 +224,15 @@ class ResultsStore:
             with self._con:
                 self._con.execute(f"CREATE TABLE IF NOT EXISTS cases ({cols})")
         self._columns = self._read_columns()
+
+    def _check_integrity(self) -> None:
+        """A filled file is checked page by page (``PRAGMA quick_check``: tables and indexes)
+        before anything is written into it, so that a damaged index is named now and not by the
+        next write of a study that has already run cases."""
+        rows = self._con.execute("PRAGMA quick_check(5)").fetchall()
+        if [r[0] for r in rows] != ["ok"]:
+            first = "; ".join(str(r[0]) for r in rows[:2])
+            raise ResultsFileError(self.path, _damaged(first))
 
     def _read_columns(self) -> set[str]:
         return {row[1] for row in self._con.execute("PRAGMA table_info(cases)")}

@@ -458,6 +458,40 @@ def test_ttbi_study_refuses_other_files_and_names_a_damaged_one(tmp_path, capsys
     assert "Traceback" not in err and "internal error" not in err
 
 
+def test_a_damaged_index_page_is_named_when_the_table_is_opened(tmp_path, capsys):
+    """A results table whose case-id index page is overwritten (the file header, the schema
+    and the table pages intact) is refused when opened, with the file named and left as it
+    is: before, it was accepted and the study failed at its next write (PRAGMA quick_check)."""
+    f = _study_file(tmp_path, '["HSLM-A1"]')
+    damaged = tmp_path / "index.sqlite"
+    with ResultsStore(damaged) as store:
+        store.write({"case_id": "c", "stage": "eurocode", "note": "x"})
+    with sqlite3.connect(damaged) as con:
+        con.executemany(
+            "INSERT INTO cases (case_id, note) VALUES (?, ?)",
+            [(f"c{i:04d}", "x" * 100) for i in range(2000)],
+        )
+        (root,) = con.execute(
+            "SELECT rootpage FROM sqlite_master WHERE type = 'index' AND tbl_name = 'cases'"
+        ).fetchone()
+        (page,) = con.execute("PRAGMA page_size").fetchone()
+    con.close()
+    with open(damaged, "r+b") as fh:  # an interior index page: garbage after its header
+        fh.seek((root - 1) * page + 12)
+        fh.write(b"\xa5" * (page - 12))
+    with sqlite3.connect(damaged) as con:  # SQLite itself still opens and lists the tables
+        assert {r[0] for r in con.execute("SELECT name FROM sqlite_master")} >= {"cases"}
+    con.close()
+    before = damaged.read_bytes()
+    with pytest.raises(ResultsFileError, match="damaged"):
+        ResultsStore(damaged)
+    assert main(["study", str(f), "-q", "--results", str(damaged)]) == 2
+    err = capsys.readouterr().err
+    assert f"--results: {damaged}" in err and "the file is damaged" in err
+    assert "Traceback" not in err
+    assert damaged.read_bytes() == before
+
+
 # ------------------------------------------------------------------ schedulers and trust
 
 
