@@ -15,6 +15,7 @@ __all__ = [
     "MAX_ELEMENTS",
     "MAX_LOAD_STEPS",
     "MAX_MODES",
+    "MAX_PASSAGES",
     "MAX_PROFILE_POINTS",
     "MAX_SPANS",
     "MAX_SPEEDS",
@@ -32,6 +33,10 @@ MAX_SPEEDS = 2000
 
 MAX_AXLES = 1000
 """Axles of one train [-] (an HSLM-A train has at most 100)."""
+
+MAX_PASSAGES = 200_000
+"""Passages of one moving-force check [-]: trains × speeds × (1 + bridge variants); ten
+HSLM-A trains at the most speeds with the most variants (10 × 2000 × 9) stay within."""
 
 MAX_ELEMENTS = 20000
 """Beam elements of one bridge model [-]."""

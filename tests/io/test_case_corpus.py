@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from solver.limits import MAX_AXLES, MAX_SPANS, MAX_SPEEDS
+from solver.limits import MAX_AXLES, MAX_PASSAGES, MAX_SPANS, MAX_SPEEDS
 from ttbi_excel.cli.main import main
 
 BASE = """[project]
@@ -205,6 +205,17 @@ MAKERS: list[tuple[str, Callable[[], bytes], str]] = [
             _TRAIN.format("big", list(range(MAX_AXLES + 1)), [170] * (MAX_AXLES + 1)),
         ),
         "positions",
+    ),
+    (
+        "passages_too_many",  # 101 distinct user trains at 2000 speeds: 202 000 passages
+        _sub(
+            'trains = ["HSLM-A1"]\nline_speed_kmh = 250\nspeed_kmh = { min = 150, step = 10 }',
+            "trains = ["
+            + ", ".join(f'"t{i}"' for i in range(101))
+            + "]\nline_speed_kmh = 250\nspeed_kmh = { min = 100, max = 299.9, step = 0.1 }",
+            "".join(_TRAIN.format(f"t{i}", [0, 3 + i / 100], [170, 170]) for i in range(101)),
+        ),
+        f"at most {MAX_PASSAGES} passages",
     ),
     (
         "train_load_neg",

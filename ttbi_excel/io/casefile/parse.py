@@ -13,7 +13,7 @@ from typing import Any
 
 from solver.eurocode.en1990_a2 import COMFORT_LEVELS
 from solver.eurocode.en1991_2 import ALPHA_VALUES
-from solver.limits import MAX_MODES
+from solver.limits import MAX_MODES, MAX_PASSAGES
 from solver.moving_force.check import EurocodeCheckInput
 from solver.moving_force.solver import SweepSettings
 from solver.units import kmh_to_ms
@@ -118,6 +118,17 @@ class _Reader(
         inter = self.interaction()
         if inter is not None and bridge is not None:
             inter = self._fit_track(inter, bridge)
+        if sp is not None and trains:
+            passages = len(trains) * len(sp[0]) * (1 + len(variants))
+            if passages > MAX_PASSAGES:
+                self.p.add(
+                    "[analysis] trains",
+                    f"({len(trains)} trains × {len(sp[0])} speeds"
+                    + (f" × {1 + len(variants)} bridges" if variants else "")
+                    + f" = {passages} passages)",
+                    f"at most {MAX_PASSAGES} passages: fewer trains, a coarser speed step "
+                    "or fewer variants",
+                )
         self.p.raise_if_any()
         if bridge is None or sp is None or alpha is None or spp is None or not trains:
             # every path that leaves one of these unset has recorded a problem
