@@ -126,6 +126,21 @@ CASES = (
         ),
     ),
     Case(
+        "bad span and bad section at once",  # a bad span hid the next row's section before
+        tables(
+            in_spans=[
+                span_row(length=-20.0, type="slab", height=1.6, tracks=2),
+                span_row(length=20.0, type="slab", tracks=2),
+                span_row(length=20.0, type="slab", height=-1.0, tracks=2),
+            ]
+        ),
+        (
+            (SPAN1, "-20", "a number > 0.5 and <= 1000 [m]"),
+            (sc.SPANS.ref.cell(1, sc.SPANS.index("height")), "(empty)", "'height' [m]"),
+            (sc.SPANS.ref.cell(2, sc.SPANS.index("height")), "-1", "a positive number [m]"),
+        ),
+    ),
+    Case(
         "several at once",
         fields(
             in_line_speed="fast",

@@ -407,3 +407,25 @@ def test_a_legal_value_that_is_likely_a_unit_slip_gets_a_note(
     assert len(slips) == len(expected)
     for text, note in zip(expected, slips, strict=True):
         assert text in note and ("in m" in note or "in km/h" in note)
+
+
+def test_every_problem_of_the_bridge_is_reported_at_once() -> None:
+    """A bad span no longer hides the sections, supports and damping after it: the negative
+    span, the missing height of span 2 and the bad damping are listed together."""
+    data = {
+        "bridge": {
+            "spans": [-20.0, 20.0],
+            "sections": [
+                {"type": "slab", "height": 1.6, "tracks": 2},
+                {"type": "slab", "tracks": 2},
+            ],
+            "damping": -1,
+        },
+        "analysis": {"trains": ["HSLM-A1"], "line_speed_kmh": 320},
+    }
+    with pytest.raises(InputError) as err:
+        parse_case(data)
+    where = [p.where for p in err.value.problems]
+    assert "[bridge] spans[0]" in where
+    assert any(w.startswith("[bridge] sections[1]") and "height" in w for w in where), where
+    assert "[bridge] damping" in where

@@ -179,9 +179,10 @@ class _BridgeReader(_KeyReader):
             self.number(f"[bridge] spans[{i}]", v, "m", *SPAN_RANGE_M, hint=_SPAN_HINT)
             for i, v in enumerate(spans_v)
         ]
-        if any(s is None for s in spans):
-            return None
-        L = [float(s) for s in spans if s is not None]
+        # every problem of the table is reported at once: after a bad span the sections,
+        # supports and damping are still checked (with a stand-in length), then None
+        spans_ok = all(s is not None for s in spans)
+        L = [1.0 if s is None else float(s) for s in spans]
         n = len(L)
         for i, s in enumerate(L):
             if s > SPAN_PLAUSIBLE_M:
@@ -202,24 +203,30 @@ class _BridgeReader(_KeyReader):
                 self.p.add("[bridge] sections", secs, f"{n} section tables (one per span)")
                 return None
             EI, mass = [], []
+            sections_ok = True
             for i, sec in enumerate(secs):
                 where = f"[bridge] sections[{i}]" if "sections" in b else "[bridge] section"
                 got = self.section(where, sec, track_type)
                 if got is None:
-                    return None
+                    sections_ok = False
+                    if "sections" not in b:
+                        break  # one section for every span: reported once
+                    continue
                 EI.append(got[0])
                 mass.append(got[1])
                 self.section_notes.append(f"span {i + 1}: {got[2]}")
                 kinds.append(got[3])
+            if not sections_ok:
+                EI = mass = None
         else:
             EI = self.per_span("[bridge] EI", b.get("EI"), n, "N m²", *EI_RANGE, hint=_EI_HINT)
             mass = self.per_span(
                 "[bridge] mass", b.get("mass"), n, "kg/m", *MASS_RANGE, hint=_MASS_HINT
             )
-        if EI is None or mass is None:
-            return None
-        span_objs = [Span.uniform(L[i], EI[i], mass[i]) for i in range(n)]
-        self.segments(b, L, span_objs)
+        span_objs: list[Span] = []
+        if EI is not None and mass is not None and spans_ok:
+            span_objs = [Span.uniform(L[i], EI[i], mass[i]) for i in range(n)]
+            self.segments(b, L, span_objs)
         # supports
         sup = self.table(b, "supports", "[bridge] supports")
         self.unknown_keys(sup, _KEYS["supports"], "[bridge] supports")
@@ -233,7 +240,7 @@ class _BridgeReader(_KeyReader):
         zeta = self.damping(b, L, kinds)
         el = b.get("element_length", 1.0)
         el_v = self.number("[bridge] element_length", el, "m")
-        if el_v is not None and sum(L) / el_v > MAX_ELEMENTS:
+        if el_v is not None and spans_ok and sum(L) / el_v > MAX_ELEMENTS:
             self.p.add(
                 "[bridge] element_length",
                 el,
@@ -241,7 +248,7 @@ class _BridgeReader(_KeyReader):
                 f"{el_v:g} m would be more than {MAX_ELEMENTS} elements",
             )
             el_v = None
-        if zeta is None or el_v is None:
+        if zeta is None or el_v is None or not span_objs:
             return None
         try:
             return Bridge(
