@@ -429,3 +429,19 @@ def test_every_problem_of_the_bridge_is_reported_at_once() -> None:
     assert "[bridge] spans[0]" in where
     assert any(w.startswith("[bridge] sections[1]") and "height" in w for w in where), where
     assert "[bridge] damping" in where
+
+
+def test_a_bad_line_speed_does_not_hide_the_speed_range() -> None:
+    """A bad line speed and a bad speed step are reported together."""
+    data = {
+        "bridge": {"spans": [20.0], "EI": 1e11, "mass": 20000.0, "damping": 0.01},
+        "analysis": {
+            "trains": ["HSLM-A1"],
+            "line_speed_kmh": -320,
+            "speed_kmh": {"min": 150, "max": 384, "step": -5},
+        },
+    }
+    with pytest.raises(InputError) as err:
+        parse_case(data)
+    where = {p.where for p in err.value.problems}
+    assert {"[analysis] line_speed_kmh", "[analysis] speed_kmh step"} <= where

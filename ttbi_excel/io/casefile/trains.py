@@ -191,8 +191,7 @@ class _TrainReader(_KeyReader):
                 "[analysis] line_speed_kmh", line, "km/h", 0.0, SPEED_MAX_KMH, hint=_SPEED_HINT
             )
         )
-        if line is not None and line_v is None:
-            return None
+        line_bad = line is not None and line_v is None  # reported; the speeds are still checked
         if isinstance(sp, list):
             if len(sp) > MAX_SPEEDS:
                 self.p.add("[analysis] speed_kmh", f"({len(sp)} speeds)", f"at most {MAX_SPEEDS}")
@@ -220,6 +219,8 @@ class _TrainReader(_KeyReader):
             default_max = None if line_v is None else maximum_design_speed(line_v)
             hi_raw = sp.get("max", default_max)
             if hi_raw is None:
+                if line_bad:
+                    return None
                 self.p.add(
                     "[analysis] speed_kmh max",
                     None,
@@ -257,6 +258,8 @@ class _TrainReader(_KeyReader):
                 self.notes.append(f"speed range up to 1.2 × line speed = {hi:g} km/h")
         else:
             self.p.add("[analysis] speed_kmh", sp, "a table {min, max, step} or a list [km/h]")
+            return None
+        if line_bad:
             return None
         if line_v is None:
             line_v = max(speeds) / 1.2
