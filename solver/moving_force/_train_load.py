@@ -10,6 +10,7 @@ interpolated on the mesh. The operator below collects those sums as one sparse m
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
@@ -87,6 +88,93 @@ def loaded_fields(
 ) -> NDArray[np.float64]:
     """``sum_k P_k g_j(n dx - a_k)`` for nodal fields ``g`` (n_dof, k) → (k, n_steps), time last.
 
-    With ``element_wise`` the fields are element fields (4 n_elements, k)."""
-    op = train_load_operator(mesh, train, dx, n_steps, derivative, element_wise)
-    return np.asarray((op @ nodal).T)
+    With ``element_wise`` the fields are element fields (4 n_elements, k). The sums are
+    accumulated by a compiled loop over the axles and their positions on the bridge (the
+    same sums as ``train_load_operator(...) @ nodal``, to round-off, without building the
+    sparse operator)."""
+    if derivative not in (0, 1):
+        raise ValueError(f"derivative = {derivative!r}: expected 0 or 1")
+    L = mesh.bridge.length
+    a = np.ascontiguousarray(train.positions, dtype=np.float64)
+    n_first = np.ceil(a / dx - 1e-12).astype(np.int64)
+    n_last = np.minimum(np.floor((a + L) / dx + 1e-12).astype(np.int64), n_steps - 1)
+    if element_wise:
+        cols = 4 * np.arange(len(mesh.lengths), dtype=np.int64)[:, None] + np.arange(4)
+    else:
+        n1, n2 = mesh.elements[:, 0].astype(np.int64), mesh.elements[:, 1].astype(np.int64)
+        cols = np.stack((2 * n1, 2 * n1 + 1, 2 * n2, 2 * n2 + 1), axis=-1)
+    out = np.zeros((n_steps, nodal.shape[1]))
+    _accumulate(
+        out,
+        np.ascontiguousarray(nodal, dtype=np.float64),
+        np.ascontiguousarray(cols),
+        np.ascontiguousarray(mesh.x_start, dtype=np.float64),
+        np.ascontiguousarray(mesh.lengths, dtype=np.float64),
+        a,
+        np.ascontiguousarray(train.loads, dtype=np.float64),
+        n_first,
+        n_last,
+        float(dx),
+        float(L),
+        int(derivative),
+    )
+    return out.T
+
+
+@numba.njit(cache=True)
+def _accumulate(
+    out: NDArray[np.float64],
+    fields: NDArray[np.float64],
+    cols: NDArray[np.int64],
+    x_start: NDArray[np.float64],
+    lengths: NDArray[np.float64],
+    a: NDArray[np.float64],
+    loads: NDArray[np.float64],
+    n_first: NDArray[np.int64],
+    n_last: NDArray[np.int64],
+    dx: float,
+    L: float,
+    derivative: int,
+) -> None:  # pragma: no cover - compiled
+    """``out[n, j] += P_k Σ_i H_i(x) fields[cols[e, i], j]`` for every axle ``k`` and front
+    position ``n`` with the axle on the bridge, ``x = n dx - a_k`` in element ``e``."""
+    n_el = x_start.size
+    k = fields.shape[1]
+    for ax in range(a.size):
+        P = loads[ax]
+        for n in range(n_first[ax], n_last[ax] + 1):
+            x = min(max(n * dx - a[ax], 0.0), L)
+            lo, hi = 0, n_el  # searchsorted(x_start, x, "right") - 1, clipped
+            while lo < hi:
+                mid = (lo + hi) // 2
+                if x_start[mid] <= x:
+                    lo = mid + 1
+                else:
+                    hi = mid
+            e = min(max(lo - 1, 0), n_el - 1)
+            le = lengths[e]
+            s = min(max((x - x_start[e]) / le, 0.0), 1.0)
+            s2 = s * s
+            s3 = s2 * s
+            if derivative == 0:
+                h0 = 1.0 - 3.0 * s2 + 2.0 * s3
+                h1 = le * (s - 2.0 * s2 + s3)
+                h2 = 3.0 * s2 - 2.0 * s3
+                h3 = le * (-s2 + s3)
+            else:
+                h0 = (-6.0 * s + 6.0 * s2) / le
+                h1 = 1.0 - 4.0 * s + 3.0 * s2
+                h2 = (6.0 * s - 6.0 * s2) / le
+                h3 = -2.0 * s + 3.0 * s2
+            c0, c1, c2, c3 = cols[e, 0], cols[e, 1], cols[e, 2], cols[e, 3]
+            h0 *= P
+            h1 *= P
+            h2 *= P
+            h3 *= P
+            for j in range(k):
+                out[n, j] += (
+                    h0 * fields[c0, j]
+                    + h1 * fields[c1, j]
+                    + h2 * fields[c2, j]
+                    + h3 * fields[c3, j]
+                )

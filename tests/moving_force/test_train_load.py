@@ -1,0 +1,37 @@
+"""The compiled accumulation of the modal-load tables against the sparse train-load operator
+(a second method in the project: the operator is built from the same axle positions and
+Hermite shapes with scipy.sparse and applied by a sparse product)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from solver.model.bridge import Bridge, mesh_bridge
+from solver.model.trains import Train, hslm_a
+from solver.moving_force._train_load import (
+    front_positions_count,
+    loaded_fields,
+    train_load_operator,
+)
+
+
+@pytest.mark.parametrize("element_wise", [False, True])
+@pytest.mark.parametrize("derivative", [0, 1])
+def test_compiled_sums_equal_the_sparse_operator(derivative: int, element_wise: bool) -> None:
+    """Three spans of unequal elements, a train longer than the bridge and one shorter than an
+    element, steps that do and do not divide the spans: the same sums to round-off."""
+    bridge = Bridge.uniform([13.0, 21.5, 8.25], EI=2.0e10, mass=12000.0, damping=0.01)
+    mesh = mesh_bridge(bridge)
+    rng = np.random.default_rng(7)
+    n_rows = 4 * len(mesh.lengths) if element_wise else mesh.n_dof
+    fields = rng.standard_normal((n_rows, 9))
+    short = Train("short", np.array([0.0, 0.4]), np.array([1.0e5, 2.0e5]))
+    for train in (hslm_a(3), short):
+        for dx in (0.25, 0.0731):
+            n = front_positions_count(train, bridge.length, dx)
+            op = train_load_operator(mesh, train, dx, n, derivative, element_wise)
+            ref = np.asarray((op @ fields).T)
+            got = loaded_fields(mesh, train, dx, n, fields, derivative, element_wise)
+            assert got.shape == ref.shape == (9, n)
+            np.testing.assert_allclose(got, ref, rtol=0, atol=1e-13 * np.abs(ref).max())
