@@ -28,7 +28,6 @@ from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
-import scipy.signal as sig
 import scipy.sparse.linalg as spla
 from numpy.typing import ArrayLike, NDArray
 
@@ -581,6 +580,8 @@ class MovingForceSolver:
         Phi, W = (arr[0] for arr in hold_matrices(self._omega, self._zeta, np.array([dx / speed])))
         bq_f, bqd_f = _iir(Phi, W[:, 0], W[:, 2])
         bq_s, bqd_s = _iir(Phi, W[:, 1], W[:, 3])
+        import scipy.signal as sig  # on use: importing scipy.signal takes about a second
+
         q = np.empty((self.basis.n_modes, n_t))
         qd = np.empty_like(q)
         steps = np.arange(n_t)

@@ -13,7 +13,6 @@ import logging
 import math
 
 import numpy as np
-import scipy.signal as sig
 from numpy.typing import ArrayLike, NDArray
 
 from solver._validate import positive
@@ -52,6 +51,8 @@ def _butter(dt: float, cutoff: float, order: int) -> FloatArray:
             f"cutoff = {cutoff!r}: expected below the Nyquist frequency 1/(2 dt) = {nyquist:g} "
             "Hz (reduce dt) [Hz]"
         )
+    import scipy.signal as sig  # on use: importing scipy.signal takes about a second
+
     return np.asarray(sig.butter(order, cutoff, btype="low", fs=1.0 / dt, output="sos"))
 
 
@@ -103,6 +104,8 @@ def lowpass(
         log.debug("lowpass: %d samples, shorter than the %d-sample end padding", n_t, pad)
     widths = [(0, 0)] * (x.ndim - 1) + [(pad, pad)]
     xp = np.pad(x, widths, mode="reflect", reflect_type="odd")
+    import scipy.signal as sig
+
     y = sig.sosfiltfilt(sos, xp, axis=-1, padlen=0)
     return np.asarray(y[..., pad : pad + n_t])
 
