@@ -89,6 +89,8 @@ def test_study_sheet_gives_the_same_study_as_the_study_file() -> None:
         "in_study_height_max": 3.0,
         "in_study_scan_ratio": 1.2,
         "in_study_tolerance": 0.01,
+        "in_study_search": "lowest",
+        "in_study_below_band": "yes",
         "in_study_int_train": "HSLM-A4",
         "in_study_int_speed_step": 25.0,
         "in_study_int_speed_max": 350.0,
@@ -130,6 +132,8 @@ def test_study_sheet_gives_the_same_study_as_the_study_file() -> None:
         height_max = 3.0
         scan_ratio = 1.2
         tolerance = 0.01
+        search = "lowest"
+        below_band = true
         [interaction]
         train = "HSLM-A4"
         speed_kmh = {min = 300.0, max = 350.0, step = 25.0}
@@ -612,3 +616,24 @@ def test_run_study_workbook_names_the_results_table_it_cannot_use(tmp_path: Path
         run_study_workbook(port, tmp_path / "study.xlsx", results=held)
     (p,) = err.value.problems
     assert p.where == "results table" and "run the study again" in p.expected
+
+
+def test_a_2_4_study_sheet_reads_without_the_sizing_search_cells() -> None:
+    """A Study sheet of template 2.4 has no search or below-band cells: it reads without a
+    problem and takes the study file's defaults (stiff-side, no cells below the band); a
+    workbook claiming 2.5 without them is told the names are missing."""
+    from solver.studies.sizing import SizingOptions
+
+    names = ("in_study_search", "in_study_below_band")
+    wb = _workbook(TINY_FIELDS, [["slab", 15.0, 1, None, "HSLM-A1", "lower"]])  # sized
+    for n in names:
+        wb.defined_names.pop(n)
+    port = OpenpyxlPort(wb, "old.xlsx")
+    fill_inputs(port, {sc.VERSION_NAME: "2.4.0"})
+    sizing = read_study(port, Path("old.xlsx")).study.sizing
+    assert sizing is not None
+    assert (sizing.search, sizing.below_band) == (SizingOptions().search, False)
+    fill_inputs(port, {sc.VERSION_NAME: sc.TEMPLATE_VERSION})
+    with pytest.raises(InputError) as err:
+        read_study(port, Path("old.xlsx"))
+    assert {p.where for p in err.value.problems} >= {_where(n) for n in names}

@@ -28,7 +28,13 @@ from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel._refs import Ref, parse_ref
 from ttbi_excel.excel.convert import Loc, show, translate
 from ttbi_excel.excel.ports import WorkbookPort
-from ttbi_excel.excel.reader import read_cells, resolve_names, ttbi_sheets_problem
+from ttbi_excel.excel.reader import (
+    declared_version,
+    older_template,
+    read_cells,
+    resolve_names,
+    ttbi_sheets_problem,
+)
 from ttbi_excel.io.errors import InputError, InputProblem
 from ttbi_excel.io.studyfile import StudyFile, parse_study
 
@@ -83,7 +89,10 @@ class _Sheet:
     def read(self) -> None:
         wanted: dict[str, Ref] = {sc.VERSION_NAME: sc.VERSION_CELL}
         what: dict[str, str] = {sc.VERSION_NAME: "the template version cell"}
+        declared = declared_version(self.port)
         for f in sc.STUDY_FIELDS:
+            if older_template(declared, f.since):
+                continue  # added after the workbook's template: it reads as blank
             wanted[f.name] = f.ref
             what[f.name] = f"the study input {f.label!r}"
         wanted[sc.STUDY_LISTS.name] = sc.STUDY_LISTS.ref
@@ -305,6 +314,8 @@ def study_mapping(sheet: _Sheet) -> dict[str, Any]:
     _put(z, "height_max", s("in_study_height_max"))
     _put(z, "scan_ratio", s("in_study_scan_ratio"))
     _put(z, "tolerance", s("in_study_tolerance"))
+    _put(z, "search", s("in_study_search"))
+    _put(z, "below_band", s("in_study_below_band"))
     m["sizing"] = z
     enabled = s("in_study_interaction")
     i: dict[str, Any] = {}

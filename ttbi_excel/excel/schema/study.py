@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from solver.eurocode.checks import COMFORT_HSLM, COMFORT_LM71, DECK_ACCELERATION, DEFLECTION_L600
 from solver.model.real_trains import real_train_names
+from solver.studies.sizing import SEARCHES
 from ttbi_excel.excel.schema.base import (
     NO,
     YES,
@@ -25,6 +26,9 @@ from ttbi_excel.excel.schema.base import (
     _yesno,
 )
 from ttbi_excel.excel.schema.sheets import SHEET_STUDY
+
+SIZING_SINCE = "2.5.0"
+"""The template version that added the sizing search and below-band cells."""
 
 STUDY_TRAINS = ("HSLM-A", *(f"HSLM-A{i}" for i in range(1, 11)), *real_train_names())
 """Trains a study runs (the study file's ``[analysis] trains``): HSLM-A and the real trains
@@ -237,7 +241,8 @@ _study_fields, _study_heads, _study_end = _layout(
                 "-",
                 1.1,
                 "1.1",
-                "Heights scanned upwards in this ratio, then bisected.",
+                "Heights scanned in this ratio (down from the highest, or up from the lowest "
+                "with search = lowest), then bisected.",
                 "[sizing] scan_ratio",
                 minimum=1.0,
                 maximum=2.0,
@@ -256,6 +261,34 @@ _study_fields, _study_heads, _study_end = _layout(
                 maximum=0.04,
                 number_format="0.000",
             ),
+        ),
+        (
+            "in_study_search",
+            {
+                **_choice(
+                    "Height search",
+                    SEARCHES,
+                    "stiff-side",
+                    "stiff-side: down from the highest height, the lower end of the passing "
+                    "range that contains it; lowest: up from the lowest height, the shallowest "
+                    "passing height anywhere (may lie below a failing band, docs/studies.md).",
+                    "[sizing] search",
+                ),
+                "since": SIZING_SINCE,
+            },
+        ),
+        (
+            "in_study_below_band",
+            {
+                **_yesno(
+                    "Allow a first frequency below the Figure 6.10 band",
+                    NO,
+                    "no: n0 ≥ n0,lower of the longest span is a sizing criterion; yes: a "
+                    "section with every resonance under the speed range may be returned.",
+                    "[sizing] below_band",
+                ),
+                "since": SIZING_SINCE,
+            },
         ),
         "Interaction (train–track–bridge, running safety and comfort, docs/interaction.md)",
         (
