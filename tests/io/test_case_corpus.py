@@ -195,6 +195,7 @@ MAKERS: list[tuple[str, Callable[[], bytes], str]] = [
     ("alpha_huge", _analysis("alpha = 1e300"), "alpha"),
     ("alpha_zero", _analysis("alpha = 0"), "alpha"),
     ("f_max_negative", _analysis("f_max = -5"), "f_max"),
+    ("f_max_huge", _analysis("f_max = 1e300"), "[analysis] f_max"),
     ("pps_huge", _analysis("points_per_span = 100000"), "points_per_span"),
     ("acc_limit_neg", _analysis("acceleration_limit = -1"), "acceleration_limit"),
     (

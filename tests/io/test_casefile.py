@@ -445,3 +445,19 @@ def test_a_bad_line_speed_does_not_hide_the_speed_range() -> None:
         parse_case(data)
     where = {p.where for p in err.value.problems}
     assert {"[analysis] line_speed_kmh", "[analysis] speed_kmh step"} <= where
+
+
+def test_the_workbook_cut_off_has_the_case_files_bound() -> None:
+    """The Analysis sheet's f_max cell validates against the case file's bound."""
+    from ttbi_excel.excel import schema as sc
+    from ttbi_excel.io.casefile.parse import F_MAX_HZ
+
+    assert sc.input_field("in_f_max").maximum == F_MAX_HZ
+    data = {
+        "bridge": {"spans": [20.0], "EI": 1e11, "mass": 20000.0, "damping": 0.01},
+        "analysis": {"trains": ["HSLM-A1"], "line_speed_kmh": 320, "f_max": F_MAX_HZ},
+    }
+    assert parse_case(data).check.f_max == F_MAX_HZ
+    data["analysis"]["f_max"] = 2 * F_MAX_HZ
+    with pytest.raises(InputError, match=r"f_max"):
+        parse_case(data)

@@ -103,6 +103,7 @@ _analysis_fields, _analysis_heads, _analysis_end = _layout(
                 "Modes up to this frequency (EN 1990 A2.4.4.2.1(4)).",
                 "[analysis] f_max",
                 number_format="0.0",
+                maximum=1000.0,
             ),
         ),
         (

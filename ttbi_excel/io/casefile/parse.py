@@ -28,6 +28,10 @@ from ttbi_excel.io.casefile.trains import DEFAULT_SPEED_MIN_KMH, _TrainReader
 from ttbi_excel.io.casefile.variants import _VariantReader
 from ttbi_excel.io.errors import InputError, InputProblem
 
+F_MAX_HZ = 1000.0
+"""Highest cut-off frequency of the modes a case may give [Hz] (far above what EN 1991-2
+6.4.6.5 asks for; each mode near it costs thousands of load steps per passage)."""
+
 ALPHA_RANGE = (0.5, 2.0)
 """Classification factors α a case may give [-] (the standard's values lie within)."""
 
@@ -74,7 +78,18 @@ class _Reader(
         if dyn not in ("Phi2", "Phi3"):
             self.p.add("[analysis] dynamic_factor", dyn, "'Phi2' (carefully maintained) or 'Phi3'")
         f_max = a.get("f_max")
-        f_max_v = None if f_max is None else self.number("[analysis] f_max", f_max, "Hz")
+        f_max_v = (
+            None
+            if f_max is None
+            else self.number(
+                "[analysis] f_max",
+                f_max,
+                "Hz",
+                0.0,
+                F_MAX_HZ,
+                hint="the modes' cut-off; EN 1991-2 6.4.6.5 asks for max(30 Hz, 1.5 n0, n3)",
+            )
+        )
         n_modes = a.get("n_modes")
         if n_modes is not None and (
             isinstance(n_modes, bool)
