@@ -99,11 +99,13 @@ def test_input_field(fresh: Workbook, f: sc.InputField) -> None:
         "choice": "list",
         "yesno": "list",
     }[f.kind]
-    assert dv.type == kind
+    # an open lower bound with an upper one is a custom formula (test_excel_validation
+    # evaluates every number rule)
+    assert dv.type == kind or (f.kind == "number" and f.min_open and dv.type == "custom")
     assert dv.showErrorMessage and dv.error and dv.prompt
     if f.kind in ("choice", "yesno"):
         assert dv.formula1 == '"' + ",".join(f.choices) + '"'
-    if f.kind in ("number", "integer") and f.minimum is not None:
+    if f.kind in ("number", "integer") and f.minimum is not None and dv.type != "custom":
         assert float(dv.formula1) == f.minimum
 
 

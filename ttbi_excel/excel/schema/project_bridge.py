@@ -16,6 +16,12 @@ from ttbi_excel.excel.schema.base import (
     _yesno,
 )
 from ttbi_excel.excel.schema.sheets import SHEET_BRIDGE, SHEET_PROJECT
+from ttbi_excel.io.casefile.bridge import EI_RANGE, MASS_RANGE, SPAN_RANGE_M
+
+_GN_M2 = 1e9
+"""N m² per GN·m² (the EI column's unit)."""
+_T_M = 1e3
+"""kg/m per t/m (the mass columns' unit)."""
 
 DAMPING_TABLE = "EN 1991-2 Table 6.6"
 DAMPING_USER = "user value"
@@ -177,7 +183,8 @@ _bridge_fields, _bridge_heads, _bridge_end = _layout(
 
 
 def _dim(key: str, header: str, description: str, unit: str = "m", **kw: object) -> Column:
-    opts: dict[str, object] = {"number_format": "0.000"}
+    # every section dimension, modulus and density is > 0 (solver.model.sections)
+    opts: dict[str, object] = {"number_format": "0.000", "minimum": 0.0}
     opts.update(kw)
     return Column(key, header, unit, "number", "report section", description, **opts)  # type: ignore[arg-type]
 
@@ -203,8 +210,8 @@ SPANS = InputTable(
             "number",
             "required",
             "Span length.",
-            minimum=0.0,
-            maximum=300.0,
+            minimum=SPAN_RANGE_M[0],
+            maximum=SPAN_RANGE_M[1],
             number_format="0.00",
         ),
         Column(
@@ -247,8 +254,10 @@ SPANS = InputTable(
             "number",
             "required for direct",
             "Bending stiffness (direct sections).",
+            minimum=EI_RANGE[0] / _GN_M2,
+            maximum=EI_RANGE[1] / _GN_M2,
             number_format="0.000",
-            scale=1e9,
+            scale=_GN_M2,
             case_unit="N m²",
         ),
         Column(
@@ -259,8 +268,10 @@ SPANS = InputTable(
             "required for direct",
             "Mass per length of a direct section; includes the track unless a track "
             "mass is given in this row.",
+            minimum=MASS_RANGE[0] / _T_M,
+            maximum=MASS_RANGE[1] / _T_M,
             number_format="0.000",
-            scale=1e3,
+            scale=_T_M,
             case_unit="kg/m",
         ),
         Column(
@@ -369,7 +380,7 @@ SUPPORTS = InputTable(
             "MN/m",
             "number",
             "rigid",
-            "Vertical support spring; a number >= 0 or the word rigid.",
+            "Vertical support spring; a number > 0 or the word rigid.",
             minimum=0.0,
             number_format="0.000E+00",
             scale=1e6,

@@ -32,6 +32,49 @@ from ttbi_excel.excel.template.styles import (
 )
 
 
+def _number_text(x: float) -> str:
+    """A bound as Excel reads it, exactly (``2147483647``, ``0.5``; never ``2.14748e+09``)."""
+    return str(int(x)) if float(x).is_integer() else repr(float(x)).upper()
+
+
+def _number_rule(
+    kind: sc.Kind,
+    minimum: float | None,
+    maximum: float | None,
+    min_open: bool,
+    first: str,
+) -> tuple[dict[str, Any], str]:
+    """The data validation of a number or integer cell and its range in words: exactly the
+    reader's rule (``> minimum`` when ``min_open``, else ``>= minimum``; ``<= maximum``).
+
+    Excel's ``between`` includes both ends, so an open lower bound with an upper one is a
+    custom formula on the range's first cell ``first`` (relative, as Excel applies it).
+    """
+    lo = None if minimum is None else _number_text(minimum)
+    hi = None if maximum is None else _number_text(maximum)
+    kw: dict[str, Any] = {"type": "whole" if kind == "integer" else "decimal"}
+    if lo is not None and hi is not None and min_open:
+        whole = f",INT({first})={first}" if kind == "integer" else ""
+        kw = {
+            "type": "custom",
+            "formula1": f"AND(ISNUMBER({first}){whole},{first}>{lo},{first}<={hi})",
+        }
+        rng = f"> {lo} and <= {hi}"
+    elif lo is not None and hi is not None:
+        kw.update(operator="between", formula1=lo, formula2=hi)
+        rng = f"from {lo} to {hi}"
+    elif lo is not None:
+        kw.update(operator="greaterThan" if min_open else "greaterThanOrEqual", formula1=lo)
+        rng = f"{'>' if min_open else '>='} {lo}"
+    elif hi is not None:
+        kw.update(operator="lessThanOrEqual", formula1=hi)
+        rng = f"<= {hi}"
+    else:
+        kw.update(operator="between", formula1="-1E+300", formula2="1E+300")
+        rng = "(any value)"
+    return kw, f"A{'n integer' if kind == 'integer' else ' number'} {rng}."
+
+
 def _validation(
     kind: sc.Kind,
     choices: Sequence[str],
@@ -40,9 +83,11 @@ def _validation(
     min_open: bool,
     title: str,
     prompt: str,
+    first: str,
     list_formula: str | None = None,
     custom: str | None = None,
 ) -> DataValidation:
+    """The data validation of an input cell or table column whose first cell is ``first``."""
     kw: dict[str, Any] = {
         "allow_blank": True,
         "showErrorMessage": True,
@@ -65,20 +110,8 @@ def _validation(
         kw.update(type="textLength", operator="lessThanOrEqual", formula1="255")
         error = "Text of at most 255 characters."
     else:
-        kw["type"] = "whole" if kind == "integer" else "decimal"
-        if minimum is not None and maximum is not None:
-            kw.update(operator="between", formula1=f"{minimum:g}", formula2=f"{maximum:g}")
-            rng = f"from {minimum:g} to {maximum:g}"
-        elif minimum is not None:
-            kw.update(
-                operator="greaterThan" if min_open else "greaterThanOrEqual",
-                formula1=f"{minimum:g}",
-            )
-            rng = f"{'>' if min_open else '>='} {minimum:g}"
-        else:
-            kw.update(operator="between", formula1="-1E+300", formula2="1E+300")
-            rng = "(any value)"
-        error = f"A{'n integer' if kind == 'integer' else ' number'} {rng}."
+        rule, error = _number_rule(kind, minimum, maximum, min_open, first)
+        kw.update(rule)
     kw["error"] = error[:255]
     return DataValidation(**kw)
 
@@ -119,6 +152,7 @@ def _input_sheet(
             f.min_open,
             f.label,
             _field_prompt(f.unit, f.default_text, f.description),
+            f.ref.local,
         )
         ws.add_data_validation(dv)
         dv.add(f.ref.local)
@@ -173,6 +207,7 @@ def _table(ws: Worksheet, t: sc.InputTable, names: dict[str, str]) -> None:
             col.min_open,
             col.header,
             _field_prompt(col.unit, col.default_text, col.description),
+            first,
             list_formula=list_formula,
             custom=custom,
         )

@@ -300,8 +300,9 @@ class _BridgeReader(_KeyReader):
             elif _is_number(v) and float(v) >= 0 and not (default == math.inf and float(v) == 0):
                 out.append(float(v))
             else:
-                kind = "N/m" if default == math.inf else "N m/rad"
-                self.p.add(f"{where}[{i}]", v, f"a stiffness >= 0 [{kind}] or 'rigid'")
+                # a vertical spring must carry the deck (> 0); a rotational one may be 0 (a pin)
+                rule = "> 0 [N/m]" if default == math.inf else ">= 0 [N m/rad]"
+                self.p.add(f"{where}[{i}]", v, f"a stiffness {rule} or 'rigid'")
                 out.append(default)
         return out
 
