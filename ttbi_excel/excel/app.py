@@ -54,6 +54,7 @@ from ttbi_excel.excel.reader import (
     resolve_names,
     ttbi_sheets_problem,
 )
+from ttbi_excel.excel.template.charts import hide_empty_series
 from ttbi_excel.io.errors import InputError, InputProblem
 from ttbi_excel.io.outputs import check_output_file, write_error
 
@@ -477,6 +478,8 @@ def run_file(
     outcome = run_workbook(port, progress)
     if outcome.ok and outcome.conversion.case is not None:
         port.wb.properties.title = f"ttbi results — {outcome.conversion.case.name}"
+    if outcome.ok:
+        hide_empty_series(port.wb)  # no legend entry for a train, span or mode not there
     if outcome.ok or (in_place and outcome.written):
         try:
             return outcome, port.save(target)

@@ -3,25 +3,41 @@ the series colours."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ttbi_excel.excel.schema.results import (
     ACC_LIMIT_LINE,
-    DISP_LIMIT_LINE,
+    CHART_LINES,
+    CHART_LINES_ACC_TOP,
+    CHART_LINES_DISP_TOP,
+    CHART_LINES_SPANS_DISP_TOP,
+    CHART_LINES_V,
+    CHART_LINES_V12,
+    DECK_ENVELOPE,
     ENVELOPE,
     INTERACTION,
+    MAX_SPAN_CHARTS,
     MAX_TRAINS,
     MODE_SHAPE_MODES,
     MODE_SHAPES,
     REPORT_CHARTS_ROW,
     REPORT_PAGE_BREAK,
+    SPAN_CHART_ROWS,
+    SPAN_CHARTS_TOP,
+    SPAN_CURVE_COLS,
+    SPAN_CURVES,
+    span_marker_col,
 )
 from ttbi_excel.excel.schema.sheets import (
     SHEET_ENVELOPES,
     SHEET_INTERACTION,
     SHEET_MODES,
     SHEET_REPORT,
+    SHEET_SPANS,
 )
+
+Series = tuple[str, str, int, str, int, str]
+"""(title, x block, x column, y block, y column, colour) of one chart series."""
 
 
 @dataclass(frozen=True)
@@ -31,7 +47,10 @@ class ChartSpec:
     ``series``: (title, x block, x column, y block, y column, colour) per series; an empty
     title takes the name from the envelope train-name cell above the series. The last series
     is a limit line (dashed) when ``dashed_last``; ``dashed`` lists further dashed series
-    (0-based), e.g. a second limit.
+    (0-based), e.g. a second limit; ``dotted`` the markers (the line speed and 1.2 × it).
+    ``x_format`` and ``y_format`` are the number formats of the axes' tick labels. A series
+    without data keeps no legend entry in a run's results (:func:`ttbi_excel.excel.template.
+    charts.hide_empty_series`).
     """
 
     sheet: str
@@ -39,11 +58,14 @@ class ChartSpec:
     title: str
     x_title: str
     y_title: str
-    series: tuple[tuple[str, str, int, str, int, str], ...]
+    series: tuple[Series, ...]
     width: float = 16.0
     height: float = 8.5
     dashed_last: bool = True
     dashed: tuple[int, ...] = ()
+    dotted: tuple[int, ...] = ()
+    x_format: str = "0"
+    y_format: str = "General"
 
 
 TRAIN_COLOURS = (
@@ -70,36 +92,156 @@ SMOOTH_COLOUR = "2CA02C"
 """Colour of the smooth-rail reference series on the Interaction charts."""
 
 
-def _train_series(y_col: int) -> tuple[tuple[str, str, int, str, int, str], ...]:
+def _train_series(y_col: int) -> tuple[Series, ...]:
     return tuple(
         ("", ENVELOPE.name, 3 * i, ENVELOPE.name, 3 * i + y_col, TRAIN_COLOURS[i])
         for i in range(MAX_TRAINS)
     )
 
 
-CHARTS: tuple[ChartSpec, ...] = (
+MARKER_COLOUR = "404040"
+"""Colour of the line-speed markers (dotted)."""
+
+
+def _markers(y_col: int) -> tuple[Series, ...]:
+    """The vertical markers at the line speed V and at 1.2 V (EN 1991-2 6.4.6.2), up to the
+    top held in column ``y_col`` of :data:`CHART_LINES`."""
+    b = CHART_LINES.name
+    return (
+        ("line speed V", b, CHART_LINES_V, b, y_col, MARKER_COLOUR),
+        ("1.2 × V", b, CHART_LINES_V12, b, y_col, MARKER_COLOUR),
+    )
+
+
+def _speed_chart(
+    sheet: str,
+    anchor: str,
+    title: str,
+    y_title: str,
+    curves: tuple[Series, ...],
+    marker_col: int,
+    limit: Series | None,
+    **kw: object,
+) -> ChartSpec:
+    """A chart against speed: the curves, the two markers (dotted), the limit (dashed, last)."""
+    series = (*curves, *_markers(marker_col), *(() if limit is None else (limit,)))
+    n = len(curves)
+    return ChartSpec(
+        sheet,
+        anchor,
+        title,
+        "Speed [km/h]",
+        y_title,
+        series,
+        dashed_last=limit is not None,
+        dotted=(n, n + 1),
+        **kw,  # type: ignore[arg-type]
+    )
+
+
+ACC_TITLE = "Max deck acceleration [m/s²]"
+DISP_TITLE = "Max deck displacement [mm]"
+ACC_LIMIT: Series = ("limit", ACC_LIMIT_LINE.name, 0, ACC_LIMIT_LINE.name, 1, LIMIT_COLOUR)
+
+
+def _span_col(k: int, j: int) -> int:
+    """Column of span k (0-based) in :data:`SPAN_CURVES`: 0 speed, 1 acc., 2 acc. limit,
+    3 disp., 4 comfort limit."""
+    return SPAN_CURVE_COLS * k + j
+
+
+def _spans_displacement(sheet: str, anchor: str, **kw: object) -> ChartSpec:
+    """Each span's displacement against speed with that span's comfort limit (same colour,
+    dashed), and the markers."""
+    b = SPAN_CURVES.name
+    curves: list[Series] = []
+    for k in range(MAX_SPAN_CHARTS):
+        c = TRAIN_COLOURS[k]
+        curves.append((f"span {k + 1}", b, _span_col(k, 0), b, _span_col(k, 3), c))
+        curves.append((f"span {k + 1} limit", b, _span_col(k, 0), b, _span_col(k, 4), c))
+    spec = _speed_chart(
+        sheet,
+        anchor,
+        "Deck displacement of each span against speed, with its comfort limit",
+        DISP_TITLE,
+        tuple(curves),
+        CHART_LINES_SPANS_DISP_TOP,
+        None,
+        **kw,
+    )
+    return replace(spec, dashed=tuple(range(1, len(curves), 2)))
+
+
+def _span_charts(k: int) -> tuple[ChartSpec, ChartSpec]:
+    """Span k's (0-based) acceleration and displacement against speed, with its limits."""
+    b = SPAN_CURVES.name
+    row = SPAN_CHARTS_TOP + (k + 1) * SPAN_CHART_ROWS
+    acc = _speed_chart(
+        SHEET_SPANS,
+        f"B{row}",
+        f"Span {k + 1}: deck acceleration against speed",
+        ACC_TITLE,
+        (("deck acceleration", b, _span_col(k, 0), b, _span_col(k, 1), TRAIN_COLOURS[0]),),
+        span_marker_col(k, 0),
+        ("limit", b, _span_col(k, 0), b, _span_col(k, 2), LIMIT_COLOUR),
+    )
+    disp = _speed_chart(
+        SHEET_SPANS,
+        f"L{row}",
+        f"Span {k + 1}: deck displacement against speed",
+        DISP_TITLE,
+        (("deck displacement", b, _span_col(k, 0), b, _span_col(k, 3), TRAIN_COLOURS[0]),),
+        span_marker_col(k, 1),
+        ("comfort limit", b, _span_col(k, 0), b, _span_col(k, 4), LIMIT_COLOUR),
+    )
+    return acc, disp
+
+
+DECK_CHARTS = (
     ChartSpec(
+        SHEET_SPANS,
+        f"B{SPAN_CHARTS_TOP}",
+        "Deck acceleration along the deck (largest over trains and speeds)",
+        "x [m]",
+        ACC_TITLE,
+        (
+            ("deck acceleration", DECK_ENVELOPE.name, 0, DECK_ENVELOPE.name, 1, TRAIN_COLOURS[0]),
+            ("limit", CHART_LINES.name, 2, CHART_LINES.name, 3, LIMIT_COLOUR),
+        ),
+    ),
+    ChartSpec(
+        SHEET_SPANS,
+        f"L{SPAN_CHARTS_TOP}",
+        "Deck displacement along the deck (largest over trains and speeds)",
+        "x [m]",
+        DISP_TITLE,
+        (("deck displacement", DECK_ENVELOPE.name, 0, DECK_ENVELOPE.name, 4, TRAIN_COLOURS[0]),),
+        dashed_last=False,
+    ),
+)
+"""The deck envelope: at each deck point the largest value over trains and speeds."""
+
+CHARTS: tuple[ChartSpec, ...] = (
+    _speed_chart(
         SHEET_ENVELOPES,
         "B3",
         "Deck acceleration against speed",
-        "Speed [km/h]",
-        "Max deck acceleration [m/s²]",
-        (
-            *_train_series(1),
-            ("limit", ACC_LIMIT_LINE.name, 0, ACC_LIMIT_LINE.name, 1, LIMIT_COLOUR),
-        ),
+        ACC_TITLE,
+        _train_series(1),
+        CHART_LINES_ACC_TOP,
+        ACC_LIMIT,
     ),
-    ChartSpec(
+    _speed_chart(
         SHEET_ENVELOPES,
         "L3",
-        "Deck displacement against speed",
-        "Speed [km/h]",
-        "Max deck displacement [mm]",
-        (
-            *_train_series(2),
-            ("comfort limit", DISP_LIMIT_LINE.name, 0, DISP_LIMIT_LINE.name, 1, LIMIT_COLOUR),
-        ),
+        "Deck displacement against speed (limits: Spans sheet)",
+        DISP_TITLE,
+        _train_series(2),
+        CHART_LINES_DISP_TOP,
+        None,
     ),
+    *DECK_CHARTS,
+    *(spec for k in range(MAX_SPAN_CHARTS) for spec in _span_charts(k)),
     ChartSpec(
         SHEET_MODES,
         "B3",
@@ -175,31 +317,17 @@ CHARTS: tuple[ChartSpec, ...] = (
         ),
         width=12.0,
     ),
-    ChartSpec(
+    _speed_chart(
         SHEET_REPORT,
         f"B{REPORT_CHARTS_ROW}",
         "Deck acceleration against speed",
-        "Speed [km/h]",
-        "Max deck acceleration [m/s²]",
-        (
-            *_train_series(1),
-            ("limit", ACC_LIMIT_LINE.name, 0, ACC_LIMIT_LINE.name, 1, LIMIT_COLOUR),
-        ),
+        ACC_TITLE,
+        _train_series(1),
+        CHART_LINES_ACC_TOP,
+        ACC_LIMIT,
         width=17.5,
         height=9.0,
     ),
-    ChartSpec(
-        SHEET_REPORT,
-        f"B{REPORT_PAGE_BREAK + 1}",
-        "Deck displacement against speed",
-        "Speed [km/h]",
-        "Max deck displacement [mm]",
-        (
-            *_train_series(2),
-            ("comfort limit", DISP_LIMIT_LINE.name, 0, DISP_LIMIT_LINE.name, 1, LIMIT_COLOUR),
-        ),
-        width=17.5,
-        height=9.0,
-    ),
+    _spans_displacement(SHEET_REPORT, f"B{REPORT_PAGE_BREAK + 1}", width=17.5, height=9.0),
 )
 """Native charts of the template, all drawing from result blocks."""

@@ -13,6 +13,7 @@ from ttbi_excel.excel.schema.sheets import (
     SHEET_MESSAGES,
     SHEET_MODES,
     SHEET_REPORT,
+    SHEET_SPANS,
     SHEET_SUMMARY,
 )
 
@@ -293,6 +294,78 @@ DECK_ENVELOPE = ResultBlock(
     (9, 10, 11, 10, 10, 11, 10),
 )
 
+MAX_SPAN_CHARTS = 10
+"""Spans the Spans sheet has charts for (the Bridge sheet's spans table holds 10 rows)."""
+SPAN_CHART_ROWS = 18
+"""Rows of one row of charts on the Spans sheet (a chart is 8.5 cm high)."""
+SPAN_CHARTS_TOP = 4
+"""Row of the Spans sheet's first charts (the deck envelope); span k's follow."""
+SPAN_CURVE_COLS = 5
+"""Columns of one span in :data:`SPAN_CURVES`."""
+SPAN_CURVES = ResultBlock(
+    "out_span_curves",
+    SHEET_SPANS,
+    SPAN_CHARTS_TOP + (MAX_SPAN_CHARTS + 1) * SPAN_CHART_ROWS + 3,
+    3,
+    MAX_SPEEDS,
+    tuple(
+        h
+        for k in range(MAX_SPAN_CHARTS)
+        for h in (
+            f"Span {k + 1} speed [km/h]",
+            f"Span {k + 1} deck acc. [m/s²]",
+            f"Span {k + 1} acc. limit [m/s²]",
+            f"Span {k + 1} deck disp. [mm]",
+            f"Span {k + 1} comfort limit [mm]",
+        )
+    ),
+    tuple(f for _ in range(MAX_SPAN_CHARTS) for f in ("0.0", "0.000", "0.00", "0.000", "0.000")),
+    since="2.5.0",
+)
+"""Each span's largest deck acceleration and displacement over the trains against speed,
+with that span's limits (the comfort limit read at each speed up to the line speed, as the
+check reads it); blank columns for spans the bridge does not have."""
+CHART_LINES = ResultBlock(
+    "out_chart_lines",
+    SHEET_SPANS,
+    SPAN_CURVES.row,
+    SPAN_CURVES.col + SPAN_CURVES.n_cols + 1,
+    2,
+    (
+        "V [km/h]",
+        "1.2 V [km/h]",
+        "Deck x [m]",
+        "Acc. limit [m/s²]",
+        "Acc. marker [m/s²]",
+        "Disp. marker [mm]",
+        "Spans disp. marker [mm]",
+        *(
+            h
+            for k in range(MAX_SPAN_CHARTS)
+            for h in (f"Span {k + 1} acc. marker [m/s²]", f"Span {k + 1} disp. marker [mm]")
+        ),
+    ),
+    ("0.0", "0.0", "0.00", "0.00", *("0.000" for _ in range(3 + 2 * MAX_SPAN_CHARTS))),
+    since="2.5.0",
+)
+"""Two-point lines of the charts: the line speed V and 1.2 V as vertical markers (x: V or
+1.2 V twice; y: 0 and the top of each chart's data), the acceleration limit along the deck."""
+CHART_LINES_V = 0
+CHART_LINES_V12 = 1
+CHART_LINES_ACC_TOP = 4
+CHART_LINES_DISP_TOP = 5
+CHART_LINES_SPANS_DISP_TOP = 6
+"""0-based columns of :data:`CHART_LINES`: V, 1.2 V, the marker tops of the acceleration and
+displacement charts of the trains and of the Report's chart of every span; span k's
+acceleration marker top is :func:`span_marker_col` (k, 0), its displacement's (k, 1)."""
+
+
+def span_marker_col(k: int, j: int) -> int:
+    """Column (0-based) of span k's (0-based) marker top in :data:`CHART_LINES`: j = 0 the
+    acceleration chart's, 1 the displacement chart's."""
+    return CHART_LINES_SPANS_DISP_TOP + 1 + 2 * k + j
+
+
 MODES = ResultBlock(
     "out_modes",
     SHEET_MODES,
@@ -469,6 +542,8 @@ RESULT_BLOCKS: tuple[ResultBlock, ...] = (
     ACC_LIMIT_LINE,
     DISP_LIMIT_LINE,
     DECK_ENVELOPE,
+    SPAN_CURVES,
+    CHART_LINES,
     MODES,
     MODE_SHAPES,
     INTERACTION,

@@ -1,4 +1,4 @@
-"""The result sheets of the template: Messages, Summary, Envelopes, Modes, Interaction,
+"""The result sheets of the template: Messages, Summary, Envelopes, Spans, Modes, Interaction,
 Report and Log — titles, result blocks with their headers, formats and defined names, the
 PASS/FAIL formats and the print setup (the study result sheets are built by
 :func:`ttbi_excel.excel.study_export.build_study_sheets`)."""
@@ -142,6 +142,32 @@ def _envelopes(wb: Workbook, names: dict[str, str]) -> None:
     _print_setup(ws, f"A1:{cell(sc.ENV_TOP - 2, 22)}")  # the two charts
 
 
+def _spans(wb: Workbook, names: dict[str, str]) -> None:
+    """The Spans sheet: the deck envelope charts, one row of charts per span, their data."""
+    ws = wb[sc.SHEET_SPANS]
+    _title(
+        ws,
+        "Spans: each span against speed with its own limits",
+        "The deck envelope along the deck; per span, its largest deck acceleration and "
+        "displacement over the trains against speed with that span's limits, the line speed V "
+        "and 1.2 V dotted (charts of spans the bridge does not have stay empty). Written by "
+        "ttbi.",
+    )
+    for b in (sc.SPAN_CURVES, sc.CHART_LINES):
+        _block(ws, b, names)
+    _font_all(
+        ws,
+        sc.SPAN_CURVES.row - 2,
+        2,
+        "Data of the charts: per span, the largest over the trains at each speed (a train "
+        "not run at a speed: linear between its own runs); the comfort limit up to V",
+        F_HEAD,
+    )
+    _font_all(ws, sc.CHART_LINES.row - 2, sc.CHART_LINES.col, "Chart lines and markers", F_HEAD)
+    ws.column_dimensions["A"].width = 2
+    _print_setup(ws, f"A1:{cell(sc.SPAN_CURVES.row - 3, 22)}")  # the charts
+
+
 def _modes(wb: Workbook, names: dict[str, str]) -> None:
     """The Modes sheet: frequencies and mode shapes."""
     ws = wb[sc.SHEET_MODES]
@@ -228,5 +254,14 @@ def _log(wb: Workbook, names: dict[str, str]) -> None:
 
 def _results(wb: Workbook, names: dict[str, str]) -> None:
     """Every result sheet of the single-bridge run, in tab order."""
-    for build in (_messages, _summary, _envelopes, _modes, _interaction, _report, _log):
+    for build in (
+        _messages,
+        _summary,
+        _envelopes,
+        _spans,
+        _modes,
+        _interaction,
+        _report,
+        _log,
+    ):
         build(wb, names)

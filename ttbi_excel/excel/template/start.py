@@ -60,8 +60,8 @@ WORKFLOW = (
         "8.",
         "Read",
         "Messages (problems, warnings) → Summary (PASS/FAIL of every check) → "
-        "Envelopes, Modes, Interaction (charts against speed) → Report (printable; PDF: ttbi "
-        "report THIS_results.xlsx --pdf) → Log.",
+        "Envelopes, Spans, Modes, Interaction (charts against speed) → Report (printable; "
+        "PDF: ttbi report THIS_results.xlsx --pdf) → Log.",
     ),
     (
         "9.",

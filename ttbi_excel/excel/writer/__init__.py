@@ -24,6 +24,8 @@ writer as wr; wr.result_blocks``):
 - :mod:`~ttbi_excel.excel.writer.summary`: the Messages and the Summary (facts, checks, φ'dyn,
   frequencies);
 - :mod:`~ttbi_excel.excel.writer.envelopes`: the Envelopes and Modes sheets;
+- :mod:`~ttbi_excel.excel.writer.span_curves`: the Spans sheet (each span against speed
+  with its limits) and the charts' marker lines;
 - :mod:`~ttbi_excel.excel.writer.report_log`: the Report and the Log;
 - :mod:`~ttbi_excel.excel.writer.blocks`: every block of a completed run.
 """
@@ -58,6 +60,7 @@ from ttbi_excel.excel.writer.interaction import (
     is_comparison,
 )
 from ttbi_excel.excel.writer.report_log import case_text_rows, log_rows, report_blocks
+from ttbi_excel.excel.writer.span_curves import span_curve_rows
 from ttbi_excel.excel.writer.summary import (
     RUNNING_SAFETY,
     check_records,
@@ -104,6 +107,7 @@ __all__ = [
     "mode_rows",
     "report_blocks",
     "result_blocks",
+    "span_curve_rows",
     "span_peak_rows",
     "summary_info_rows",
     "variant_rows",

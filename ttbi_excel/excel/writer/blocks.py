@@ -17,6 +17,7 @@ from ttbi_excel.excel.writer.envelopes import (
 )
 from ttbi_excel.excel.writer.interaction import InteractionRun, interaction_blocks
 from ttbi_excel.excel.writer.report_log import case_text_rows, log_rows, report_blocks
+from ttbi_excel.excel.writer.span_curves import span_curve_rows
 from ttbi_excel.excel.writer.summary import (
     check_rows,
     check_status_rows,
@@ -53,6 +54,8 @@ def result_blocks(
         Truncations.
     """
     env, env_names, warnings = envelope_rows(result)
+    span_curves, chart_lines, span_warnings = span_curve_rows(result)
+    warnings += span_warnings
     acc_line, disp_line = limit_lines(result)
     modes, shapes = mode_rows(result)
     deck = next((c.limit for c in result.checks if c.key == DECK_ACCELERATION.key), None)
@@ -73,6 +76,8 @@ def result_blocks(
         sc.ACC_LIMIT_LINE.name: acc_line,
         sc.DISP_LIMIT_LINE.name: disp_line,
         sc.DECK_ENVELOPE.name: deck_envelope_rows(result),
+        sc.SPAN_CURVES.name: span_curves,
+        sc.CHART_LINES.name: chart_lines,
         sc.MODES.name: modes,
         sc.MODE_SHAPES.name: shapes,
         sc.INTERACTION.name: int_rows,
