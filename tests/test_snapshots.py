@@ -32,7 +32,7 @@ UPDATE = os.environ.get("UPDATE_SNAPSHOTS") == "1"
 
 CASES = sorted(p.name for p in EXAMPLES.glob("*.toml") if not p.name.endswith("study.toml"))
 WORKBOOKS = sorted(p.name for p in EXAMPLES.glob("*.xlsx"))
-RESULT_SHEETS = ("Summary", "Envelopes", "Modes", "Interaction", "Report")
+RESULT_SHEETS = ("Summary", "Envelopes", "Spans", "Modes", "Interaction", "Report")
 VOLATILE = {"run_time_s", "tables", "ttbi_version"}
 RTOL, ATOL = 1e-9, 1e-12
 

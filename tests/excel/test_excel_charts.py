@@ -234,3 +234,19 @@ def test_report_keeps_its_chart_anchors(fresh: Workbook) -> None:
     titles = [s.tx.v for s in ch.series]
     assert titles[:4] == ["span 1", "span 1 limit", "span 2", "span 2 limit"]
     assert len(titles) == 2 * sc.MAX_SPAN_CHARTS + 2
+
+
+def test_spans_sheet_prints_only_the_spans_there_are(
+    run: tuple[RunOutcome, Workbook], fresh: Workbook
+) -> None:
+    """After a run the Spans sheet prints the deck charts and the two spans' charts; the
+    template prints every slot."""
+    _, wb = run
+
+    def last_row(ws: Any) -> int:
+        return int(str(ws.print_area).rsplit("$", 1)[1])
+
+    rows = sc.SPAN_CHART_ROWS
+    assert last_row(wb[sc.SHEET_SPANS]) == sc.SPAN_CHARTS_TOP + (len(SPANS_M) + 1) * rows - 1
+    full = sc.SPAN_CHARTS_TOP + (sc.MAX_SPAN_CHARTS + 1) * rows - 1
+    assert last_row(fresh[sc.SHEET_SPANS]) == full < sc.SPAN_CURVES.row - 1

@@ -55,6 +55,7 @@ from ttbi_excel.excel.reader import (
     ttbi_sheets_problem,
 )
 from ttbi_excel.excel.template.charts import hide_empty_series
+from ttbi_excel.excel.template.results import spans_print_area
 from ttbi_excel.io.errors import InputError, InputProblem
 from ttbi_excel.io.outputs import check_output_file, write_error
 
@@ -480,6 +481,9 @@ def run_file(
         port.wb.properties.title = f"ttbi results — {outcome.conversion.case.name}"
     if outcome.ok:
         hide_empty_series(port.wb)  # no legend entry for a train, span or mode not there
+        if outcome.result is not None and sc.SHEET_SPANS in port.wb.sheetnames:
+            n_spans = outcome.result.input.bridge.n_spans
+            port.wb[sc.SHEET_SPANS].print_area = spans_print_area(n_spans)
     if outcome.ok or (in_place and outcome.written):
         try:
             return outcome, port.save(target)

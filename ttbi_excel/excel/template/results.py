@@ -165,7 +165,14 @@ def _spans(wb: Workbook, names: dict[str, str]) -> None:
     )
     _font_all(ws, sc.CHART_LINES.row - 2, sc.CHART_LINES.col, "Chart lines and markers", F_HEAD)
     ws.column_dimensions["A"].width = 2
-    _print_setup(ws, f"A1:{cell(sc.SPAN_CURVES.row - 3, 22)}")  # the charts
+    _print_setup(ws, spans_print_area(sc.MAX_SPAN_CHARTS))
+
+
+def spans_print_area(n_spans: int) -> str:
+    """The Spans sheet's printed range: the deck charts and the charts of ``n_spans`` spans
+    (a headless run prints only the spans the bridge has)."""
+    n = max(0, min(n_spans, sc.MAX_SPAN_CHARTS))
+    return f"A1:{cell(sc.SPAN_CHARTS_TOP + (n + 1) * sc.SPAN_CHART_ROWS - 1, 22)}"
 
 
 def _modes(wb: Workbook, names: dict[str, str]) -> None:
