@@ -148,7 +148,7 @@ def test_each_span_has_its_own_comfort_limit(run: tuple[RunOutcome, Workbook]) -
 def test_line_speed_markers(run: tuple[RunOutcome, Workbook]) -> None:
     """The markers stand at V and 1.2 V (EN 1991-2 6.4.6.2) from 0 to the top of each
     chart's data, and every chart against speed on Envelopes, Spans and Report draws them
-    dotted from that block."""
+    dotted from that block (the Interaction charts too)."""
     outcome, wb = run
     res = outcome.result
     assert res is not None
@@ -165,7 +165,9 @@ def test_line_speed_markers(run: tuple[RunOutcome, Workbook]) -> None:
             assert top == pytest.approx(np.nanmax(data), rel=1e-9)
     assert lines[1, sc.CHART_LINES_ACC_TOP] >= np.nanmax(res.sweep.max_acceleration)
     assert np.isnan(lines[:, sc.span_marker_col(len(SPANS_M), 0) :]).all()
-    for sheet in (sc.SHEET_ENVELOPES, sc.SHEET_SPANS, sc.SHEET_REPORT):
+    # no interaction in this run: the Interaction charts' markers stay blank
+    assert np.isnan(lines[:, sc.CHART_LINES_INTERACTION_TOP :]).all()
+    for sheet in (sc.SHEET_ENVELOPES, sc.SHEET_SPANS, sc.SHEET_INTERACTION, sc.SHEET_REPORT):
         for spec, ch in _spec_charts(wb, sheet):
             if spec.x_title != "Speed [km/h]":
                 continue
@@ -211,6 +213,7 @@ def test_template_charts_formats_and_per_span_slots(fresh: Workbook) -> None:
             for axis, fmt in ((ch.x_axis, spec.x_format), (ch.y_axis, spec.y_format)):
                 assert axis.numFmt is not None and axis.numFmt.sourceLinked is False
                 assert axis.numFmt.formatCode == fmt and "0.0" not in fmt
+            assert ch.x_axis.tickLblPos == "low"  # below the plot where y < 0
             assert not _hidden(ch)
     spans = _spec_charts(fresh, sc.SHEET_SPANS)
     assert len(spans) == 2 + 2 * sc.MAX_SPAN_CHARTS

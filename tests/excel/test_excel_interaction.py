@@ -201,11 +201,21 @@ def test_interaction_sheet_limits_units_and_charts(small: Study) -> None:
     block = sc.INTERACTION.ref
     specs = [c for c in sc.CHARTS if c.sheet == sc.SHEET_INTERACTION]
     assert len(ws._charts) == len(specs) == 4
-    for ch, spec in zip(ws._charts, specs, strict=True):
-        for s, (_, _, xj, _, yj, _) in zip(ch.series, spec.series, strict=True):
+    lines = _rows(small.port, sc.CHART_LINES)
+    for k, (ch, spec) in enumerate(zip(ws._charts, specs, strict=True)):
+        tops = []
+        for s, (_, xb, xj, yb, yj, _) in zip(ch.series, spec.series, strict=True):
+            if xb == sc.CHART_LINES.name:  # the markers at V and 1.2 V, dotted
+                assert s.graphicalProperties.line.prstDash == "sysDot"
+                continue
+            assert xb == yb == sc.INTERACTION.name
             for ref, j in ((s.xVal.numRef.f, xj), (s.yVal.numRef.f, yj)):
                 assert ref.replace("'", "") == block.sub(0, j, block.n_rows, 1).absolute
             assert all(r[yj] is not None for r in rows), (spec.title, yj)
+            tops.extend(float(r[yj]) for r in rows)
+        assert sum(x[1] == sc.CHART_LINES.name for x in spec.series) == 2
+        j = sc.CHART_LINES_INTERACTION_TOP + k
+        assert (lines[0][j], lines[1][j]) == (0.0, pytest.approx(max(tops)))
         assert ch.series[-1].graphicalProperties.line.prstDash == "dash"
     status = str(_cell(small.port, sc.INTERACTION_STATUS))
     assert "HSLM-A" in status and "1 realisation" in status and "seed 2017" in status

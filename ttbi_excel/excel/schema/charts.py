@@ -10,6 +10,7 @@ from ttbi_excel.excel.schema.results import (
     CHART_LINES,
     CHART_LINES_ACC_TOP,
     CHART_LINES_DISP_TOP,
+    CHART_LINES_INTERACTION_TOP,
     CHART_LINES_SPANS_DISP_TOP,
     CHART_LINES_V,
     CHART_LINES_V12,
@@ -221,6 +222,103 @@ DECK_CHARTS = (
 )
 """The deck envelope: at each deck point the largest value over trains and speeds."""
 
+
+def _with_markers(spec: ChartSpec, k: int) -> ChartSpec:
+    """An Interaction chart with the markers at V and 1.2 V before its limit (the last
+    series), up to the top in the k-th Interaction column of :data:`CHART_LINES`."""
+    *curves, limit = spec.series
+    n = len(curves)
+    markers = _markers(CHART_LINES_INTERACTION_TOP + k)
+    return replace(spec, series=(*curves, *markers, limit), dotted=(n, n + 1))
+
+
+INTERACTION_CHARTS = tuple(
+    _with_markers(spec, k)
+    for k, spec in enumerate(
+        (
+            ChartSpec(
+                SHEET_INTERACTION,
+                "B5",
+                "Wheel unloading against speed",
+                "Speed [km/h]",
+                "ΔQ/Q0 [-]",
+                (
+                    ("ΔQ/Q0 20 Hz", INTERACTION.name, 0, INTERACTION.name, 1, TRAIN_COLOURS[0]),
+                    (
+                        "ΔQ/Q0 unfiltered",
+                        INTERACTION.name,
+                        0,
+                        INTERACTION.name,
+                        3,
+                        TRAIN_COLOURS[1],
+                    ),
+                    (
+                        "plain track, 20 Hz",
+                        INTERACTION.name,
+                        0,
+                        INTERACTION.name,
+                        12,
+                        REFERENCE_COLOUR,
+                    ),
+                    (
+                        "limit unfiltered (comparison)",
+                        INTERACTION.name,
+                        0,
+                        INTERACTION.name,
+                        4,
+                        COMPARISON_COLOUR,
+                    ),
+                    ("limit 20 Hz", INTERACTION.name, 0, INTERACTION.name, 2, LIMIT_COLOUR),
+                ),
+                width=12.0,
+                dashed=(3,),
+            ),
+            ChartSpec(
+                SHEET_INTERACTION,
+                "H5",
+                "Contact loss against speed",
+                "Speed [km/h]",
+                "Duration [ms]",
+                (
+                    ("contact loss", INTERACTION.name, 0, INTERACTION.name, 5, TRAIN_COLOURS[0]),
+                    ("plain track", INTERACTION.name, 0, INTERACTION.name, 14, REFERENCE_COLOUR),
+                    ("limit", INTERACTION.name, 0, INTERACTION.name, 6, LIMIT_COLOUR),
+                ),
+                width=12.0,
+            ),
+            ChartSpec(
+                SHEET_INTERACTION,
+                "N5",
+                "Car-body acceleration against speed",
+                "Speed [km/h]",
+                "Acceleration [m/s²]",
+                (
+                    ("car body", INTERACTION.name, 0, INTERACTION.name, 7, TRAIN_COLOURS[0]),
+                    ("plain track", INTERACTION.name, 0, INTERACTION.name, 15, REFERENCE_COLOUR),
+                    ("limit", INTERACTION.name, 0, INTERACTION.name, 8, LIMIT_COLOUR),
+                ),
+                width=12.0,
+            ),
+            ChartSpec(
+                SHEET_INTERACTION,
+                "T5",
+                "Deck acceleration (20 Hz) against speed",
+                "Speed [km/h]",
+                "Acceleration [m/s²]",
+                (
+                    ("deck, 20 Hz", INTERACTION.name, 0, INTERACTION.name, 9, TRAIN_COLOURS[0]),
+                    ("smooth rail", INTERACTION.name, 0, INTERACTION.name, 20, SMOOTH_COLOUR),
+                    ("limit", INTERACTION.name, 0, INTERACTION.name, 10, LIMIT_COLOUR),
+                ),
+                width=12.0,
+            ),
+        )
+    )
+)
+"""The Interaction sheet's charts: the bridge case, its reference and its limits against
+speed, with the markers."""
+
+
 CHARTS: tuple[ChartSpec, ...] = (
     _speed_chart(
         SHEET_ENVELOPES,
@@ -255,68 +353,7 @@ CHARTS: tuple[ChartSpec, ...] = (
         width=24.0,
         dashed_last=False,
     ),
-    ChartSpec(
-        SHEET_INTERACTION,
-        "B5",
-        "Wheel unloading against speed",
-        "Speed [km/h]",
-        "ΔQ/Q0 [-]",
-        (
-            ("ΔQ/Q0 20 Hz", INTERACTION.name, 0, INTERACTION.name, 1, TRAIN_COLOURS[0]),
-            ("ΔQ/Q0 unfiltered", INTERACTION.name, 0, INTERACTION.name, 3, TRAIN_COLOURS[1]),
-            ("plain track, 20 Hz", INTERACTION.name, 0, INTERACTION.name, 12, REFERENCE_COLOUR),
-            (
-                "limit unfiltered (comparison)",
-                INTERACTION.name,
-                0,
-                INTERACTION.name,
-                4,
-                COMPARISON_COLOUR,
-            ),
-            ("limit 20 Hz", INTERACTION.name, 0, INTERACTION.name, 2, LIMIT_COLOUR),
-        ),
-        width=12.0,
-        dashed=(3,),
-    ),
-    ChartSpec(
-        SHEET_INTERACTION,
-        "H5",
-        "Contact loss against speed",
-        "Speed [km/h]",
-        "Duration [ms]",
-        (
-            ("contact loss", INTERACTION.name, 0, INTERACTION.name, 5, TRAIN_COLOURS[0]),
-            ("plain track", INTERACTION.name, 0, INTERACTION.name, 14, REFERENCE_COLOUR),
-            ("limit", INTERACTION.name, 0, INTERACTION.name, 6, LIMIT_COLOUR),
-        ),
-        width=12.0,
-    ),
-    ChartSpec(
-        SHEET_INTERACTION,
-        "N5",
-        "Car-body acceleration against speed",
-        "Speed [km/h]",
-        "Acceleration [m/s²]",
-        (
-            ("car body", INTERACTION.name, 0, INTERACTION.name, 7, TRAIN_COLOURS[0]),
-            ("plain track", INTERACTION.name, 0, INTERACTION.name, 15, REFERENCE_COLOUR),
-            ("limit", INTERACTION.name, 0, INTERACTION.name, 8, LIMIT_COLOUR),
-        ),
-        width=12.0,
-    ),
-    ChartSpec(
-        SHEET_INTERACTION,
-        "T5",
-        "Deck acceleration (20 Hz) against speed",
-        "Speed [km/h]",
-        "Acceleration [m/s²]",
-        (
-            ("deck, 20 Hz", INTERACTION.name, 0, INTERACTION.name, 9, TRAIN_COLOURS[0]),
-            ("smooth rail", INTERACTION.name, 0, INTERACTION.name, 20, SMOOTH_COLOUR),
-            ("limit", INTERACTION.name, 0, INTERACTION.name, 10, LIMIT_COLOUR),
-        ),
-        width=12.0,
-    ),
+    *INTERACTION_CHARTS,
     _speed_chart(
         SHEET_REPORT,
         f"B{REPORT_CHARTS_ROW}",

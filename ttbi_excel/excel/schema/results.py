@@ -344,8 +344,12 @@ CHART_LINES = ResultBlock(
             for k in range(MAX_SPAN_CHARTS)
             for h in (f"Span {k + 1} acc. marker [m/s²]", f"Span {k + 1} disp. marker [mm]")
         ),
+        "ΔQ/Q0 marker [-]",
+        "Contact loss marker [ms]",
+        "Car-body acc. marker [m/s²]",
+        "Deck acc. 20 Hz marker [m/s²]",
     ),
-    ("0.0", "0.0", "0.00", "0.00", *("0.000" for _ in range(3 + 2 * MAX_SPAN_CHARTS))),
+    ("0.0", "0.0", "0.00", "0.00", *("0.000" for _ in range(7 + 2 * MAX_SPAN_CHARTS))),
     since="2.5.0",
 )
 """Two-point lines of the charts: the line speed V and 1.2 V as vertical markers (x: V or
@@ -364,6 +368,11 @@ def span_marker_col(k: int, j: int) -> int:
     """Column (0-based) of span k's (0-based) marker top in :data:`CHART_LINES`: j = 0 the
     acceleration chart's, 1 the displacement chart's."""
     return CHART_LINES_SPANS_DISP_TOP + 1 + 2 * k + j
+
+
+CHART_LINES_INTERACTION_TOP = CHART_LINES_SPANS_DISP_TOP + 1 + 2 * MAX_SPAN_CHARTS
+"""First of the four columns of :data:`CHART_LINES` with the marker tops of the Interaction
+charts, in their order (wheel unloading, contact loss, car body, deck acceleration)."""
 
 
 MODES = ResultBlock(

@@ -41,6 +41,8 @@ def _chart(wb: Workbook, spec: sc.ChartSpec) -> ScatterChart:
     # tick labels in their own format, not the cells' ("100.00" km/h, "4.000" mm)
     ch.x_axis.numFmt = NumFmt(formatCode=spec.x_format, sourceLinked=False)
     ch.y_axis.numFmt = NumFmt(formatCode=spec.y_format, sourceLinked=False)
+    # x tick labels below the plot, also where y is negative (mode shapes)
+    ch.x_axis.tickLblPos = "low"
     ch.x_axis.majorGridlines = None
     if ch.legend is not None:
         ch.legend.position = "r"

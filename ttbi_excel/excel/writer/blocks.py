@@ -17,7 +17,7 @@ from ttbi_excel.excel.writer.envelopes import (
 )
 from ttbi_excel.excel.writer.interaction import InteractionRun, interaction_blocks
 from ttbi_excel.excel.writer.report_log import case_text_rows, log_rows, report_blocks
-from ttbi_excel.excel.writer.span_curves import span_curve_rows
+from ttbi_excel.excel.writer.span_curves import interaction_marker_tops, span_curve_rows
 from ttbi_excel.excel.writer.summary import (
     check_rows,
     check_status_rows,
@@ -77,7 +77,7 @@ def result_blocks(
         sc.DISP_LIMIT_LINE.name: disp_line,
         sc.DECK_ENVELOPE.name: deck_envelope_rows(result),
         sc.SPAN_CURVES.name: span_curves,
-        sc.CHART_LINES.name: chart_lines,
+        sc.CHART_LINES.name: interaction_marker_tops(chart_lines, int_rows),
         sc.MODES.name: modes,
         sc.MODE_SHAPES.name: shapes,
         sc.INTERACTION.name: int_rows,

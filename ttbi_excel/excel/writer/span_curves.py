@@ -141,3 +141,25 @@ def span_curve_rows(result: EurocodeCheckResult) -> tuple[Rows, Rows, list[str]]
         [v, v12, float(supports[-1]), acc_limit, acc_top, disp_top, spans_top, *tops],
     ]
     return _rows(rows), _rows(lines), warnings
+
+
+def interaction_marker_tops(lines: Rows, interaction: Rows) -> Rows:
+    """``lines`` (:data:`sc.CHART_LINES`) with the markers of the Interaction charts: from 0
+    to the largest number of the Interaction block's columns each chart draws (none when the
+    block is empty)."""
+    out = [list(r) + [None] * (sc.CHART_LINES.n_cols - len(r)) for r in lines]
+    if len(out) < 2:
+        return out
+    charts = [c for c in sc.CHARTS if c.sheet == sc.SHEET_INTERACTION]
+    for k, spec in enumerate(charts):
+        cols = {yj for (_, _, _, yb, yj, _) in spec.series if yb == sc.INTERACTION.name}
+        vals: list[float] = []
+        for r in interaction:
+            for j in cols:
+                v = r[j] if j < len(r) else None
+                if isinstance(v, int | float) and not isinstance(v, bool):
+                    vals.append(float(v))
+        top = _top(np.array(vals)) if vals else None
+        j = sc.CHART_LINES_INTERACTION_TOP + k
+        out[0][j], out[1][j] = (None, None) if top is None else (0.0, top)
+    return out
