@@ -202,6 +202,9 @@ def test_legends_show_only_series_with_data(run: tuple[RunOutcome, Workbook]) ->
     assert _hidden(rep_acc) == set(range(n_trains, sc.MAX_TRAINS))
     assert _hidden(rep_spans) == set(range(2 * len(SPANS_M), 2 * sc.MAX_SPAN_CHARTS))
     assert env_acc.series[-1][0] == "limit"
+    # the study sheets' charts (filled by a study run, not this one) keep every entry
+    for sheet in (sc.SHEET_STUDY_SUMMARY,):
+        assert all(not _hidden(ch) for ch in wb[sheet]._charts) and wb[sheet]._charts
 
 
 def test_template_charts_formats_and_per_span_slots(fresh: Workbook) -> None:

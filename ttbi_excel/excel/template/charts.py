@@ -99,15 +99,18 @@ def _has_numbers(wb: Workbook, formula: str) -> bool:
 
 
 def hide_empty_series(wb: Workbook) -> int:
-    """Hide the legend entry of every chart series whose values hold no number (a train,
-    span or mode the run does not have), and show every other one again; return how many
-    are hidden.
+    """Hide the legend entry of every series of the run's charts (:data:`sc.CHARTS`) whose
+    values hold no number (a train, span or mode the run does not have), and show every
+    other one again; return how many are hidden.
 
     The headless run calls it before saving (in live Excel the template's charts keep
     every entry: no port touches a chart).
     """
     hidden = 0
+    sheets = {c.sheet for c in sc.CHARTS}  # not the study sheets: a study run fills those
     for ws in wb.worksheets:
+        if ws.title not in sheets:
+            continue
         for ch in getattr(ws, "_charts", []):
             if ch.legend is None:
                 continue
