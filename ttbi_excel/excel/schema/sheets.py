@@ -20,9 +20,10 @@ eurocode-facts Addendum 2 (a 2.1 workbook with the old default rows gets the new
 the Data status column of the checks and the bridge-variants table on the Analysis sheet.
 2.4.0: the deck-end inputs at the end of the Analysis sheet (``in_deck_end_e``,
 ``in_deck_end_overhang``, ``in_deck_end_interaction``, EN 1991-2 6.5.4.5.2); a 2.3 workbook
-lacks them and reads them as blank (no deck-end check). 2.5.0: the sizing search and
-below-band cells of the Study sheet (``in_study_search``, ``in_study_below_band``; a 2.4
-workbook reads them as blank: the study file's defaults)."""
+lacks them and reads them as blank (no deck-end check). 2.5.0: the Spans sheet (each span's
+response against speed with its own limits, the line-speed markers, the deck envelope
+charts); the sizing search and below-band cells of the Study sheet (``in_study_search``,
+``in_study_below_band``); a 2.4 workbook runs without them (the study file's defaults)."""
 
 # ----------------------------------------------------------------------------- sheets
 SHEET_START = "Start"
@@ -35,6 +36,7 @@ SHEET_LIMITS = "Limits"
 SHEET_MESSAGES = "Messages"
 SHEET_SUMMARY = "Summary"
 SHEET_ENVELOPES = "Envelopes"
+SHEET_SPANS = "Spans"
 SHEET_MODES = "Modes"
 SHEET_INTERACTION = "Interaction"
 SHEET_REPORT = "Report"
@@ -59,6 +61,7 @@ INPUT_SHEETS = (
 RESULT_SHEETS = (
     SHEET_SUMMARY,
     SHEET_ENVELOPES,
+    SHEET_SPANS,
     SHEET_MODES,
     SHEET_INTERACTION,
     SHEET_REPORT,
