@@ -184,13 +184,13 @@ def _pages(pdf: Path) -> int:
 
 
 def test_report_renders_to_pdf(oracle: Oracle, tmp_path: Path) -> None:
-    """The Report sheet alone renders to a PDF of at least one page (two: the charts are
-    split by the page break), headed by the project; the workbook is not changed."""
+    """The Report sheet alone renders to a PDF of a few pages (the tables, then a page per
+    chart), headed by the project; the workbook is not changed."""
     before = oracle.results_path.read_bytes()
     pdf = report.export_pdf(oracle.results_path, tmp_path / "report.pdf", profile=oracle.profile)
     assert pdf.read_bytes().startswith(b"%PDF")
     n = _pages(pdf)
-    assert 1 <= n <= 3
+    assert 3 <= n <= 8
     if shutil.which("pdftotext"):
         text = subprocess.run(
             ["pdftotext", str(pdf), "-"], capture_output=True, text=True, check=True
@@ -198,3 +198,106 @@ def test_report_renders_to_pdf(oracle: Oracle, tmp_path: Path) -> None:
         assert "Dynamic design check" in text and "Slab bridge 20 m" in text
         assert "Summary" not in text.split("\n")[0]  # no other sheet printed first
     assert oracle.results_path.read_bytes() == before
+
+
+# ----------------------------------------------------------------------------- issue 12
+TITLE_BLOCK = {
+    "in_structure": "Bridge 12/345 over the river",
+    "in_engineer": "A. Author",
+    "in_checker": "C. Checker",
+    "in_revision": "P02",
+    "in_report_date": "2026-12-01",
+}
+
+
+@dataclass
+class Printed:
+    outcome: RunOutcome
+    text: str  # pdftotext of the Report, whitespace collapsed to single spaces
+    pages: int
+    markdown: str
+
+
+@pytest.fixture(scope="module")
+def printed(tmp_path_factory: pytest.TempPathFactory) -> Printed:
+    """The three-span example with a title block, two trains, rendered to PDF and to the
+    Markdown report (ttbi report --pdf --md)."""
+    if SOFFICE is None or shutil.which("pdftotext") is None:
+        pytest.fail("REQUIRE_LIBREOFFICE=1 but soffice or pdftotext is missing")
+    from ttbi_excel.cli.main import main
+
+    tmp = tmp_path_factory.mktemp("printed")
+    port = build_example(EXAMPLES[2])
+    fill_inputs(
+        port,
+        {**TITLE_BLOCK, "in_speed_step": 10.0},
+        {"in_trains": [["HSLM-A1"], ["HSLM-A6"]]},
+    )
+    src = port.save(tmp / "three.xlsx")
+    outcome, saved = run_file(src, tmp / "three_results.xlsx")
+    assert outcome.ok and saved is not None, outcome.messages
+    pdf, md = tmp / "report.pdf", tmp / "report.md"
+    assert main(["report", str(saved), "--pdf", str(pdf), "--md", str(md)]) == 0
+    raw = subprocess.run(
+        ["pdftotext", str(pdf), "-"], capture_output=True, text=True, check=True
+    ).stdout
+    return Printed(outcome, " ".join(raw.split()), _pages(pdf), md.read_text("utf-8"))
+
+
+def test_printed_report_holds_every_section(printed: Printed) -> None:
+    """Issue 12: the Report rendered by LibreOffice (pdftotext) holds the title block, the
+    input row of every span, the modes table, the Figure 6.9/6.10 decisions, the resonance
+    speeds, the clause and derivation of every check and "Page i of n".
+
+    Reference: the solver's result of the same run (clauses, frequencies, coach lengths)."""
+    text, result = printed.text, printed.outcome.result
+    assert result is not None
+    for label in ("Project", "Structure", "Reference", "Revision", "Author", "Checker", "Date"):
+        assert label in text
+    for value in TITLE_BLOCK.values():
+        assert value in text, value
+    for i in range(result.input.bridge.n_spans):
+        assert f"span {i + 1}: slab" in text
+    assert "slab width 7 m" in text and "rigid; rigid" in text
+    assert "Modes (the first frequencies and their damping)" in text
+    for f in result.basis.frequencies[:3]:
+        assert f"{f:.3f}" in text
+    assert "Figure 6.9 (dynamic analysis)" in text and "Figure 6.10 (n0 band)" in text
+    for train in result.input.trains:
+        assert train.coach_length is not None
+        assert f"{train.coach_length * result.basis.frequencies[0] * 3.6:.1f}" in text
+    for c in result.checks:
+        assert c.clause in text, c.clause
+        assert c.name in text
+    # how the limit was derived: L/δ, k and b_v of Figure A2.3, Φ of LM71
+    assert "L/δ" in text and "k 0.9" in text and "b_v" in text and "Φ3" in text
+    assert "How the limit was derived" in text and "Data status" in text
+    assert f"Page 1 of {printed.pages}" in text
+    assert f"Page {printed.pages} of {printed.pages}" in text
+
+
+def test_markdown_report_holds_the_same_sections(printed: Printed) -> None:
+    """Issue 12: ``ttbi report --md`` writes the Report's sections in its order: title
+    block, key facts, input per span, modes, decisions, resonance speeds, checks with
+    clause and note, design load effects, notes."""
+    md, result = printed.markdown, printed.outcome.result
+    assert result is not None
+    heads = [line[3:] for line in md.splitlines() if line.startswith("## ")]
+    want = [
+        "Title block",
+        "Key facts",
+        "Input per span",
+        "Modes",
+        "Speed range, Figure 6.9 and Figure 6.10",
+        "Resonance speeds v = f·D/i (EN 1991-2 6.4.6.2)",
+        "Design checks",
+        "Design load effects (EN 1991-2 6.4.6.5(3))",
+    ]
+    assert [h for h in heads if h in want] == want
+    for value in TITLE_BLOCK.values():
+        assert f"| {value} |" in md, value
+    for i in range(result.input.bridge.n_spans):
+        assert f"| span {i + 1}: slab |" in md
+    for c in result.checks:
+        assert c.clause in md and c.note.replace("|", "\\|") in md
+    assert md.count("| span 1: sagging moment |") == 1

@@ -8,6 +8,7 @@ file against it, never against the builder's own code.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any
 
@@ -211,6 +212,34 @@ def test_native_charts_with_limit_lines(fresh: Workbook) -> None:
     assert {sc.SHEET_ENVELOPES, sc.SHEET_MODES, sc.SHEET_INTERACTION, sc.SHEET_REPORT} <= by_sheet
 
 
+def _fills(ws: Any, target: str) -> list[tuple[str, str]]:
+    """(formula, fill colour) of the conditional-format rules whose range holds ``target``."""
+    min_col, min_row, _, _ = range_boundaries(target)
+    out = []
+    for r in ws.conditional_formatting:
+        for bounds in str(r.sqref).split():
+            c0, r0, c1, r1 = range_boundaries(bounds)
+            if c0 <= min_col <= c1 and r0 <= min_row <= r1:
+                out += [(rule.formula[0], rule.dxf.fill.fgColor.rgb) for rule in r.rules]
+    return out
+
+
+def _fill_of(ws: Any, target: str, value: str) -> str | None:
+    """The fill a cell holding ``value`` gets: the rules are read back from the file and
+    evaluated for the two forms the template writes (``"WORD"`` equality and
+    ``LEFT(cell,n)="WORD"``)."""
+    for formula, fill in _fills(ws, target):
+        m = re.fullmatch(r'LEFT\(\$?[A-Z]+\$?\d+,(\d+)\)="([^"]+)"', formula)
+        if m is not None and value[: int(m.group(1))] == m.group(2):
+            return str(fill)
+        if formula == f'"{value}"':
+            return str(fill)
+    return None
+
+
+GREEN, RED, GREY = "C6EFCE", "FFC7CE", "E7E6E6"
+
+
 def test_pass_fail_colours(fresh: Workbook) -> None:
     """PASS green, FAIL red on the Summary results, the overall cell and the Report."""
     for sheet in (sc.SHEET_SUMMARY, sc.SHEET_REPORT):
@@ -219,25 +248,103 @@ def test_pass_fail_colours(fresh: Workbook) -> None:
             for r in fresh[sheet].conditional_formatting
             for rule in r.rules
         ]
-        assert any(f == '"PASS"' and fill.endswith("C6EFCE") for _, f, fill in rules)
-        assert any(f == '"FAIL"' and fill.endswith("FFC7CE") for _, f, fill in rules)
+        assert any("PASS" in f and fill.endswith(GREEN) for _, f, fill in rules)
+        assert any("FAIL" in f and fill.endswith(RED) for _, f, fill in rules)
     overall = fresh[sc.SHEET_SUMMARY][sc.OVERALL_FORMULA.local]
     assert overall.data_type == "f" and "FAIL" in overall.value
 
 
-def test_report_page_setup(fresh: Workbook) -> None:
-    """The Report prints on A4 portrait, fit to width, with repeated title rows, a page
-    break before the second chart, a header and a page-numbered footer."""
+@pytest.mark.parametrize(
+    ("value", "colour"),
+    [
+        ("PASS", GREEN),
+        ("PASS *", GREEN),
+        ("FAIL", RED),
+        ("FAIL *", RED),
+        ("NOT RUN", GREY),
+    ],
+)
+def test_report_results_coloured_provisional_too(fresh: Workbook, value: str, colour: str) -> None:
+    """Issue 12: the Report's Result column colours a provisional verdict (``PASS *``,
+    ``FAIL *``) as it does an exact one, in every row of the checks block."""
     ws = fresh[sc.SHEET_REPORT]
-    assert ws.page_setup.orientation == "portrait"
+    col = sc.REPORT_CHECKS.col + sc.CHECK_RESULT_COL
+    for row in (sc.REPORT_CHECKS.row, sc.REPORT_CHECKS.ref.last_row):
+        fill = _fill_of(ws, cell(row, col), value)
+        assert fill is not None and fill.endswith(colour), (row, value, fill)
+    assert _fill_of(ws, cell(sc.REPORT_CHECKS.row, col), "deck acceleration") is None
+
+
+@pytest.mark.parametrize(
+    ("value", "colour"),
+    [
+        ("PASS — all 10 moving-force checks pass", GREEN),
+        ("FAIL — 1 of 10 moving-force checks fail", RED),
+        ("NOT RUN — the interaction analysis did not run", GREY),
+    ],
+)
+def test_verdict_lines_coloured(fresh: Workbook, value: str, colour: str) -> None:
+    """Issue 12: the Report's Verdict line, and the Summary's two verdict lines, are coloured
+    by the verdict they begin with."""
+    targets = [(sc.SHEET_REPORT, cell(sc.REPORT_INFO.row, sc.REPORT_INFO.col + 1))]
+    targets += [
+        (sc.SHEET_SUMMARY, cell(sc.SUMMARY_INFO.row + i, sc.SUMMARY_INFO.col + 1)) for i in (5, 6)
+    ]
+    for sheet, target in targets:
+        fill = _fill_of(fresh[sheet], target, value)
+        assert fill is not None and fill.endswith(colour), (sheet, target, fill)
+    other = cell(sc.REPORT_INFO.row + 1, sc.REPORT_INFO.col + 1)  # the Line fact
+    assert _fill_of(fresh[sc.SHEET_REPORT], other, value) is None
+
+
+def test_report_page_setup(fresh: Workbook) -> None:
+    """The Report prints on A4 landscape, fit to width, with repeated title rows, page
+    breaks before the checks and each chart, a header and a "Page i of n" footer, and its
+    print area holds the Clause, Note and Data status columns of the checks."""
+    ws = fresh[sc.SHEET_REPORT]
+    assert ws.page_setup.orientation == "landscape"
     assert int(ws.page_setup.paperSize) == int(ws.PAPERSIZE_A4)
     assert ws.sheet_properties.pageSetUpPr.fitToPage is True
     assert ws.page_setup.fitToWidth == 1 and ws.page_setup.fitToHeight == 0
     assert ws.print_title_rows == "$1:$3"
-    assert [b.id for b in ws.row_breaks.brk] == [sc.REPORT_PAGE_BREAK]
-    assert ws.print_area == f"'Report'!$A$1:$L${sc.REPORT_NOTES.ref.last_row}"
+    breaks = [b.id for b in ws.row_breaks.brk]
+    assert sc.REPORT_PAGE_BREAK in breaks and sc.REPORT_CHARTS_ROW - 2 in breaks
+    assert sc.REPORT_CHECKS.row - 3 in breaks
+    last = cell(sc.REPORT_NOTES.ref.last_row, sc.REPORT_CHECK_NOTES.ref.last_col)
+    assert ws.print_area == "'Report'!$A$1:" + "".join(
+        f"${p}"
+        for p in re.match(r"([A-Z]+)(\d+)", last).groups()  # type: ignore[union-attr]
+    )
+    headers = [
+        ws.cell(sc.REPORT_CHECK_NOTES.row - 1, sc.REPORT_CHECK_NOTES.col + j).value
+        for j in range(3)
+    ]
+    assert headers == ["Clause", "How the limit was derived", "Data status"]
+    assert sc.REPORT_CHECK_NOTES.col == sc.REPORT_CHECKS.ref.last_col + 1
+    for j in (1, 2):  # the note and data status wrap within the page width
+        c = ws.cell(sc.REPORT_CHECK_NOTES.row, sc.REPORT_CHECK_NOTES.col + j)
+        assert c.alignment.wrap_text
     assert ws.oddHeader.left.text and ws.oddHeader.right.text == "&D"
     assert ws.oddFooter.right.text == "Page &P of &N"
+    # the charts come after the Report's last table, the notes after the charts
+    assert sc.REPORT_DESIGN.ref.last_row < sc.REPORT_CHARTS_ROW
+    assert sc.REPORT_NOTES.row > sc.REPORT_PAGE_BREAK + 18
+
+
+def test_summary_prints_clause_apart_and_note_whole(fresh: Workbook) -> None:
+    """Issue 12: the Summary's printout keeps the Clause apart from the Position (no
+    "6.60EN 1990") and wraps the Note and Data status instead of cutting them; its print
+    area holds every column of the checks."""
+    ws = fresh[sc.SHEET_SUMMARY]
+    row = sc.CHECKS.row
+    clause = ws.cell(row, sc.CHECKS.col + 11)
+    assert sc.CHECKS.headers[11] == "Clause" and clause.alignment.indent >= 1
+    note = ws.cell(row, sc.CHECKS.col + 12)
+    assert sc.CHECKS.headers[12] == "Note" and note.alignment.wrap_text
+    assert ws.cell(row, sc.CHECK_STATUS.col).alignment.wrap_text
+    _, _, max_col, _ = range_boundaries(str(ws.print_area).split("!")[1].replace("$", ""))
+    assert max_col >= sc.CHECK_STATUS.ref.last_col
+    assert ws.page_setup.orientation == "landscape"
     for name in (
         sc.SHEET_MESSAGES,
         sc.SHEET_SUMMARY,

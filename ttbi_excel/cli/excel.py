@@ -172,7 +172,9 @@ def cmd_report(args: argparse.Namespace) -> int:
         if args.md:
             name = str(tables["summary"].set_index("item")["value"].get("Project", src.stem))
             try:
-                done.append(f"Markdown : {report.export_markdown(tables, args.md, name)}")
+                sections = report.report_sections(port)
+                md = report.export_markdown(tables, args.md, name, sections)
+                done.append(f"Markdown : {md}")
             except OSError as exc:
                 raise write_error(args.md, "--md", exc) from None
     if pdf is not None:

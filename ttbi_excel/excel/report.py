@@ -5,13 +5,15 @@
   clashes with a running office or a parallel test. The workbook itself is not changed:
   a temporary copy with the other sheets hidden is converted.
 - :func:`report_tables` reads the result blocks back from a results workbook (through a
-  port, so it works on any workbook ttbi has written) into DataFrames;
-  :func:`export_markdown` writes them, :func:`ttbi_excel.io.tables.export_csv` the CSV.
+  port, so it works on any workbook ttbi has written) into DataFrames, and
+  :func:`report_sections` the Report sheet's blocks; :func:`export_markdown` writes both
+  as the Markdown report, :func:`ttbi_excel.io.tables.export_csv` the tables as CSV.
 """
 
 from __future__ import annotations
 
 import contextlib
+import math
 import os
 import shutil
 import subprocess
@@ -20,6 +22,8 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import pandas as pd
+from openpyxl.utils import get_column_letter
+from openpyxl.worksheet.worksheet import Worksheet
 
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel._refs import parse_ref
@@ -108,6 +112,33 @@ def convert(
     return out
 
 
+LINE_HEIGHT_PT = 13.0
+"""Height of one line of 10 pt text in a row [pt]."""
+
+
+def fit_wrapped_rows(ws: Worksheet) -> int:
+    """Give each row with wrapped text the height its longest text needs (an estimate from
+    the column width), so that a printed note is whole and does not run into the next row:
+    LibreOffice does not grow such rows when it opens a file written by openpyxl. Rows with
+    a height of their own are left as they are. Returns the number of rows changed."""
+    widths = {k: d.width for k, d in ws.column_dimensions.items() if d.width}
+    changed = 0
+    for row in ws.iter_rows():
+        lines = 1
+        for c in row:
+            if not isinstance(c.value, str) or not c.value or not c.alignment.wrap_text:
+                continue
+            letter = get_column_letter(c.column)
+            per_line = max(1.0, float(widths.get(letter, 8.43)) * 1.2 - 1.0)
+            n = sum(max(1, math.ceil(len(part) / per_line)) for part in c.value.split("\n"))
+            lines = max(lines, n)
+        r = int(row[0].row or 0)
+        if lines > 1 and ws.row_dimensions[r].height is None:
+            ws.row_dimensions[r].height = lines * LINE_HEIGHT_PT
+            changed += 1
+    return changed
+
+
 def export_pdf(
     workbook: str | Path,
     pdf: str | Path | None = None,
@@ -157,6 +188,8 @@ def export_pdf(
             ws.sheet_state = "hidden"
             ws.print_area = None
     wb.active = wb.sheetnames.index(sheets[0])
+    for name in sheets:
+        fit_wrapped_rows(wb[name])
     with tempfile.TemporaryDirectory(prefix="ttbi-pdf-") as tmp:
         copy = Path(tmp) / src.name
         save_atomic(wb, copy)
@@ -277,19 +310,99 @@ MARKDOWN_SECTIONS = (
     ("modes", "Modes"),
     ("interaction", "Interaction: running safety and comfort against speed"),
 )
+"""The sections of a Markdown report of a workbook without the Report sheet's sections
+(a template older than 2.5.0): key → heading."""
+
+REPORT_SECTIONS: dict[str, sc.ResultBlock] = {
+    "title": sc.REPORT_TITLE,
+    "title_block": sc.REPORT_TITLE_BLOCK,
+    "facts": sc.REPORT_INFO,
+    "spans": sc.REPORT_SPANS,
+    "modes": sc.REPORT_MODES,
+    "decisions": sc.REPORT_DECISIONS,
+    "resonance": sc.REPORT_RESONANCE,
+    "checks": sc.REPORT_CHECKS,
+    "check_notes": sc.REPORT_CHECK_NOTES,
+    "design": sc.REPORT_DESIGN,
+    "notes": sc.REPORT_NOTES,
+}
+"""The Report sheet's blocks the Markdown report holds: key → block."""
+
+REPORT_MARKDOWN = (
+    ("title_block", "Title block", None),
+    ("facts", "Key facts", None),
+    ("spans", "Input per span", None),
+    ("modes", "Modes", "modes"),
+    ("decisions", "Speed range, Figure 6.9 and Figure 6.10", None),
+    ("resonance", "Resonance speeds v = f·D/i (EN 1991-2 6.4.6.2)", None),
+    ("checks", "Design checks", None),
+    ("design", "Design load effects (EN 1991-2 6.4.6.5(3))", None),
+    ("dynamic_factors", "Dynamic increment φ'dyn", "dynamic_factors"),
+    ("frequency_limits", "First frequency against EN 1991-2 Figure 6.10", "frequency_limits"),
+    ("interaction", "Interaction: running safety and comfort against speed", "interaction"),
+    ("notes", "Notes and warnings", None),
+)
+"""The Markdown report in the Report sheet's order: key, heading and the key of the
+:func:`report_tables` table used instead of the Report's block (None: the Report's)."""
+
+
+def report_sections(port: WorkbookPort) -> dict[str, pd.DataFrame]:
+    """The Report sheet's blocks of a results workbook (:data:`REPORT_SECTIONS`), those a
+    workbook of an older template lacks left out; ``checks`` holds the clause, the note
+    and the data status of each check too. Empty blocks are left out."""
+    names = port.defined_names()
+    out: dict[str, pd.DataFrame] = {}
+    for key, block in REPORT_SECTIONS.items():
+        if block.name in names:
+            df = _block_frame(port, block)
+            if not df.empty:
+                out[key] = df
+    notes = out.pop("check_notes", None)
+    if "checks" in out and notes is not None:
+        out["checks"] = pd.concat([out["checks"], notes.reindex(range(len(out["checks"])))], axis=1)
+    return out
+
+
+def _report_markdown(
+    tables: dict[str, pd.DataFrame], sections: dict[str, pd.DataFrame]
+) -> list[str]:
+    """The Markdown of the Report sheet's sections (and the tables it refers to)."""
+    parts: list[str] = []
+    title = sections.get("title")
+    if title is not None:
+        parts += [f"_{v}_  " for v in title.iloc[1:, 0] if isinstance(v, str) and v.strip()]
+        parts.append("")
+    for key, heading, table in REPORT_MARKDOWN:
+        df = tables.get(table) if table is not None else sections.get(key)
+        if df is None or df.empty:
+            continue
+        if key in ("title_block", "facts", "decisions", "notes"):
+            df = df.fillna("")
+        parts += [f"## {heading}", "", markdown_table(df), ""]
+    return parts
 
 
 def export_markdown(
-    tables: dict[str, pd.DataFrame], path: str | Path, title: str = "ttbi design check"
+    tables: dict[str, pd.DataFrame],
+    path: str | Path,
+    title: str = "ttbi design check",
+    sections: dict[str, pd.DataFrame] | None = None,
 ) -> Path:
-    """Write the report tables (without the long envelopes) as one Markdown file."""
+    """Write the report as one Markdown file: the Report sheet's sections in its order
+    (:func:`report_sections`: title block, key facts, input per span, modes, speed range
+    and Figure 6.9/6.10, resonance speeds, checks with clause, note and data status, design
+    load effects, φ'dyn, Figure 6.10, interaction, notes), or the report tables alone
+    (without the long envelopes) for a workbook without those sections."""
     parts = [f"# {title}", ""]
-    for key, heading in MARKDOWN_SECTIONS:
-        if key in tables:
-            df = tables[key]
-            if key == "checks":
-                df = df.drop(columns=["Note"])
-            parts += [f"## {heading}", "", markdown_table(df), ""]
+    if sections:
+        parts += _report_markdown(tables, sections)
+    else:
+        for key, heading in MARKDOWN_SECTIONS:
+            if key in tables:
+                df = tables[key]
+                if key == "checks":
+                    df = df.drop(columns=["Note"])
+                parts += [f"## {heading}", "", markdown_table(df), ""]
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
     tmp = p.with_name(f".{p.name}.tmp")

@@ -50,7 +50,8 @@ class Conversion:
         One of :data:`ttbi_excel.excel.schema.METHODS`.
     interaction : WorkbookInteraction or None
     report : dict
-        Report-only texts: ``name``, ``reference``, ``engineer``.
+        Report-only texts: ``name``, ``reference``, ``engineer``, ``structure``,
+        ``checker``, ``revision``, ``date`` (``""`` when blank).
     echo : list of EchoLine
     """
 

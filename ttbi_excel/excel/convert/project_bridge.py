@@ -15,11 +15,20 @@ from ttbi_excel.excel.convert.cells import _blank, _FieldReader, _number, _text_
 from ttbi_excel.excel.convert.messages import Loc
 
 
+def _report_text(v: sc.CellValue) -> str:
+    """A report-only cell as text: blank → "", a date typed as a date → ``YYYY-MM-DD``."""
+    if v is None:
+        return ""
+    text = str(v)
+    return text[:10] if text.endswith("T00:00:00") else text
+
+
 class _ProjectBridgeSheets(_FieldReader):
     """The project, bridge, spans and supports of the case mapping."""
 
     def project(self, m: dict[str, Any]) -> dict[str, str]:
-        """The ``[project]`` table; returns the Report's texts (name, reference, engineer)."""
+        """The ``[project]`` table; returns the Report's texts (name, reference, engineer,
+        structure, checker, revision, date)."""
         p: dict[str, Any] = {}
         self.put(p, "name", "in_project_name", "[project] name")
         self.put(p, "description", "in_description", "[project] description")
@@ -27,11 +36,15 @@ class _ProjectBridgeSheets(_FieldReader):
             m["project"] = p
         self.locs["[project]"] = Loc(f"{sc.SHEET_PROJECT} (sheet)")
         rep = {
-            k: ("" if self.raw(n) is None else str(self.raw(n)))
+            k: _report_text(self.raw(n))
             for k, n in (
                 ("name", "in_project_name"),
                 ("reference", "in_project_ref"),
                 ("engineer", "in_engineer"),
+                ("structure", "in_structure"),
+                ("checker", "in_checker"),
+                ("revision", "in_revision"),
+                ("date", "in_report_date"),
             )
         }
         return rep

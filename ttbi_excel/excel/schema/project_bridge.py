@@ -22,6 +22,10 @@ DAMPING_USER = "user value"
 
 SECTION_KINDS = ("slab", "beam", "composite", "direct")
 
+TITLE_BLOCK_SINCE = "2.5.0"
+"""The template version that added the report title-block fields (structure, checker,
+revision, date)."""
+
 
 # ----------------------------------------------------------------------------- Project
 _project_fields, _project_heads, _ = _layout(
@@ -50,7 +54,10 @@ _project_fields, _project_heads, _ = _layout(
         (
             "in_engineer",
             _text(
-                "Engineer", "blank", "Name for the report header (not used in the analysis).", None
+                "Engineer",
+                "blank",
+                "Author of the report: printed in its title block (not used in the analysis).",
+                None,
             ),
         ),
         (
@@ -92,6 +99,26 @@ _project_fields, _project_heads, _ = _layout(
                 "2.0 m/s² (comfort deflection limit).",
                 "[analysis] comfort",
             ),
+        ),
+        "Report title block (printed on the Report sheet; not used in the analysis)",
+        *(
+            (name, {**_text(label, blank, desc, None), "since": TITLE_BLOCK_SINCE})
+            for name, label, blank, desc in (
+                (
+                    "in_structure",
+                    "Structure",
+                    "blank",
+                    "Structure or element the report is about (e.g. a bridge number).",
+                ),
+                ("in_checker", "Checker", "blank", "Name of the checking engineer."),
+                ("in_revision", "Revision", "blank", "Revision of the report (e.g. A, P01)."),
+                (
+                    "in_report_date",
+                    "Date",
+                    "blank = the run date",
+                    "Date of the report revision (a date or text).",
+                ),
+            )
         ),
     ],
 )

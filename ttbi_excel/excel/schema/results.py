@@ -384,6 +384,9 @@ INTERACTION_GROUPS = (
 )
 """Group labels above the Interaction block: first column (0-based) and text."""
 
+REPORT_SINCE = "2.5.0"
+"""The template version that added the Report's title block, input echo per span, modes,
+frequency decisions, resonance speeds, check clauses and notes, and design load effects."""
 REPORT_TITLE = ResultBlock(
     "out_report_title",
     SHEET_REPORT,
@@ -393,21 +396,99 @@ REPORT_TITLE = ResultBlock(
     ("title",),
     header=False,
 )
+REPORT_TITLE_BLOCK = ResultBlock(
+    "out_report_title_block",
+    SHEET_REPORT,
+    5,
+    2,
+    7,
+    ("Item", "Value"),
+    header=False,
+    since=REPORT_SINCE,
+)
+"""Project, structure, reference, revision, author, checker and date."""
 REPORT_INFO = ResultBlock(
     "out_report_info",
     SHEET_REPORT,
-    5,
+    13,
     2,
     11,
     ("Item", "Value"),
     header=False,
 )
+REPORT_SPANS = ResultBlock(
+    "out_report_spans",
+    SHEET_REPORT,
+    27,
+    2,
+    10,
+    (
+        "Span: section",
+        "L [m]",
+        "E [GPa]",
+        "EI [GN·m²]",
+        "m [t/m]",
+        "Struct. [t/m]",
+        "Track [t/m]",
+        "ζ [%]",
+        "Height [m]",
+        "Tracks",
+        "Dimensions",
+        "Supports (left; right)",
+    ),
+    ("General", "0.00", "0.0", "0.00", "0.00", "0.00", "0.00", "0.000", "0.000", "0"),
+    since=REPORT_SINCE,
+)
+"""The input echo of each span: section, E, EI, mass per metre (structure and track),
+damping, dimensions and supports (10 spans; more are on the Log sheet)."""
+REPORT_MODES = ResultBlock(
+    "out_report_modes",
+    SHEET_REPORT,
+    40,
+    2,
+    8,
+    ("Mode", "f [Hz]", "ω [rad/s]", "ζ [%]"),
+    ("0", "0.000", "0.00", "0.000"),
+    since=REPORT_SINCE,
+)
+REPORT_DECISIONS = ResultBlock(
+    "out_report_decisions",
+    SHEET_REPORT,
+    49,
+    2,
+    4,
+    ("Item", "Value"),
+    header=False,
+    since=REPORT_SINCE,
+)
+"""The speed range, the Figure 6.9 decision and the Figure 6.10 band of each span."""
+REPORT_RESONANCE = ResultBlock(
+    "out_report_resonance",
+    SHEET_REPORT,
+    56,
+    2,
+    12,
+    (
+        "Train (coach length D)",
+        "D [m]",
+        "f1·D [km/h]",
+        "f1·D/2 [km/h]",
+        "f1·D/3 [km/h]",
+        "f2·D [km/h]",
+        "f3·D [km/h]",
+        "Within the speed range",
+    ),
+    ("General", "0.00", "0.0", "0.0", "0.0", "0.0", "0.0", "General"),
+    since=REPORT_SINCE,
+)
+"""Resonance speeds v = f_j·D/i (EN 1991-2 6.4.6.2) of each train with a regular coach
+length D, for the first modes."""
 REPORT_CHECKS = ResultBlock(
     "out_report_checks",
     SHEET_REPORT,
-    18,
+    71,
     2,
-    16,
+    40,
     (
         "Check",
         "Span",
@@ -421,19 +502,59 @@ REPORT_CHECKS = ResultBlock(
         "x [m]",
     ),
     ("General", "0", "0.000", "0.000", "General", "0.000", "General", "General", "0.0", "0.00"),
-    (36, 5, 8, 8, 6, 6, 9, 11, 8, 7),
+    (36, 7, 9, 9, 7, 6, 9, 11, 8, 8),
 )
-REPORT_CHARTS_ROW = 35
+REPORT_CHECK_NOTES = ResultBlock(
+    "out_report_check_notes",
+    SHEET_REPORT,
+    REPORT_CHECKS.row,
+    REPORT_CHECKS.col + REPORT_CHECKS.n_cols,
+    REPORT_CHECKS.n_rows,
+    ("Clause", "How the limit was derived", "Data status"),
+    widths=(40, 42, 22),
+    since=REPORT_SINCE,
+)
+"""Clause, note (how the limit was derived: L/δ, k, b_v, Φ, α) and data status of each
+check, row by row next to :data:`REPORT_CHECKS`."""
+REPORT_DESIGN = ResultBlock(
+    "out_report_design",
+    SHEET_REPORT,
+    114,
+    2,
+    30,
+    (
+        "Span: effect",
+        "Unit",
+        "Φ·LM71",
+        "Dynamic (1+φ'+φ''/2)·S",
+        "Annex C real trains",
+        "Design value",
+        "Governing",
+        "Train",
+        "v [km/h]",
+        "x [m]",
+        "Clause",
+        "Variant",
+    ),
+    ("General", "General", "0", "0", "0", "0", "General", "General", "0.0", "0.00"),
+    since=REPORT_SINCE,
+)
+"""Design moments [kN m] and shears [kN] per span and effect, EN 1991-2 6.4.6.5(3): the
+larger of Φ·LM71 and the dynamic HSLM effect (10 spans)."""
+REPORT_CHARTS_ROW = REPORT_DESIGN.ref.last_row + 3
+"""Anchor row of the Report's first chart (after the design load effects)."""
 REPORT_PAGE_BREAK = REPORT_CHARTS_ROW + 18
-"""Last row of the Report's first printed page (the second chart starts page 2)."""
+"""Last row of the page with the first chart (the second chart starts the next page)."""
 REPORT_NOTES = ResultBlock(
     "out_report_notes",
     SHEET_REPORT,
-    74,
+    REPORT_PAGE_BREAK + 22,
     2,
     20,
     ("Notes and warnings",),
 )
+REPORT_LAST_COL = REPORT_CHECK_NOTES.ref.last_col
+"""Last column of the Report's print area (the checks' data status)."""
 
 LOG = ResultBlock(
     "out_log",
@@ -473,8 +594,15 @@ RESULT_BLOCKS: tuple[ResultBlock, ...] = (
     MODE_SHAPES,
     INTERACTION,
     REPORT_TITLE,
+    REPORT_TITLE_BLOCK,
     REPORT_INFO,
+    REPORT_SPANS,
+    REPORT_MODES,
+    REPORT_DECISIONS,
+    REPORT_RESONANCE,
     REPORT_CHECKS,
+    REPORT_CHECK_NOTES,
+    REPORT_DESIGN,
     REPORT_NOTES,
     LOG,
     CASE_TEXT,

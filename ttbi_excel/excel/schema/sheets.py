@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from ttbi_excel.excel._refs import Ref
 
-TEMPLATE_VERSION = "2.4.0"
+TEMPLATE_VERSION = "2.5.0"
 """Version of the workbook contract. The major number changes when a defined name, a
 sheet or a table layout changes incompatibly; the reader refuses other major versions.
 2.0.0: the interaction speed inputs (``in_int_speed_*``), the wider Interaction block with
@@ -20,7 +20,11 @@ eurocode-facts Addendum 2 (a 2.1 workbook with the old default rows gets the new
 the Data status column of the checks and the bridge-variants table on the Analysis sheet.
 2.4.0: the deck-end inputs at the end of the Analysis sheet (``in_deck_end_e``,
 ``in_deck_end_overhang``, ``in_deck_end_interaction``, EN 1991-2 6.5.4.5.2); a 2.3 workbook
-lacks them and reads them as blank (no deck-end check)."""
+lacks them and reads them as blank (no deck-end check). 2.5.0: the report title-block fields
+at the end of the Project sheet (``in_structure``, ``in_checker``, ``in_revision``,
+``in_report_date``) and the Report sheet's new blocks (title block, input per span, modes,
+frequency decisions, resonance speeds, check clauses and notes, design load effects; A4
+landscape); a 2.4 workbook lacks them, runs, and says which results it has no room for."""
 
 # ----------------------------------------------------------------------------- sheets
 SHEET_START = "Start"

@@ -9,6 +9,7 @@ from openpyxl import Workbook
 from openpyxl.formatting.rule import CellIsRule
 from openpyxl.styles import Font
 from openpyxl.worksheet.pagebreak import Break
+from openpyxl.worksheet.worksheet import Worksheet
 
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel._refs import cell
@@ -26,8 +27,10 @@ from ttbi_excel.excel.template.styles import (
     _font_all,
     _header,
     _pass_fail,
+    _pass_fail_prefix,
     _print_setup,
     _title,
+    _wrap,
 )
 
 
@@ -54,6 +57,10 @@ def _messages(wb: Workbook, names: dict[str, str]) -> None:
     )
     ws.column_dimensions["A"].width = 2
     _print_setup(ws, f"A1:{cell(sc.MESSAGES.ref.last_row, sc.MESSAGES.ref.last_col)}")
+
+
+SUMMARY_VERDICT_ROWS = (5, 6)
+"""0-based rows of the Summary's key facts that hold a verdict (moving force, interaction)."""
 
 
 def _summary(wb: Workbook, names: dict[str, str]) -> None:
@@ -108,6 +115,12 @@ def _summary(wb: Workbook, names: dict[str, str]) -> None:
             _font_all(ws, b.row - 2, 2, title, F_HEAD)
         _block(ws, b, names)
     _pass_fail(ws, sc.CHECKS.ref.column(sc.CHECK_RESULT_COL).split("!")[1])
+    # the verdict lines of the key facts (PASS — …, FAIL — …, NOT RUN — …)
+    for i in SUMMARY_VERDICT_ROWS:
+        _pass_fail_prefix(ws, cell(sc.SUMMARY_INFO.row + i, sc.SUMMARY_INFO.col + 1))
+    # the clause kept apart from the position, the note and data status wrapped in print
+    _wrap(ws, sc.CHECKS, (11, 12), indent=(11,))
+    _wrap(ws, sc.CHECK_STATUS, (0,))
     ws.column_dimensions["A"].width = 2
     ws.freeze_panes = "A5"
     _print_setup(
@@ -179,28 +192,73 @@ def _interaction(wb: Workbook, names: dict[str, str]) -> None:
     _print_setup(ws, f"A1:{cell(sc.INTERACTION.ref.row + 40, 26)}")
 
 
-def _report(wb: Workbook, names: dict[str, str]) -> None:
-    """The printable Report sheet: its blocks and the page setup."""
-    ws = wb[sc.SHEET_REPORT]
-    for b in (sc.REPORT_TITLE, sc.REPORT_INFO, sc.REPORT_CHECKS, sc.REPORT_NOTES):
+REPORT_HEADINGS = (
+    (sc.REPORT_SPANS, "Input per span (EN 1991-2 6.4.6.3: mass, stiffness, damping)"),
+    (sc.REPORT_MODES, "Modes (the first frequencies and their damping)"),
+    (
+        sc.REPORT_RESONANCE,
+        "Resonance speeds v = f·D/i of the trains' coach lengths D (EN 1991-2 6.4.6.2)",
+    ),
+    (sc.REPORT_CHECKS, "Design checks (* provisional: see the notes)"),
+    (
+        sc.REPORT_DESIGN,
+        "Design load effects, kN m and kN (EN 1991-2 6.4.6.5(3)): the larger of Φ·LM71 and "
+        "(1 + φ'dyn + φ''/2) × static HSLM",
+    ),
+)
+"""The Report's section headings, each two rows above its block."""
+
+
+def _report_blocks(ws: Worksheet, names: dict[str, str]) -> None:
+    """The Report's blocks, their headings, fonts and colours."""
+    for b in (
+        sc.REPORT_TITLE,
+        sc.REPORT_TITLE_BLOCK,
+        sc.REPORT_INFO,
+        sc.REPORT_SPANS,
+        sc.REPORT_MODES,
+        sc.REPORT_DECISIONS,
+        sc.REPORT_RESONANCE,
+        sc.REPORT_CHECKS,
+        sc.REPORT_CHECK_NOTES,
+        sc.REPORT_DESIGN,
+        sc.REPORT_NOTES,
+    ):
         _block(ws, b, names)
     ws.cell(sc.REPORT_TITLE.row, sc.REPORT_TITLE.col).font = F_TITLE
     for i in (1, 2):
         ws.cell(sc.REPORT_TITLE.row + i, sc.REPORT_TITLE.col).font = F_SUB
-    for i in range(sc.REPORT_INFO.n_rows):
-        ws.cell(sc.REPORT_INFO.row + i, sc.REPORT_INFO.col).font = F_BOLD
-    _font_all(ws, sc.REPORT_CHECKS.row - 2, 2, "Design checks", F_HEAD)
+    for b in (sc.REPORT_TITLE_BLOCK, sc.REPORT_INFO, sc.REPORT_DECISIONS):
+        for i in range(b.n_rows):
+            ws.cell(b.row + i, b.col).font = F_BOLD
+    for b, text in REPORT_HEADINGS:
+        _font_all(ws, b.row - 2, 2, text, F_HEAD)
     _font_all(ws, sc.REPORT_CHARTS_ROW - 1, 2, "Responses against speed", F_HEAD)
-    _pass_fail(ws, sc.REPORT_CHECKS.ref.column(sc.CHECK_RESULT_COL).split("!")[1])
+    # the clause on one line (wide enough for the longest), the note and status wrapped
+    _wrap(ws, sc.REPORT_CHECK_NOTES, (1, 2), indent=(0,))
+    _wrap(ws, sc.REPORT_SPANS, (10, 11))
+    _wrap(ws, sc.REPORT_CHECKS, (0,))
+    _wrap(ws, sc.REPORT_DESIGN, ())
+    # "PASS *" / "FAIL *" (provisional) as well as PASS and FAIL; the verdict line too
+    _pass_fail_prefix(ws, sc.REPORT_CHECKS.ref.column(sc.CHECK_RESULT_COL).split("!")[1])
+    _pass_fail_prefix(ws, cell(sc.REPORT_INFO.row, sc.REPORT_INFO.col + 1))
+
+
+def _report(wb: Workbook, names: dict[str, str]) -> None:
+    """The printable Report sheet: its blocks and the page setup (A4 landscape, fit to
+    width, the title rows on every page, "Page i of n")."""
+    ws = wb[sc.SHEET_REPORT]
+    _report_blocks(ws, names)
     ws.column_dimensions["A"].width = 2
-    ws.page_setup.orientation = "portrait"
+    ws.page_setup.orientation = "landscape"
     ws.page_setup.paperSize = ws.PAPERSIZE_A4
     ws.page_setup.fitToWidth = 1
     ws.page_setup.fitToHeight = 0
     _fit_page(ws)
     ws.print_title_rows = "1:3"
-    ws.row_breaks.append(Break(id=sc.REPORT_PAGE_BREAK))
-    ws.print_area = f"A1:{cell(sc.REPORT_NOTES.ref.last_row, 12)}"
+    for row in REPORT_BREAKS:
+        ws.row_breaks.append(Break(id=row))
+    ws.print_area = f"A1:{cell(sc.REPORT_NOTES.ref.last_row, sc.REPORT_LAST_COL)}"
     ws.page_margins.top = 0.8
     ws.page_margins.bottom = 0.7
     ws.page_margins.left = ws.page_margins.right = 0.5
@@ -209,6 +267,15 @@ def _report(wb: Workbook, names: dict[str, str]) -> None:
     _header(ws).right.text = "&D"
     _header(ws, footer=True).left.text = "&F"
     _header(ws, footer=True).right.text = "Page &P of &N"
+
+
+REPORT_BREAKS = (
+    sc.REPORT_CHECKS.row - 3,
+    sc.REPORT_CHARTS_ROW - 2,
+    sc.REPORT_PAGE_BREAK,
+)
+"""Rows after which the Report starts a new page: before the checks, before the first
+chart, before the second chart."""
 
 
 def _log(wb: Workbook, names: dict[str, str]) -> None:

@@ -7,7 +7,7 @@ from __future__ import annotations
 from typing import Any
 
 from openpyxl.comments import Comment
-from openpyxl.formatting.rule import CellIsRule
+from openpyxl.formatting.rule import CellIsRule, FormulaRule
 from openpyxl.styles import Alignment, Border, Font, PatternFill, Protection, Side
 from openpyxl.worksheet.header_footer import HeaderFooterItem
 from openpyxl.worksheet.properties import PageSetupProperties
@@ -114,6 +114,42 @@ def _pass_fail(ws: Worksheet, rng: str) -> None:
     ws.conditional_formatting.add(
         rng, CellIsRule(operator="equal", formula=['"NOT RUN"'], fill=FILL_GREY)
     )
+
+
+def _pass_fail_prefix(ws: Worksheet, rng: str) -> None:
+    """PASS green, FAIL red, NOT RUN grey for cells that begin with the word: exact
+    verdicts, provisional ones (``PASS *``) and verdict lines (``PASS — all 10 …``)."""
+    top = rng.split(":")[0].replace("$", "")
+    for word, fill, colour in (
+        ("PASS", FILL_PASS, "006100"),
+        ("FAIL", FILL_FAIL, "9C0006"),
+        ("NOT RUN", FILL_GREY, "3A3838"),
+    ):
+        ws.conditional_formatting.add(
+            rng,
+            FormulaRule(
+                formula=[f'LEFT({top},{len(word)})="{word}"'],
+                fill=fill,
+                font=Font(name=FONT, color=colour, bold=True),
+            ),
+        )
+
+
+def _wrap(
+    ws: Worksheet, b: sc.ResultBlock, cols: tuple[int, ...], indent: tuple[int, ...] = ()
+) -> None:
+    """Wrap the text of columns ``cols`` (0-based) of a block's body, so that a long note
+    prints whole on its row, and align every cell of the body to the top; ``indent``
+    columns start one character in (a clause next to a right-aligned number)."""
+    top = Alignment(vertical="top")
+    for j in range(b.n_cols):
+        al = (
+            Alignment(wrap_text=True, vertical="top", indent=1 if j in indent else 0)
+            if j in cols
+            else top
+        )
+        for i in range(b.n_rows):
+            ws.cell(b.row + i, b.col + j).alignment = al
 
 
 def _print_setup(ws: Worksheet, area: str, landscape: bool = True) -> None:

@@ -10,6 +10,7 @@ from solver.moving_force.check import EurocodeCheckResult
 from solver.units import ms_to_kmh
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel.convert import Conversion, Message
+from ttbi_excel.excel.writer import report_sections as rs
 from ttbi_excel.excel.writer.cells import Rows, RunInfo, _rows, cell_value
 from ttbi_excel.excel.writer.interaction import (
     INTERACTION_NOT_RUN,
@@ -52,6 +53,13 @@ def _sections_text(conv: Conversion, result: EurocodeCheckResult) -> str:
     return "; ".join(parts) + (
         " (every span)" if len(parts) == 1 and result.input.bridge.n_spans > 1 else ""
     )
+
+
+def _damping_text(note: str, damping: float) -> str:
+    """The damping ratio with its rule (Table 6.6, Δζ of Figure 6.15, or a user value)."""
+    if note.endswith("%") and "Δζ" not in note:
+        return note  # the rule ends with the value
+    return f"ζ = {damping * 100:.3f} % — {note}" if note else f"ζ = {damping * 100:.3f} %"
 
 
 def _overall_text(
@@ -99,7 +107,9 @@ def report_blocks(
     notes: Sequence[str],
     interaction: InteractionRun | None = None,
 ) -> dict[str, Rows]:
-    """Title, key facts, checks and notes of the printable Report sheet."""
+    """Every block of the printable Report sheet: title, title block, key facts, input per
+    span, modes, frequency decisions, resonance speeds, checks with their clauses and
+    notes, design load effects and notes (:mod:`~ttbi_excel.excel.writer.report_sections`)."""
     case = conv.case
     assert case is not None
     inp = result.input
@@ -120,7 +130,7 @@ def report_blocks(
         ),
         ("Bridge", _bridge_text(result)),
         ("Sections", _sections_text(conv, result)),
-        ("Damping", f"{inp.bridge.damping * 100:.3f} %"),
+        ("Damping", _damping_text(case.damping_note, inp.bridge.damping)),
         ("Modes", _modes_text(result)),
         ("Trains", _trains_text(result)),
         ("Speeds", _speeds_text(result)),
@@ -164,8 +174,15 @@ def report_blocks(
         )
     return {
         sc.REPORT_TITLE.name: _rows(title),
+        sc.REPORT_TITLE_BLOCK.name: rs.title_block_rows(conv, info),
         sc.REPORT_INFO.name: _rows(facts),
+        sc.REPORT_SPANS.name: rs.span_rows(conv, result),
+        sc.REPORT_MODES.name: rs.report_mode_rows(result),
+        sc.REPORT_DECISIONS.name: rs.decision_rows(result),
+        sc.REPORT_RESONANCE.name: rs.resonance_rows(result),
         sc.REPORT_CHECKS.name: _rows(checks),
+        sc.REPORT_CHECK_NOTES.name: rs.check_note_rows(recs),
+        sc.REPORT_DESIGN.name: rs.design_rows(result),
         sc.REPORT_NOTES.name: _rows([[x] for x in n]),
     }
 

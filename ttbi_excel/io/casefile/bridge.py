@@ -83,11 +83,15 @@ class _BridgeReader(_KeyReader):
     """How the damping ratio was obtained."""
     section_notes: list[str]
     """EI and mass of each span where they come from a section."""
+    sections: list[Any]
+    """The section of each span (a :mod:`solver.model.sections` section), when the spans
+    are given by sections."""
 
     def section(
         self, where: str, sec: object, track_type: str
-    ) -> tuple[float, float, str, str] | None:
-        """EI [N m²], mass [kg/m], description and the concrete/steel kind of one section."""
+    ) -> tuple[float, float, str, str, Any] | None:
+        """EI [N m²], mass [kg/m], description, the concrete/steel kind and the section
+        object of one section."""
         if not isinstance(sec, dict):
             self.p.add(where, sec, "a table with at least 'type'")
             return None
@@ -159,7 +163,7 @@ class _BridgeReader(_KeyReader):
             f"{kind} section: EI = {props.EI:.4g} N m², mass = {props.mass:.1f} kg/m "
             f"(structure {props.mass_structure:.1f} + track {props.mass_track:.1f})"
         )
-        return props.EI, props.mass, desc, material
+        return props.EI, props.mass, desc, material, section
 
     def bridge(self, track_type: str) -> Bridge | None:
         """The bridge of ``[bridge]`` (SI units); None after reporting its problems."""
@@ -184,6 +188,7 @@ class _BridgeReader(_KeyReader):
         EI: list[float] | None = None
         mass: list[float] | None = None
         self.section_notes = []
+        self.sections = []
         kinds: list[str] = []
         if "section" in b or "sections" in b:
             if "EI" in b or "mass" in b:
@@ -201,6 +206,7 @@ class _BridgeReader(_KeyReader):
                 EI.append(got[0])
                 mass.append(got[1])
                 self.section_notes.append(f"span {i + 1}: {got[2]}")
+                self.sections.append(got[4])
                 kinds.append(got[3])
         else:
             EI = self.per_span("[bridge] EI", b.get("EI"), n, "N m²", *EI_RANGE, hint=_EI_HINT)

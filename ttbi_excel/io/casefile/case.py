@@ -32,6 +32,10 @@ class Case:
         The parsed file, for the run log.
     interaction : InteractionRequest or None
         The interaction study, when ``[interaction]`` is present and enabled.
+    sections : tuple
+        The section of each span (:mod:`solver.model.sections`: its dimensions [m], moduli
+        [Pa] and ``properties()``) when the spans are given by sections; empty when EI and
+        mass are given directly.
     """
 
     name: str
@@ -42,6 +46,7 @@ class Case:
     notes: tuple[str, ...]
     raw: Mapping[str, Any]
     interaction: InteractionRequest | None = None
+    sections: tuple[Any, ...] = ()
 
     def design(self) -> DesignCase:
         """The case for the design service (:func:`solver.design.service.run_design`)."""

@@ -57,6 +57,7 @@ class _Reader(
         self.unknown_keys(a, _KEYS["analysis"], "[analysis]")
         self.damping_note = ""
         self.section_notes = []
+        self.sections = []
         track = self.choice("[analysis] track", a.get("track"), ("slab", "ballasted"), "slab")
         bridge = self.bridge(track)
         trains = self.trains(
@@ -150,6 +151,7 @@ class _Reader(
             check=check,
             damping_note=self.damping_note,
             section_notes=tuple(self.section_notes),
+            sections=tuple(self.sections),
             notes=tuple(self.notes),
             raw=self.data,
             interaction=inter,
