@@ -17,6 +17,7 @@ import pytest
 from openpyxl import load_workbook
 from openpyxl.workbook.workbook import Workbook
 
+from solver.eurocode import resonance_speeds
 from solver.moving_force.check import EurocodeCheckResult, run_eurocode_check
 from solver.units import ms_to_kmh
 from ttbi_excel.excel import schema as sc
@@ -212,6 +213,81 @@ def test_report_sheet(runs: dict[str, Run]) -> None:
     assert case.name in header.left.text
     assert "ttbi" in header.right.text and header.right.text[:4].isdigit()
     assert run.wb.properties.title == f"ttbi results — {case.name}"
+
+
+def test_report_sections_match_the_solver(runs: dict[str, Run]) -> None:
+    """Issue 12: the Report's input per span, modes, resonance speeds, check clauses and
+    design load effects of the three-span example hold the solver's numbers, converted
+    to the workbook's units once.
+
+    Reference: ``run_eurocode_check`` called directly on the converted inputs, the section
+    properties of ``solver.model.sections`` and ``resonance_speeds`` (EN 1991-2 6.4.6.2)."""
+    run = runs["three_span_continuous.xlsx"]
+    direct, case = run.direct, run.outcome.conversion.case
+    assert case is not None
+    title = {r[0]: r[1] for r in _rows(run, sc.REPORT_TITLE_BLOCK)}
+    assert title["Project"] == case.name and title["Reference"] == "ttbi example 3"
+    assert set(title) == {"Project", "Structure", "Reference", "Revision", "Author"} | {
+        "Checker",
+        "Date",
+    }
+    spans = _rows(run, sc.REPORT_SPANS)
+    assert len(spans) == direct.input.bridge.n_spans == len(case.sections)
+    for i, (r, span, sec) in enumerate(
+        zip(spans, direct.input.bridge.spans, case.sections, strict=True)
+    ):
+        props = sec.properties()
+        assert r[0] == f"span {i + 1}: slab" and r[1] == span.length
+        assert props.E is not None
+        assert r[2] == pytest.approx(props.E / 1e9, rel=1e-12)
+        assert r[3] == pytest.approx(span.segments[0].EI / 1e9, rel=1e-12)
+        assert r[4] == pytest.approx(span.segments[0].mass / 1e3, rel=1e-12)
+        assert r[5] + r[6] == pytest.approx(r[4], rel=1e-12)
+        assert r[7] == pytest.approx(direct.input.bridge.damping * 100, rel=1e-12)
+        assert r[8] == 1.6 and r[9] == 2 and r[11] == "rigid; rigid"
+    modes = _rows(run, sc.REPORT_MODES)
+    f = direct.basis.frequencies
+    assert [r[1] for r in modes] == pytest.approx(list(f[: len(modes)]), rel=1e-12)
+    decisions = {r[0]: r[1] for r in _rows(run, sc.REPORT_DECISIONS)}
+    assert decisions["Figure 6.9 (dynamic analysis)"] == rt.decision_text(direct)
+    assert "span 3: n0" in decisions["Figure 6.10 (n0 band)"]
+    res = _rows(run, sc.REPORT_RESONANCE)
+    trains = [t for t in direct.input.trains if t.coach_length is not None]
+    assert [r[0] for r in res] == [t.name for t in trains]
+    for r, t in zip(res, trains, strict=True):
+        assert t.coach_length is not None
+        want = [
+            ms_to_kmh(float(resonance_speeds(float(f[j - 1]), t.coach_length, i)[i - 1]))
+            for j, i in ((1, 1), (1, 2), (1, 3), (2, 1), (3, 1))
+        ]
+        assert r[2:7] == pytest.approx(want, rel=1e-12)
+        assert r[2] == pytest.approx(3.6 * f[0] * t.coach_length, rel=1e-12)
+    notes = _rows(run, sc.REPORT_CHECK_NOTES)
+    assert [r[0] for r in notes] == [c.clause for c in direct.checks]
+    assert [r[1] for r in notes] == [c.note for c in direct.checks]
+    assert [r[2] for r in notes] == [c.status for c in direct.checks]
+    design = _rows(run, sc.REPORT_DESIGN)
+    assert len(design) == len(direct.design_load_effects)
+    for r, e in zip(design, rt.design_load_effects_table(direct).itertuples(), strict=True):
+        assert r[0] == f"span {e.span}: {e.effect}" and r[5] == pytest.approx(e.design_value)
+    interaction = _rows(run, sc.REPORT_INTERACTION)
+    assert interaction == [[wr.INTERACTION_NOT_REQUESTED, *[None] * 7]]
+
+
+def test_report_verdict_and_provisional_rows(runs: dict[str, Run]) -> None:
+    """The Report's verdict line and Result column read as the colour rules expect: the
+    verdict begins with PASS or FAIL, a provisional check's result is ``PASS *`` or
+    ``FAIL *`` (tests/excel/test_excel_template.py checks that both are coloured)."""
+    for run in runs.values():
+        facts = _rows(run, sc.REPORT_INFO)
+        assert facts[0][0] == "Verdict"
+        assert facts[0][1].startswith("PASS" if run.direct.passed else "FAIL")
+        got = [r[sc.CHECK_RESULT_COL] for r in _rows(run, sc.REPORT_CHECKS)]
+        want = [
+            ("PASS" if c.passed else "FAIL") + (" *" if c.provisional else "")
+            for c in run.direct.checks
+        ]
+        assert got == want
 
 
 def test_slab_example_is_the_case_file_bridge(runs: dict[str, Run]) -> None:

@@ -253,6 +253,35 @@ def test_summary_gains_the_interaction_checks(small: Study) -> None:
     assert [r[0] for r in report_rows] == [r[0] for r in rows]
 
 
+def test_report_interaction_summary(small: Study) -> None:
+    """Issue 12: the Report's interaction summary holds each index worst over the study's
+    speeds for the bridge and its two references (plain track, smooth rail), the limit,
+    the result and the clause of its check.
+
+    Reference: the Interaction sheet's rows of the same run (their maxima over speed) and
+    the interaction checks."""
+    rows = _rows(small.port, sc.REPORT_INTERACTION)
+    inter = _rows(small.port, sc.INTERACTION)
+    res = small.outcome.interaction
+    assert res is not None and len(rows) == 6
+    checks = {c.key: c for c in res.checks}
+
+    def col_max(j: int) -> float:
+        return max(float(r[j]) for r in inter if r[j] is not None)
+
+    # (bridge, plain track, smooth rail) columns of the Interaction block per index row
+    cols = [(1, 12, 16), (3, 13, 17), (5, 14, 18), (7, 15, 19), (9, None, 20), (11, None, 21)]
+    for r, (b, p, sm) in zip(rows, cols, strict=True):
+        assert r[2] == pytest.approx(col_max(b), rel=1e-12)
+        assert r[4] == pytest.approx(col_max(sm), rel=1e-12)
+        assert (r[3] is None) if p is None else r[3] == pytest.approx(col_max(p), rel=1e-12)
+    for r, key in zip(rows[:4], ("delta_q_filtered", "delta_q_unfiltered"), strict=False):
+        c = checks[key]
+        assert r[7] == c.clause and r[6].startswith("PASS" if c.passed else "FAIL")
+    assert rows[1][6].endswith("(comparison)")
+    assert rows[2][1] == "ms" and rows[2][5] == pytest.approx(15.0)
+
+
 def test_log_has_the_seeds_and_the_run_time(small: Study) -> None:
     """The Log: master seed, each realisation's seed (as text: it exceeds Excel's 15
     digits), the study's run time and passages, the interaction train."""

@@ -4,6 +4,9 @@ could not show."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
+from ttbi_excel.excel import report
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel.app import run_workbook
 from ttbi_excel.excel.examples import EXAMPLES, build_example, fill_inputs
@@ -38,3 +41,27 @@ def test_a_2_2_workbook_runs_and_names_the_results_it_cannot_show() -> None:
     assert len(notes) == 1
     for block in (sc.DESIGN_LOAD_EFFECTS, sc.SPAN_PEAKS, sc.VARIANTS_OUT, sc.CHECK_STATUS):
         assert block.name in notes[0]
+
+
+def test_a_2_4_workbook_runs_without_the_report_sections(tmp_path: Path) -> None:
+    """A 2.4 workbook (before the Report's title block, input per span, modes, resonance
+    speeds, check notes, design load effects and interaction summary, and the Project
+    sheet's title-block fields) runs: the Report's checks are written, a NOTE lists the
+    blocks it lacks, and the title-block fields read as blank."""
+    port = _older("2.4.0")
+    outcome = run_workbook(port)
+    assert outcome.status == "ok", outcome.messages
+    checks = [r for r in port.read(sc.REPORT_CHECKS.sheet, sc.REPORT_CHECKS.ref.local) if r[0]]
+    assert outcome.result is not None and len(checks) == len(outcome.result.checks)
+    notes = [m.text for m in outcome.messages if m.level == "NOTE" and "has no room" in m.text]
+    assert len(notes) == 1
+    for block in sc.RESULT_BLOCKS:
+        if block.since == sc.REPORT_SINCE:
+            assert block.name in notes[0]
+    rep = outcome.conversion.report
+    assert (rep["structure"], rep["checker"], rep["revision"], rep["date"]) == ("",) * 4
+    # the Markdown report of such a workbook falls back to the report tables
+    sections = report.report_sections(port)
+    assert "title_block" not in sections and "facts" in sections
+    md = report.export_markdown(report.report_tables(port), tmp_path / "r.md", "x", sections)
+    assert "## Key facts" in md.read_text("utf-8")

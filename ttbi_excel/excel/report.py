@@ -324,6 +324,7 @@ REPORT_SECTIONS: dict[str, sc.ResultBlock] = {
     "checks": sc.REPORT_CHECKS,
     "check_notes": sc.REPORT_CHECK_NOTES,
     "design": sc.REPORT_DESIGN,
+    "interaction_summary": sc.REPORT_INTERACTION,
     "notes": sc.REPORT_NOTES,
 }
 """The Report sheet's blocks the Markdown report holds: key → block."""
@@ -339,6 +340,11 @@ REPORT_MARKDOWN = (
     ("design", "Design load effects (EN 1991-2 6.4.6.5(3))", None),
     ("dynamic_factors", "Dynamic increment φ'dyn", "dynamic_factors"),
     ("frequency_limits", "First frequency against EN 1991-2 Figure 6.10", "frequency_limits"),
+    (
+        "interaction_summary",
+        "Interaction study: worst over its speeds, with the plain-track and smooth-rail references",
+        None,
+    ),
     ("interaction", "Interaction: running safety and comfort against speed", "interaction"),
     ("notes", "Notes and warnings", None),
 )
@@ -376,7 +382,7 @@ def _report_markdown(
         df = tables.get(table) if table is not None else sections.get(key)
         if df is None or df.empty:
             continue
-        if key in ("title_block", "facts", "decisions", "notes"):
+        if key in ("title_block", "facts", "decisions", "notes", "interaction_summary"):
             df = df.fillna("")
         parts += [f"## {heading}", "", markdown_table(df), ""]
     return parts

@@ -386,7 +386,8 @@ INTERACTION_GROUPS = (
 
 REPORT_SINCE = "2.5.0"
 """The template version that added the Report's title block, input echo per span, modes,
-frequency decisions, resonance speeds, check clauses and notes, and design load effects."""
+frequency decisions, resonance speeds, check clauses and notes, design load effects and
+interaction summary."""
 REPORT_TITLE = ResultBlock(
     "out_report_title",
     SHEET_REPORT,
@@ -541,8 +542,20 @@ REPORT_DESIGN = ResultBlock(
 )
 """Design moments [kN m] and shears [kN] per span and effect, EN 1991-2 6.4.6.5(3): the
 larger of Φ·LM71 and the dynamic HSLM effect (10 spans)."""
-REPORT_CHARTS_ROW = REPORT_DESIGN.ref.last_row + 3
-"""Anchor row of the Report's first chart (after the design load effects)."""
+REPORT_INTERACTION = ResultBlock(
+    "out_report_interaction",
+    SHEET_REPORT,
+    REPORT_DESIGN.ref.last_row + 4,
+    2,
+    6,
+    ("Index", "Unit", "Bridge", "Plain track", "Smooth rail", "Limit", "Result", "Clause"),
+    ("General", "General", "0.000", "0.000", "0.000", "0.000", "General", "General"),
+    since=REPORT_SINCE,
+)
+"""The interaction study's indices, worst over its speeds: the bridge against the plain track
+and the smooth rail (its references), the limit, the check's result and its clause."""
+REPORT_CHARTS_ROW = REPORT_INTERACTION.ref.last_row + 3
+"""Anchor row of the Report's first chart (after the interaction summary)."""
 REPORT_PAGE_BREAK = REPORT_CHARTS_ROW + 18
 """Last row of the page with the first chart (the second chart starts the next page)."""
 REPORT_NOTES = ResultBlock(
@@ -603,6 +616,7 @@ RESULT_BLOCKS: tuple[ResultBlock, ...] = (
     REPORT_CHECKS,
     REPORT_CHECK_NOTES,
     REPORT_DESIGN,
+    REPORT_INTERACTION,
     REPORT_NOTES,
     LOG,
     CASE_TEXT,

@@ -205,6 +205,11 @@ REPORT_HEADINGS = (
         "Design load effects, kN m and kN (EN 1991-2 6.4.6.5(3)): the larger of Φ·LM71 and "
         "(1 + φ'dyn + φ''/2) × static HSLM",
     ),
+    (
+        sc.REPORT_INTERACTION,
+        "Interaction study: running safety and comfort, worst over the study's speeds, with "
+        "the plain-track and smooth-rail references",
+    ),
 )
 """The Report's section headings, each two rows above its block."""
 
@@ -222,6 +227,7 @@ def _report_blocks(ws: Worksheet, names: dict[str, str]) -> None:
         sc.REPORT_CHECKS,
         sc.REPORT_CHECK_NOTES,
         sc.REPORT_DESIGN,
+        sc.REPORT_INTERACTION,
         sc.REPORT_NOTES,
     ):
         _block(ws, b, names)
@@ -242,6 +248,7 @@ def _report_blocks(ws: Worksheet, names: dict[str, str]) -> None:
     # "PASS *" / "FAIL *" (provisional) as well as PASS and FAIL; the verdict line too
     _pass_fail_prefix(ws, sc.REPORT_CHECKS.ref.column(sc.CHECK_RESULT_COL).split("!")[1])
     _pass_fail_prefix(ws, cell(sc.REPORT_INFO.row, sc.REPORT_INFO.col + 1))
+    _pass_fail_prefix(ws, sc.REPORT_INTERACTION.ref.column(6).split("!")[1])
 
 
 def _report(wb: Workbook, names: dict[str, str]) -> None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
+from solver.eurocode.checks import DECK_ACCELERATION
 from solver.moving_force.check import EurocodeCheckResult
 from solver.units import ms_to_kmh
 from ttbi_excel.excel import schema as sc
@@ -53,6 +54,11 @@ def _sections_text(conv: Conversion, result: EurocodeCheckResult) -> str:
     return "; ".join(parts) + (
         " (every span)" if len(parts) == 1 and result.input.bridge.n_spans > 1 else ""
     )
+
+
+def _deck_limit(result: EurocodeCheckResult) -> float | None:
+    """The deck acceleration limit of the moving-force check [m/s²]."""
+    return next((c.limit for c in result.checks if c.key == DECK_ACCELERATION.key), None)
 
 
 def _damping_text(note: str, damping: float) -> str:
@@ -183,6 +189,7 @@ def report_blocks(
         sc.REPORT_CHECKS.name: _rows(checks),
         sc.REPORT_CHECK_NOTES.name: rs.check_note_rows(recs),
         sc.REPORT_DESIGN.name: rs.design_rows(result),
+        sc.REPORT_INTERACTION.name: rs.interaction_rows(conv, interaction, _deck_limit(result)),
         sc.REPORT_NOTES.name: _rows([[x] for x in n]),
     }
 

@@ -1,6 +1,7 @@
 """The Report's sections after the key facts: the title block, the input echo per span, the
 modes, the speed range with the Figure 6.9 and 6.10 decisions, the resonance speeds, the
-clause and derivation of each check's limit, and the design load effects.
+clause and derivation of each check's limit, the design load effects and the interaction
+study's indices against their references.
 
 Everything arrives in SI units from the solver and is converted here, once, to the
 workbook's units (km/h, t/m, GN·m², GPa, kN, kN m, %).
@@ -20,6 +21,14 @@ from solver.units import ms_to_kmh
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel.convert import Conversion
 from ttbi_excel.excel.writer.cells import Rows, RunInfo, _rows
+from ttbi_excel.excel.writer.interaction import (
+    INTERACTION_NOT_REQUESTED,
+    INTERACTION_NOT_RUN,
+    InteractionRun,
+    _requested,
+    interaction_envelope,
+    is_comparison,
+)
 from ttbi_excel.io import tables as rt
 
 RESONANCE_ORDERS = ((1, 1), (1, 2), (1, 3), (2, 1), (3, 1))
@@ -222,6 +231,64 @@ def design_rows(result: EurocodeCheckResult) -> Rows:
                 r["x_dynamic_m"] if gov else r["x_lm71_m"],
                 r["clause"],
                 r["variant"],
+            ]
+        )
+    return _rows(rows)
+
+
+INTERACTION_INDICES = (
+    ("delta_q_filtered", "ΔQ/Q0, 20 Hz", "-", 1.0),
+    ("delta_q_unfiltered", "ΔQ/Q0, unfiltered", "-", 1.0),
+    ("contact_loss_duration", "Contact loss", "ms", 1e3),
+    ("car_body_acceleration", "Car-body acceleration", "m/s²", 1.0),
+    ("deck_acceleration", "Deck acceleration, 20 Hz", "m/s²", 1.0),
+    ("deck_displacement", "Deck displacement, 20 Hz", "mm", 1e3),
+)
+"""The Report's interaction rows: index key, label, workbook unit and the factor from SI."""
+
+
+def interaction_rows(
+    conv: Conversion, run: InteractionRun | None, deck_limit: float | None = None
+) -> Rows:
+    """The interaction study's indices, worst over its speeds: the bridge, the plain track
+    and the smooth rail, the limit and the result and clause of the index's check (one row
+    saying why without a study)."""
+    if not _requested(conv):
+        return _rows([[INTERACTION_NOT_REQUESTED]])
+    if run is None:
+        return _rows([[f"NOT RUN — {INTERACTION_NOT_RUN}"]])
+    env = {
+        case: interaction_envelope(run.study, case) for case in ("bridge", "plain track", "smooth")
+    }
+    checks = {c.key: c for c in run.checks}
+    rows: list[list[Any]] = []
+    for key, label, unit, scale in INTERACTION_INDICES:
+
+        def worst(case: str, key: str = key, scale: float = scale) -> float | None:
+            e = env[case]
+            if key not in e or e.empty:
+                return None
+            return float(e[key].max()) * scale
+
+        c = checks.get(key)
+        limit = None if c is None else c.limit * scale
+        if c is None and key == "deck_acceleration":
+            limit = deck_limit
+        result = ""
+        if c is not None:
+            result = ("PASS" if c.passed else "FAIL") + (" *" if c.provisional else "")
+            if is_comparison(c):
+                result += " (comparison)"
+        rows.append(
+            [
+                label,
+                unit,
+                worst("bridge"),
+                worst("plain track"),
+                worst("smooth"),
+                limit,
+                result,
+                "" if c is None else c.clause,
             ]
         )
     return _rows(rows)
