@@ -96,8 +96,8 @@ def span_rows(conv: Conversion, result: EurocodeCheckResult) -> Rows:
             kind = "EI and mass given"
             props = None
         else:
+            # SlabSection → slab, BeamSection → beam, CompositeBoxSection → composite box
             kind = type(sec).__name__.replace("Section", "").replace("Box", " box").lower()
-            kind = "direct" if kind == "direct" else kind
             props = sec.properties()
         E = None if props is None or props.E is None else props.E / 1e9
         height = None if props is None else props.height
