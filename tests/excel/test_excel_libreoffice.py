@@ -216,6 +216,7 @@ class Printed:
     text: str  # pdftotext of the Report, whitespace collapsed to single spaces
     pages: int
     markdown: str
+    results: Path
 
 
 @pytest.fixture(scope="module")
@@ -241,7 +242,7 @@ def printed(tmp_path_factory: pytest.TempPathFactory) -> Printed:
     raw = subprocess.run(
         ["pdftotext", str(pdf), "-"], capture_output=True, text=True, check=True
     ).stdout
-    return Printed(outcome, " ".join(raw.split()), _pages(pdf), md.read_text("utf-8"))
+    return Printed(outcome, " ".join(raw.split()), _pages(pdf), md.read_text("utf-8"), saved)
 
 
 def test_printed_report_holds_every_section(printed: Printed) -> None:
@@ -301,3 +302,22 @@ def test_markdown_report_holds_the_same_sections(printed: Printed) -> None:
     for c in result.checks:
         assert c.clause in md and c.note.replace("|", "\\|") in md
     assert md.count("| span 1: sagging moment |") == 1
+
+
+def test_printed_summary_keeps_clause_and_note(printed: Printed, tmp_path: Path) -> None:
+    """Issue 12: the Summary's printout (LibreOffice, pdftotext -layout) shows every check's
+    clause apart from the position before it (never "6.60EN 1990") and its note."""
+    pdf = report.export_pdf(printed.results, tmp_path / "summary.pdf", [sc.SHEET_SUMMARY])
+    text = subprocess.run(
+        ["pdftotext", "-layout", str(pdf), "-"], capture_output=True, text=True, check=True
+    ).stdout
+    result = printed.outcome.result
+    assert result is not None
+    assert re.search(r"\d\.\d\dEN", text) is None
+    flat = " ".join(text.split())
+    for c in result.checks:
+        assert f"{c.position:.2f} {c.clause}" in flat, c.clause
+        # a wrapped note prints on two lines between the other cells: its first line and
+        # its end are both on the page (a cut note loses the end)
+        words = c.note.split()
+        assert " ".join(words[:4]) in flat and words[-1] in flat, c.note
