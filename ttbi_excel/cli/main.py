@@ -143,7 +143,7 @@ def _workbook_commands(sub: argparse._SubParsersAction) -> None:
         help="comma-separated sheets for the PDF (default: the Report sheet)",
     )
     p.add_argument("--csv", metavar="DIR", help="write the report tables as CSV files")
-    p.add_argument("--md", metavar="FILE", help="write the report tables as Markdown")
+    p.add_argument("--md", metavar="FILE", help="write the report as Markdown")
     p.set_defaults(func=_Command("excel", "cmd_report"))
 
     p = sub.add_parser("excel", help="the Excel add-in: build-addin, install")

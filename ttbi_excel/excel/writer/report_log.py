@@ -71,7 +71,7 @@ def _damping_text(note: str, damping: float) -> str:
 def _overall_text(
     conv: Conversion, result: EurocodeCheckResult, interaction: InteractionRun | None
 ) -> str:
-    """The Report's verdict line (short: it prints on one line of a portrait page)."""
+    """The Report's verdict line (short: it prints on one line of the page)."""
     if not _requested(conv):
         return _verdict(result)
     if interaction is None:
