@@ -22,9 +22,11 @@ from solver.moving_force.check import EurocodeCheckResult, run_eurocode_check
 from solver.units import ms_to_kmh
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel import writer as wr
+from ttbi_excel.excel._refs import cell
 from ttbi_excel.excel.app import RunOutcome, run_file
 from ttbi_excel.excel.examples import EXAMPLES, EXAMPLES_DIR
 from ttbi_excel.excel.ports import OpenpyxlPort
+from ttbi_excel.excel.rows import LINE_HEIGHT_PT
 from ttbi_excel.io import tables as rt
 from ttbi_excel.io.casefile import load_case
 
@@ -288,6 +290,21 @@ def test_report_verdict_and_provisional_rows(runs: dict[str, Run]) -> None:
             for c in run.direct.checks
         ]
         assert got == want
+
+
+def test_wrapped_notes_get_their_rows_height(runs: dict[str, Run]) -> None:
+    """A results workbook written through a file port gives each Report row whose note
+    wraps the height of its lines (LibreOffice would otherwise print it over the next
+    row), and leaves the empty rows of the checks block at the default height."""
+    run = runs["three_span_continuous.xlsx"]
+    ws = run.wb[sc.SHEET_REPORT]
+    notes = _rows(run, sc.REPORT_CHECK_NOTES)
+    width = ws.column_dimensions[cell(1, sc.REPORT_CHECK_NOTES.col + 1)[:-1]].width
+    for i, r in enumerate(notes):
+        height = ws.row_dimensions[sc.REPORT_CHECKS.row + i].height
+        if len(r[1]) > 1.2 * width:  # the note needs a second line
+            assert height is not None and height >= 2 * LINE_HEIGHT_PT, (i, r[1])
+    assert ws.row_dimensions[sc.REPORT_CHECKS.ref.last_row].height is None
 
 
 def test_slab_example_is_the_case_file_bridge(runs: dict[str, Run]) -> None:

@@ -374,6 +374,10 @@ def run_workbook(port: WorkbookPort, progress: ProgressCallback | None = None) -
         wr.header_text(conv.report.get("reference", "")),
         wr.header_text(f"{info.stamp} · ttbi {info.ttbi}"),
     )
+    fit_rows = getattr(port, "fit_rows", None)  # a file port: rows for the wrapped notes
+    if callable(fit_rows):
+        for sheet in (sc.SHEET_REPORT, sc.SHEET_SUMMARY):
+            fit_rows(sheet)
     passed = run_passed(conv, result, interaction)
     status = (
         _status_text(conv, result, interaction, passed)

@@ -42,6 +42,7 @@ from openpyxl.worksheet.formula import ArrayFormula
 from openpyxl.worksheet.worksheet import Worksheet
 from openpyxl.writer.excel import ExcelWriter
 
+from ttbi_excel.excel.rows import fit_wrapped_rows
 from ttbi_excel.excel.schema import CellValue
 from ttbi_excel.io.errors import InputError, InputProblem
 
@@ -280,6 +281,13 @@ class OpenpyxlPort:
         item.left.text = left
         item.center.text = center
         item.right.text = right
+
+    def fit_rows(self, sheet: str) -> None:
+        """Give the rows of a sheet whose wrapped text needs more than one line the height
+        it needs, the others the default height (:func:`~ttbi_excel.excel.rows.fit_wrapped_rows`;
+        Excel grows such rows itself when a value is written, LibreOffice does not)."""
+        ws = self._ws(sheet)
+        fit_wrapped_rows(ws, range(1, ws.max_row + 1))
 
     def save(self, path: str | Path) -> Path:
         """Save the workbook atomically to ``path``."""

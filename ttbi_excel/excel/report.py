@@ -13,7 +13,6 @@
 from __future__ import annotations
 
 import contextlib
-import math
 import os
 import shutil
 import subprocess
@@ -22,13 +21,12 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import pandas as pd
-from openpyxl.utils import get_column_letter
-from openpyxl.worksheet.worksheet import Worksheet
 
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel._refs import parse_ref
 from ttbi_excel.excel.ports import WorkbookPort, load_file, save_atomic
 from ttbi_excel.excel.reader import ttbi_sheets_problem
+from ttbi_excel.excel.rows import fit_wrapped_rows
 
 SOFFICE_NAMES = ("soffice", "libreoffice")
 
@@ -110,33 +108,6 @@ def convert(
             f"{(proc.stderr or proc.stdout).strip()[-500:]}"
         )
     return out
-
-
-LINE_HEIGHT_PT = 13.0
-"""Height of one line of 10 pt text in a row [pt]."""
-
-
-def fit_wrapped_rows(ws: Worksheet) -> int:
-    """Give each row with wrapped text the height its longest text needs (an estimate from
-    the column width), so that a printed note is whole and does not run into the next row:
-    LibreOffice does not grow such rows when it opens a file written by openpyxl. Rows with
-    a height of their own are left as they are. Returns the number of rows changed."""
-    widths = {k: d.width for k, d in ws.column_dimensions.items() if d.width}
-    changed = 0
-    for row in ws.iter_rows():
-        lines = 1
-        for c in row:
-            if not isinstance(c.value, str) or not c.value or not c.alignment.wrap_text:
-                continue
-            letter = get_column_letter(c.column)
-            per_line = max(1.0, float(widths.get(letter, 8.43)) * 1.2 - 1.0)
-            n = sum(max(1, math.ceil(len(part) / per_line)) for part in c.value.split("\n"))
-            lines = max(lines, n)
-        r = int(row[0].row or 0)
-        if lines > 1 and ws.row_dimensions[r].height is None:
-            ws.row_dimensions[r].height = lines * LINE_HEIGHT_PT
-            changed += 1
-    return changed
 
 
 def export_pdf(
