@@ -27,6 +27,7 @@ from ttbi_excel.excel.app import RunOutcome, run_file
 from ttbi_excel.excel.examples import EXAMPLES, EXAMPLES_DIR
 from ttbi_excel.excel.ports import OpenpyxlPort
 from ttbi_excel.excel.rows import LINE_HEIGHT_PT
+from ttbi_excel.excel.template.results import SUMMARY_VERDICT_ROWS
 from ttbi_excel.io import tables as rt
 from ttbi_excel.io.casefile import load_case
 
@@ -279,11 +280,15 @@ def test_report_sections_match_the_solver(runs: dict[str, Run]) -> None:
 def test_report_verdict_and_provisional_rows(runs: dict[str, Run]) -> None:
     """The Report's verdict line and Result column read as the colour rules expect: the
     verdict begins with PASS or FAIL, a provisional check's result is ``PASS *`` or
-    ``FAIL *`` (tests/excel/test_excel_template.py checks that both are coloured)."""
+    ``FAIL *``, and the Summary's verdict lines sit in the rows the template colours
+    (tests/excel/test_excel_template.py checks that all of them are coloured)."""
     for run in runs.values():
         facts = _rows(run, sc.REPORT_INFO)
         assert facts[0][0] == "Verdict"
         assert facts[0][1].startswith("PASS" if run.direct.passed else "FAIL")
+        info = [r[0] for r in _rows(run, sc.SUMMARY_INFO)]
+        verdicts = tuple(i for i, item in enumerate(info) if item.startswith("Verdict"))
+        assert verdicts == SUMMARY_VERDICT_ROWS  # the rows the template colours
         got = [r[sc.CHECK_RESULT_COL] for r in _rows(run, sc.REPORT_CHECKS)]
         want = [
             ("PASS" if c.passed else "FAIL") + (" *" if c.provisional else "")

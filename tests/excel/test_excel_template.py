@@ -23,6 +23,7 @@ from ttbi_excel.excel.examples import EXAMPLES, EXAMPLES_DIR, build_example
 from ttbi_excel.excel.ports import OpenpyxlPort
 from ttbi_excel.excel.reader import read_inputs
 from ttbi_excel.excel.template import DEFAULT_PATH, fingerprint, write_template
+from ttbi_excel.excel.template.results import SUMMARY_VERDICT_ROWS
 
 
 @pytest.fixture(scope="module")
@@ -288,7 +289,8 @@ def test_verdict_lines_coloured(fresh: Workbook, value: str, colour: str) -> Non
     by the verdict they begin with."""
     targets = [(sc.SHEET_REPORT, cell(sc.REPORT_INFO.row, sc.REPORT_INFO.col + 1))]
     targets += [
-        (sc.SHEET_SUMMARY, cell(sc.SUMMARY_INFO.row + i, sc.SUMMARY_INFO.col + 1)) for i in (5, 6)
+        (sc.SHEET_SUMMARY, cell(sc.SUMMARY_INFO.row + i, sc.SUMMARY_INFO.col + 1))
+        for i in SUMMARY_VERDICT_ROWS
     ]
     for sheet, target in targets:
         fill = _fill_of(fresh[sheet], target, value)
