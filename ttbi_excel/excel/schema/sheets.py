@@ -23,7 +23,11 @@ the Data status column of the checks and the bridge-variants table on the Analys
 lacks them and reads them as blank (no deck-end check). 2.5.0: the Spans sheet (each span's
 response against speed with its own limits, the line-speed markers, the deck envelope
 charts); the sizing search and below-band cells of the Study sheet (``in_study_search``,
-``in_study_below_band``); a 2.4 workbook runs without them (the study file's defaults)."""
+``in_study_below_band``); the report title-block fields at the end of the Project sheet
+(``in_structure``, ``in_checker``, ``in_revision``, ``in_report_date``) and the Report sheet's
+new blocks (title block, input per span, modes, frequency decisions, resonance speeds, check
+clauses and notes, design load effects; A4 landscape); a 2.4 workbook runs without them (the
+study file's defaults, blank title fields) and says which results it has no room for."""
 
 # ----------------------------------------------------------------------------- sheets
 SHEET_START = "Start"
