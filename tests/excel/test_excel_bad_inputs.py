@@ -69,6 +69,8 @@ def test_every_problem_named_nothing_written(
     assert len(errors) == len(case.expected), errors
     for e in case.expected:
         assert _found(e, errors), (e, errors)
+    for _, value, text in errors:  # the cell's value as typed: no dict, no SI conversion
+        assert not value.startswith("{") and "expected" not in text, (value, text)
     assert saved is None and not dst.exists()
     assert src.read_bytes() == before
 

@@ -126,6 +126,11 @@ CASES = (
         ),
     ),
     Case(
+        "negative EI in GN·m²",  # the cell's own value, not the SI one (-5000000000.0)
+        tables(in_spans=[span_row(length=20.0, EI=-5.0, mass=15.0)]),
+        ((sc.SPANS.ref.cell(0, sc.SPANS.index("EI")), "-5", "this cell is in GN·m²"),),
+    ),
+    Case(
         "bad span and bad section at once",  # a bad span hid the next row's section before
         tables(
             in_spans=[
