@@ -79,18 +79,7 @@ class _Reader(
         if dyn not in ("Phi2", "Phi3"):
             self.p.add("[analysis] dynamic_factor", dyn, "'Phi2' (carefully maintained) or 'Phi3'")
         f_max = a.get("f_max")
-        f_max_v = (
-            None
-            if f_max is None
-            else self.number(
-                "[analysis] f_max",
-                f_max,
-                "Hz",
-                0.0,
-                F_MAX_HZ,
-                hint="the modes' cut-off; EN 1991-2 6.4.6.5 asks for max(30 Hz, 1.5 n0, n3)",
-            )
-        )
+        f_max_v = None if f_max is None else self.f_max(f_max)
         n_modes = a.get("n_modes")
         if n_modes is not None and (
             isinstance(n_modes, bool)
@@ -135,16 +124,7 @@ class _Reader(
         if inter is not None and bridge is not None:
             inter = self._fit_track(inter, bridge)
         if sp is not None and trains:
-            passages = len(trains) * len(sp[0]) * (1 + len(variants))
-            if passages > MAX_PASSAGES:
-                self.p.add(
-                    "[analysis] trains",
-                    f"({len(trains)} trains × {len(sp[0])} speeds"
-                    + (f" × {1 + len(variants)} bridges" if variants else "")
-                    + f" = {passages} passages)",
-                    f"at most {MAX_PASSAGES} passages: fewer trains, a coarser speed step "
-                    "or fewer variants",
-                )
+            self.passages(len(trains), len(sp[0]), len(variants))
         self.p.raise_if_any()
         if bridge is None or sp is None or alpha is None or spp is None or not trains:
             # every path that leaves one of these unset has recorded a problem
@@ -182,6 +162,30 @@ class _Reader(
             raw=self.data,
             interaction=inter,
         )
+
+    def f_max(self, value: object) -> float | None:
+        """``[analysis] f_max`` in (0, F_MAX_HZ] [Hz]; None after reporting."""
+        return self.number(
+            "[analysis] f_max",
+            value,
+            "Hz",
+            0.0,
+            F_MAX_HZ,
+            hint="the modes' cut-off; EN 1991-2 6.4.6.5 asks for max(30 Hz, 1.5 n0, n3)",
+        )
+
+    def passages(self, n_trains: int, n_speeds: int, n_variants: int) -> None:
+        """Report a check of more than MAX_PASSAGES passages at ``[analysis] trains``."""
+        passages = n_trains * n_speeds * (1 + n_variants)
+        if passages > MAX_PASSAGES:
+            self.p.add(
+                "[analysis] trains",
+                f"({n_trains} trains × {n_speeds} speeds"
+                + (f" × {1 + n_variants} bridges" if n_variants else "")
+                + f" = {passages} passages)",
+                f"at most {MAX_PASSAGES} passages: fewer trains, a coarser speed step "
+                "or fewer variants",
+            )
 
 
 def parse_case(data: Mapping[str, Any], source: str = "case", for_modes: bool = False) -> Case:
