@@ -25,6 +25,7 @@ def test_readme_has_python_examples() -> None:
     assert any("run_design" in b for b in blocks)
 
 
+@pytest.mark.slow(cost=15)
 @pytest.mark.filterwarnings("ignore::RuntimeWarning")
 def test_readme_python_examples_run(capsys: pytest.CaptureFixture[str]) -> None:
     """Every Python block runs; the check prints its table and the design its checks by key."""

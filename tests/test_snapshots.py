@@ -34,6 +34,16 @@ CASES = sorted(p.name for p in EXAMPLES.glob("*.toml") if not p.name.endswith("s
 WORKBOOKS = sorted(p.name for p in EXAMPLES.glob("*.xlsx"))
 RESULT_SHEETS = ("Summary", "Envelopes", "Modes", "Interaction", "Report")
 VOLATILE = {"run_time_s", "tables", "ttbi_version"}
+LONG = {"interaction_slab_bridge_20m.toml": 60, "composite_bridge_50m.xlsx": 17}
+"""Rough single-core run times [s] of the longest examples: started first (tests/conftest.py)."""
+
+
+def _params(names: list[str]) -> list[object]:
+    return [
+        pytest.param(n, marks=pytest.mark.slow(cost=LONG[n])) if n in LONG else n for n in names
+    ]
+
+
 RTOL, ATOL = 1e-9, 1e-12
 
 
@@ -84,14 +94,14 @@ def _ttbi(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
     return run
 
 
-@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("case", _params(CASES))
 def test_check_json_of_every_example_case_is_unchanged(case: str, tmp_path: Path) -> None:
     """``ttbi check CASE --json`` against the stored output of the same case."""
     run = _ttbi("check", str(EXAMPLES / case), "--json", "-q", "-o", str(tmp_path), cwd=tmp_path)
     _check_or_store(case.replace(".toml", ".check.json"), _strip(json.loads(run.stdout)))
 
 
-@pytest.mark.parametrize("book", WORKBOOKS)
+@pytest.mark.parametrize("book", _params(WORKBOOKS))
 def test_result_sheets_of_every_example_workbook_are_unchanged(book: str, tmp_path: Path) -> None:
     """The numbers of the result sheets that ``ttbi run`` writes for an example workbook."""
     out = tmp_path / "results.xlsx"

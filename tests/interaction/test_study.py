@@ -456,6 +456,7 @@ print(json.dumps([i.delta_q_filtered, i.car_body_acceleration, i.deck_accelerati
 """
 
 
+@pytest.mark.slow(cost=14)
 def test_results_do_not_depend_on_the_number_of_blas_threads() -> None:
     """Invariance: the same passage with one and with two BLAS threads (the environment's
     OPENBLAS_NUM_THREADS) gives the same numbers to round-off: the model is built and reduced

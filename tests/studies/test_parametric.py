@@ -338,6 +338,7 @@ def test_interaction_case_is_the_single_bridge_study_passage(serial_interaction)
 # ------------------------------------------------------------------ sizing and summary
 
 
+@pytest.mark.slow(cost=20)
 def test_sizing_gives_a_passing_section_and_a_5_percent_shallower_one_fails(tmp_path):
     """Report 3.1.1: the minimum height meeting the deck-acceleration and comfort-deflection
     limits for HSLM A1–A10. Checked independently with run_eurocode_check at the sized

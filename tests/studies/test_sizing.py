@@ -33,6 +33,7 @@ def _size(kind: str, span: float, **options: object):  # type: ignore[no-untyped
     return size_section(v.bridge, check, SizingOptions(**{**QUICK, **options}))  # type: ignore[arg-type]
 
 
+@pytest.mark.slow(cost=25)
 def test_a_40_m_slab_is_not_sized_below_the_frequency_band() -> None:
     """The 40 m double-track slab once came out at 1.546 m, thinner than the 30 m one, with
     n0 = 1.57 Hz below the Figure 6.10 lower limit of 2.66 Hz (every resonance under the
@@ -52,6 +53,7 @@ def test_a_40_m_slab_is_not_sized_below_the_frequency_band() -> None:
     assert any("below the EN 1991-2 Figure 6.10 band" in w for w in low.warnings)
 
 
+@pytest.mark.slow(cost=130)
 @pytest.mark.parametrize("kind", ["slab", "beam", "composite"])
 def test_sized_heights_do_not_decrease_with_span(kind: str) -> None:
     """Invariance an engineer relies on: a longer span needs at least as deep a section

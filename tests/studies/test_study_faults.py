@@ -105,6 +105,7 @@ def _one_case_study() -> ParametricStudy:
 # ------------------------------------------------------------------ one writer at a time
 
 
+@pytest.mark.slow(cost=10)
 def test_a_second_run_is_refused_or_waits_and_every_case_runs_once(tmp_path, capsys):
     """Two runs on one results table: while the first runs, a second one exits with 2 and
     names the holder (host, process, since when, its command); with ``--wait`` it waits,
@@ -325,6 +326,7 @@ def _start(cmd: list[str]) -> subprocess.Popen[bytes]:
     )
 
 
+@pytest.mark.slow(cost=14)
 def test_a_killed_dask_scheduler_stops_the_study_with_a_message_and_keeps_its_cases(tmp_path):
     """A scheduler and a worker of their own; the scheduler is killed (SIGKILL) once three
     cases are stored. ``ttbi study`` exits with 2 and says what happened, with no traceback;

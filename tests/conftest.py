@@ -1,0 +1,58 @@
+"""Test order for the parallel run: the long tests start first, one worker each.
+
+The suite runs on pytest-xdist with ``--dist worksteal`` (pyproject's addopts): each worker
+first receives an equal contiguous share of the collected tests, and a worker that runs out
+takes the second half of the longest remaining queue. A long test left near the end of a
+share would run alone while the other workers idle, so the tests marked
+``@pytest.mark.slow(cost=seconds)`` (a rough single-core run time) are dealt to the shares
+longest first, each to the share with the least cost so far, and put at its head; the other
+tests keep their collection order (module by module, so that module fixtures are set up
+once per share). Without xdist the order is unchanged.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+
+def _cost(item: pytest.Item) -> float:
+    mark = item.get_closest_marker("slow")
+    assert mark is not None
+    return float(mark.kwargs.get("cost", 1.0))
+
+
+def _share_sizes(n_items: int, n_workers: int) -> list[int]:
+    """The contiguous shares worksteal deals out first: ``remaining // workers left``."""
+    sizes = []
+    remaining = n_items
+    for i in range(n_workers):
+        size = remaining // (n_workers - i)
+        sizes.append(size)
+        remaining -= size
+    return sizes
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    workerinput = getattr(config, "workerinput", None)
+    if workerinput is None:
+        return
+    n = int(workerinput["workercount"])
+    slow = sorted((it for it in items if it.get_closest_marker("slow")), key=_cost, reverse=True)
+    if n < 2 or not slow:
+        return
+    sizes = _share_sizes(len(items), n)
+    heads: list[list[pytest.Item]] = [[] for _ in range(n)]
+    load = [0.0] * n
+    for it in slow:
+        k = min((k for k in range(n) if len(heads[k]) < sizes[k]), key=lambda k: (load[k], k))
+        heads[k].append(it)
+        load[k] += _cost(it)
+    chosen = {id(it) for it in slow}
+    rest = iter([it for it in items if id(it) not in chosen])
+    ordered: list[pytest.Item] = []
+    for k in range(n):
+        ordered += heads[k]
+        ordered += [next(rest) for _ in range(sizes[k] - len(heads[k]))]
+    assert len(ordered) == len(items)
+    items[:] = ordered
