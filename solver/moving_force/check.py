@@ -176,6 +176,10 @@ class EurocodeCheckInput:
         (True, default: 8 mm) or not (False: 10 mm).
     deck_end_limits : DeckEndLimits
         The δH and δV limits (replaceable; default ``DECK_END_LIMITS``).
+    load_effects : bool
+        Track the bending moments and shears in the sweep and give the design load effects
+        (default). False skips both (the limit checks are the same, bit for bit): for the
+        heights a sizing search tries on its way.
     """
 
     bridge: Bridge
@@ -205,6 +209,7 @@ class EurocodeCheckInput:
     deck_end_overhang: float | None = None
     deck_end_track_bridge_interaction: bool = True
     deck_end_limits: DeckEndLimits = DECK_END_LIMITS
+    load_effects: bool = True
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "trains", tuple(self.trains))
@@ -666,7 +671,7 @@ def run_eurocode_check(
         inp.trains,
         inp.speeds,
         x=x,
-        settings=dataclasses.replace(inp.settings, internal_forces=True),
+        settings=dataclasses.replace(inp.settings, internal_forces=inp.load_effects),
         refine=inp.refine,
         progress=progress,
     )

@@ -25,8 +25,10 @@ passes); that may be such a section, and it is offered only when asked for. Eith
 the result reports whether its first frequency lies inside the EN 1991-2 Figure 6.10 band
 (:attr:`SizingResult.frequency_band`), with a warning when it does not.
 
-Each evaluation is a full :func:`solver.moving_force.check.run_eurocode_check` with the study's
-trains, speeds and settings, so the sized section is checked exactly as a single bridge would be.
+Each evaluation is :func:`solver.moving_force.check.run_eurocode_check` with the study's
+trains, speeds and settings, without the internal forces (``load_effects=False``: the limit
+checks are the same, bit for bit); the sized section's check is then run whole, design load
+effects included, so it is checked exactly as a single bridge would be.
 """
 
 from __future__ import annotations
@@ -266,11 +268,16 @@ def size_section(
     history: list[SizingStep] = []
     evaluated: dict[float, tuple[EurocodeCheckResult, list[CheckResult], bool]] = {}
 
-    def evaluate(h: float) -> bool:
-        res = run_eurocode_check(dataclasses.replace(check, bridge=bridge_at(h)))
+    def criteria(res: EurocodeCheckResult) -> list[CheckResult]:
         crit = _criteria_checks(res, opt.criteria)
-        if not opt.below_band:
-            crit += _band_floor(res)
+        return crit if opt.below_band else crit + _band_floor(res)
+
+    def evaluate(h: float) -> bool:
+        # the heights on the way need only the limit checks: no internal forces
+        res = run_eurocode_check(
+            dataclasses.replace(check, bridge=bridge_at(h), load_effects=False)
+        )
+        crit = criteria(res)
         passed = all(c.passed for c in crit)
         gov = max(crit, key=lambda c: c.utilisation)
         evaluated[h] = (res, crit, passed)
@@ -282,7 +289,10 @@ def size_section(
         hi = _search_up(opt, evaluate, evaluated, history, warnings)
     else:
         hi = _search_down(opt, evaluate, evaluated, history, warnings)
-    res, crit, _ = evaluated[hi]
+    # the sized section's whole check, design load effects included (its limit checks are
+    # those of the search's evaluation, bit for bit)
+    res = run_eurocode_check(dataclasses.replace(check, bridge=bridge_at(hi)))
+    crit = criteria(res)
     gov = max(crit, key=lambda c: c.utilisation)
     s = SHALLOWER * hi
     shallower = next(st for st in history if st.height == s)
