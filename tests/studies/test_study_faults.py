@@ -262,9 +262,33 @@ def test_a_case_that_kills_its_worker_is_a_failed_case_and_the_study_goes_on(tmp
     assert again.ran == 2 and set(again.cases["status"]) == {"done"}
 
 
+_DEATH_WITHOUT_RECORDER = f"""
+import os
+from solver.executors import ExecutorError, LocalExecutor
+try:
+    with LocalExecutor(1) as ex:
+        list(ex.map_unordered(os._exit, [{CRASH_CODE}]))
+except ExecutorError as exc:
+    print(exc)
+"""
+
+
 def test_a_worker_death_without_a_recorder_is_an_executor_error():
-    with LocalExecutor(1) as ex, pytest.raises(ExecutorError, match="exit code 70"):
-        list(ex.map_unordered(os._exit, [CRASH_CODE]))
+    """Without a recorder of crashed cases, a worker's death stops the run with an
+    ExecutorError naming how the worker ended. Run in a fresh interpreter, as a study runs:
+    inside the long-lived process of a parallel test run that had run hundreds of tests
+    before, multiprocessing twice reported this worker's status as 255 (the fork server's
+    status pipe unreadable); it does not happen in a fresh process, and its cause in that
+    process's history is not yet found."""
+    out = subprocess.run(
+        [sys.executable, "-c", _DEATH_WITHOUT_RECORDER],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)},
+    )
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == f"a local worker process died: exit code {CRASH_CODE}"
 
 
 # ------------------------------------------------------------------ Dask faults
