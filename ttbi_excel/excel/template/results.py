@@ -278,6 +278,8 @@ def _report_blocks(ws: Worksheet, names: dict[str, str]) -> None:
     _wrap(ws, sc.REPORT_SPANS, (10, 11))
     _wrap(ws, sc.REPORT_CHECKS, (0,))
     _wrap(ws, sc.REPORT_DESIGN, ())
+    # "Within the speed range" one character in from the right-aligned f3·D before it
+    _wrap(ws, sc.REPORT_RESONANCE, (7,), indent=(7,))
     # "PASS *" / "FAIL *" (provisional) as well as PASS and FAIL; the verdict line too
     _pass_fail_prefix(ws, sc.REPORT_CHECKS.ref.column(sc.CHECK_RESULT_COL).split("!")[1])
     _pass_fail_prefix(ws, cell(sc.REPORT_INFO.row, sc.REPORT_INFO.col + 1))
