@@ -256,3 +256,27 @@ def test_spans_sheet_prints_only_the_spans_there_are(
     assert last_row(wb[sc.SHEET_SPANS]) == sc.SPAN_CHARTS_TOP + (len(SPANS_M) + 1) * rows - 1
     full = sc.SPAN_CHARTS_TOP + (sc.MAX_SPAN_CHARTS + 1) * rows - 1
     assert last_row(fresh[sc.SHEET_SPANS]) == full < sc.SPAN_CURVES.row - 1
+
+
+def test_a_span_beyond_figure_a2_3_runs_without_comfort_limit_lines(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """A 130 m span is beyond Figure A2.3 (L ≤ 120 m): the run completes, the check says the
+    comfort deflection was not checked, and no chart draws a comfort limit for it, and the
+    Report says the span lies outside Figure 6.10 (before, the span curves raised the figure's
+    ValueError and the Report's band text formatted a missing band: internal errors)."""
+    port = build_example(EXAMPLES[0])
+    fill_inputs(
+        port,
+        {"in_speed_step": 50.0},
+        {"in_spans": [span_row(length=130.0, EI=5000.0, mass=60.0)], "in_trains": [["HSLM-A1"]]},
+    )
+    outcome, saved = run_file(port.save(tmp_path / "long.xlsx"))
+    assert outcome.ok and saved is not None, [m.text for m in outcome.messages]
+    assert outcome.result is not None
+    assert any("comfort deflection not checked" in w for w in outcome.result.warnings)
+    wb = load_workbook(saved)
+    data = _block(wb, sc.SPAN_CURVES)
+    assert np.isfinite(data[:, 3]).any() and not np.isfinite(data[:, 4]).any()
+    lines = _block(wb, sc.DISP_LIMIT_LINE)
+    assert not np.isfinite(lines).any()
+    decisions = [str(v) for r in wb[sc.SHEET_REPORT].iter_rows(values_only=True) for v in r if v]
+    assert any("L = 130 m outside the figure's 4–100 m range" in t for t in decisions)

@@ -9,11 +9,11 @@ from typing import Any
 import numpy as np
 
 from solver.eurocode.checks import DECK_ACCELERATION
-from solver.eurocode.en1990_a2 import b_v, delta_limit_comfort
 from solver.moving_force.check import EurocodeCheckResult
 from solver.units import ms_to_kmh
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel.writer.cells import Rows, _rows
+from ttbi_excel.excel.writer.span_curves import comfort_limits
 from ttbi_excel.io import tables as rt
 
 
@@ -69,28 +69,15 @@ def limit_lines(result: EurocodeCheckResult) -> tuple[Rows, Rows]:
         acc_rows = _rows(
             [(ms_to_kmh(float(v.min())), acc.limit), (ms_to_kmh(float(v.max())), acc.limit)]
         )
-    b = inp.bridge
     coarse = v[~result.sweep.refined]
-    top = float(inp.figure_a23.speeds.max())
-    disp_rows: list[tuple[float, float]] = []
-    try:
-        bv = b_v(inp.comfort_level)
-        for s in coarse[coarse <= inp.line_speed * (1 + 1e-9)]:
-            lim = min(
-                delta_limit_comfort(
-                    float(L),
-                    min(float(s), top),
-                    b.n_spans,
-                    b.continuous,
-                    bv,
-                    inp.figure_a23,
-                    inp.span_factors,
-                ).delta_max
-                for L in b.span_lengths
-            )
-            disp_rows.append((ms_to_kmh(float(s)), lim * 1e3))
-    except ValueError:
-        disp_rows = []
+    low = np.min(
+        [comfort_limits(result, float(L), coarse) for L in inp.bridge.span_lengths], axis=0
+    )
+    disp_rows = [
+        (ms_to_kmh(float(s)), float(lim) * 1e3)
+        for s, lim in zip(coarse, low, strict=True)
+        if np.isfinite(lim)
+    ]
     return acc_rows, _rows(disp_rows)
 
 

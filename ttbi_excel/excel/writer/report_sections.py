@@ -150,6 +150,12 @@ def _band_text(result: EurocodeCheckResult) -> str:
     """The first frequency of each span against its Figure 6.10 band."""
     parts = []
     for f in result.frequency_limits:
+        if f.n0_lower is None or f.n0_upper is None:  # within is None: no band for this L
+            parts.append(
+                f"span {f.span}: n0 = {f.n0:.2f} Hz, L = {f.L:g} m outside the figure's "
+                "4–100 m range"
+            )
+            continue
         verdict = "n/a" if f.within is None else ("within" if f.within else "outside")
         parts.append(
             f"span {f.span}: n0 = {f.n0:.2f} Hz, band {f.n0_lower:.2f}–{f.n0_upper:.2f} Hz, "

@@ -60,28 +60,29 @@ def _span_max(values: FloatArray, inside: NDArray[np.bool_]) -> FloatArray:
     return np.where(np.isfinite(sub), sub, np.nan)
 
 
-def _comfort_limits(result: EurocodeCheckResult, length: float, speeds: FloatArray) -> FloatArray:
-    """The span's comfort deflection limit [m] at each speed up to the line speed (NaN above,
-    and everywhere when the comfort level has no b_v)."""
+def comfort_limits(result: EurocodeCheckResult, length: float, speeds: FloatArray) -> FloatArray:
+    """A span's comfort deflection limit [m] at each speed up to the line speed: NaN above
+    it, and everywhere when Figure A2.3 gives none (a comfort level without b_v, a span
+    longer than the figure's 120 m: the check then says it was not made)."""
     inp = result.input
     b = inp.bridge
     top = float(inp.figure_a23.speeds.max())
     out = np.full(speeds.shape, np.nan)
     try:
         bv = b_v(inp.comfort_level)
+        for k, v in enumerate(speeds):
+            if v <= inp.line_speed * (1 + 1e-9):
+                out[k] = delta_limit_comfort(
+                    length,
+                    min(float(v), top),
+                    b.n_spans,
+                    b.continuous,
+                    bv,
+                    inp.figure_a23,
+                    inp.span_factors,
+                ).delta_max
     except ValueError:
-        return out
-    for k, v in enumerate(speeds):
-        if v <= inp.line_speed * (1 + 1e-9):
-            out[k] = delta_limit_comfort(
-                length,
-                min(float(v), top),
-                b.n_spans,
-                b.continuous,
-                bv,
-                inp.figure_a23,
-                inp.span_factors,
-            ).delta_max
+        out[:] = np.nan
     return out
 
 
@@ -122,7 +123,7 @@ def span_curve_rows(result: EurocodeCheckResult) -> tuple[Rows, Rows, list[str]]
         u_i = _span_max(sw.max_displacement, inside)
         a = _over_trains(a_i, speeds, sw.computed)[ks]
         u = _over_trains(u_i, speeds, sw.computed)[ks] * 1e3
-        lim_u = _comfort_limits(result, float(supports[s + 1] - supports[s]), speeds[ks]) * 1e3
+        lim_u = comfort_limits(result, float(supports[s + 1] - supports[s]), speeds[ks]) * 1e3
         lim_a = np.full(ks.shape, np.nan if acc_limit is None else acc_limit)
         columns.append([kmh, a, lim_a, u, lim_u])
         tops.extend([_top(a, acc_limit), _top(u, lim_u)])
