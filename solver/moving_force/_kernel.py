@@ -3,9 +3,16 @@
 One call handles every (train, speed) passage of a speed band: it advances the exact
 recurrence of each mode (load cubic in time between samples, see
 :func:`solver.moving_force.solver.hold_matrices`) and reduces the deck displacement and
-acceleration at the output points to their maxima on the fly, so no time history is stored.
-After the last axle has left, it continues the free vibration only until the decaying
-amplitude bound of every mode can no longer raise any maximum.
+acceleration at the output points to their maxima on the fly, so no output history is
+stored. After the last axle has left, it continues the free vibration only until the
+decaying amplitude bound of every mode can no longer raise any maximum.
+
+Each step evaluates every output and keeps, per output, its largest value and the first
+step it was met, without branches (so the loop over the points runs in vector registers);
+the modal sums take the modes four at a time. The modal coordinates of every step are kept
+(a few kB per passage), and the two samples beside each maximum, which the parabolic peak
+refinement needs, are evaluated again from them at the end, with the same additions in the
+same order, so the values are those of the step itself to the last bit.
 
 The numpy path ``MovingForceSolver.history`` evaluates the same recurrence with
 :func:`scipy.signal.lfilter`; the tests check one against the other.
@@ -24,24 +31,12 @@ IntArray = NDArray[np.int64]
 
 
 @numba.njit(cache=True, inline="always")
-def _track(
-    val: float,
-    t: int,
-    best: FloatArray,
-    prev: FloatArray,
-    nxt: FloatArray,
-    last: FloatArray,
-    best_t: IntArray,
-    p: int,
-) -> None:
-    if val > best[p]:
-        best[p] = val
-        prev[p] = last[p]
-        best_t[p] = t
-        nxt[p] = -1.0
-    elif best_t[p] == t - 1:
-        nxt[p] = val
-    last[p] = val
+def _running_max(v: float, t: int, best: FloatArray, best_t: IntArray, o: int) -> None:
+    """``best[o]`` the largest value so far, ``best_t[o]`` the first step it was met."""
+    b = best[o]
+    new = v > b
+    best[o] = v if new else b
+    best_t[o] = t if new else best_t[o]
 
 
 @numba.njit(cache=True, inline="always")
@@ -135,101 +130,91 @@ def _forces_done(
 
 
 @numba.njit(cache=True, inline="always")
-def _track_deck(
-    uu: FloatArray,
-    aa: FloatArray,
-    phi_xT: FloatArray,
+def _deck_step(
+    xT4: FloatArray,
     q: FloatArray,
     qdd: FloatArray,
-    R: FloatArray,
-    i: int,
+    r: FloatArray,
     t: int,
-    use_residual: bool,
-    bu: FloatArray,
-    pu: FloatArray,
-    nu: FloatArray,
-    lu: FloatArray,
-    tu: IntArray,
-) -> None:
-    """Deck displacement (with the static residual) and acceleration of step ``t`` into
-    ``uu``/``aa``, and |displacement| into its running maxima. The modal sums run mode by mode
-    over the contiguous rows of ``phi_xT`` (vectorised over the points), each adding the modes
-    in the same order as a per-point loop would, so the values are the same to the last bit."""
-    n_p = uu.shape[0]
-    uu[:] = 0.0
-    aa[:] = 0.0
-    for j in range(q.shape[0]):
-        qj = q[j]
-        aj = qdd[j]
-        for p in range(n_p):
-            uu[p] += phi_xT[j, p] * qj
-            aa[p] += phi_xT[j, p] * aj
-    for p in range(n_p):
-        u = uu[p]
-        if use_residual and t < R.shape[1]:
-            u += R[i, t, p]
-        _track(abs(u), t, bu, pu, nu, lu, tu, p)
-
-
-@numba.njit(cache=True, inline="always")
-def _track_acc(
+    uu: FloatArray,
     aa: FloatArray,
-    t: int,
+    bu: FloatArray,
+    tu: IntArray,
     ba: FloatArray,
-    pa: FloatArray,
-    na: FloatArray,
-    la: FloatArray,
     ta: IntArray,
 ) -> None:
-    """|Deck acceleration| of step ``t`` (``aa``) into its running maxima."""
-    for p in range(aa.shape[0]):
-        _track(abs(aa[p]), t, ba, pa, na, la, ta, p)
+    """|Deck displacement| (modal sum plus the static residual ``r``) and |acceleration| of
+    step ``t`` into their running maxima.
 
-
-@numba.njit(cache=True)
-def _zeros4(n: int) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """Four zero arrays of length ``n``: a running maximum's best, previous, next and last."""
-    return np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
+    ``xT4`` holds the mode shapes at the points, one row per mode, padded with zero rows to a
+    multiple of four (``q``/``qdd`` padded with zeros alike: a padded mode adds +0.0). The
+    modes are added one after the other from 0.0, as a plain loop over the modes would, so
+    the sums are the same to the last bit; with up to four modes there is one pass over the
+    points, which also tracks the maxima.
+    """
+    n_p = uu.shape[0]
+    n4 = xT4.shape[0]
+    for j0 in range(0, n4, 4):
+        c0, c1, c2, c3 = q[j0], q[j0 + 1], q[j0 + 2], q[j0 + 3]
+        d0, d1, d2, d3 = qdd[j0], qdd[j0 + 1], qdd[j0 + 2], qdd[j0 + 3]
+        x0, x1, x2, x3 = xT4[j0], xT4[j0 + 1], xT4[j0 + 2], xT4[j0 + 3]
+        if n4 == 4:
+            for p in range(n_p):
+                u = abs(((((0.0 + x0[p] * c0) + x1[p] * c1) + x2[p] * c2) + x3[p] * c3) + r[p])
+                a = abs((((0.0 + x0[p] * d0) + x1[p] * d1) + x2[p] * d2) + x3[p] * d3)
+                _running_max(u, t, bu, tu, p)
+                _running_max(a, t, ba, ta, p)
+            return
+        if j0 == 0:
+            uu[:] = 0.0
+            aa[:] = 0.0
+        for p in range(n_p):
+            uu[p] = (((uu[p] + x0[p] * c0) + x1[p] * c1) + x2[p] * c2) + x3[p] * c3
+            aa[p] = (((aa[p] + x0[p] * d0) + x1[p] * d1) + x2[p] * d2) + x3[p] * d3
+    for p in range(n_p):
+        _running_max(abs(uu[p] + r[p]), t, bu, tu, p)
+        _running_max(abs(aa[p]), t, ba, ta, p)
 
 
 @numba.njit(cache=True, inline="always")
-def _track_forces(
-    ff: FloatArray,
-    Rf: FloatArray,
-    phi_fT: FloatArray,
+def _force_step(
+    fT4: FloatArray,
     q: FloatArray,
-    i: int,
+    r: FloatArray,
     t: int,
     n_signed: int,
     hogging: bool,
+    ff: FloatArray,
     fb: FloatArray,
-    fp: FloatArray,
-    fn: FloatArray,
-    fl: FloatArray,
     ft: IntArray,
 ) -> None:
-    """The internal forces of step ``t`` (static correction plus the modal sum, mode by mode
-    over the contiguous rows of ``phi_fT``) into their running extremes: sagging and, with
-    ``hogging``, hogging moments with the peak bookkeeping, shears by their largest value."""
+    """The internal forces of step ``t`` (the static correction ``r`` plus the modal sum, the
+    modes added in order, four at a time as in :func:`_deck_step`) into their running
+    extremes: sagging and, with ``hogging``, hogging moments (negated, after the ``n_f``
+    maxima), shears by their largest absolute value."""
     n_f = ff.shape[0]
-    if t < Rf.shape[1]:
-        ff[:] = Rf[i, t, :]
-    else:
-        ff[:] = 0.0
-    for j in range(q.shape[0]):
-        qj = q[j]
+    ff[:] = r[:n_f]
+    for j0 in range(0, fT4.shape[0], 4):
+        c0, c1, c2, c3 = q[j0], q[j0 + 1], q[j0 + 2], q[j0 + 3]
+        y0, y1, y2, y3 = fT4[j0], fT4[j0 + 1], fT4[j0 + 2], fT4[j0 + 3]
         for p in range(n_f):
-            ff[p] += phi_fT[j, p] * qj
-    for p in range(n_f):
-        fv = ff[p]
-        if p < n_signed:
-            _track(fv, t, fb, fp, fn, fl, ft, p)
-            if hogging:
-                _track(-fv, t, fb, fp, fn, fl, ft, n_f + p)
-        elif abs(fv) > fb[p]:
-            # a shear jumps as an axle passes: its maximum is kept unrefined
-            fb[p] = abs(fv)
-            ft[p] = t
+            ff[p] = (((ff[p] + y0[p] * c0) + y1[p] * c1) + y2[p] * c2) + y3[p] * c3
+    for p in range(n_signed):
+        _running_max(ff[p], t, fb, ft, p)
+    for p in range(n_signed, n_f):
+        # a shear jumps as an axle passes: its maximum is kept unrefined
+        _running_max(abs(ff[p]), t, fb, ft, p)
+    if hogging:
+        for p in range(n_signed):
+            _running_max(-ff[p], t, fb, ft, n_f + p)
+
+
+@numba.njit(cache=True, inline="always")
+def _sum_at(a: float, c: FloatArray, H: FloatArray, s: int) -> float:
+    """``a + Σ_j c[j] H[s, j]``, the modes added in order (the sums of the step loop)."""
+    for j in range(H.shape[1]):
+        a += c[j] * H[s, j]
+    return a
 
 
 @numba.njit(cache=True, inline="always")
@@ -346,57 +331,95 @@ def envelope_band(
     n_tr, n_steps, n_modes = F.shape
     n_sp = n_cap.shape[0]
     n_p = phi_x.shape[0]
+    n_f = phi_f.shape[0]
+    n_hog = n_signed if hogging else 0
     sigma = zeta * omega
     omega_d = omega * np.sqrt(1.0 - zeta * zeta)
-    phi_xT = np.ascontiguousarray(phi_x.T)  # (n_modes, n_points)
-    phi_fT = np.ascontiguousarray(phi_f.T)  # (n_modes, n_forces)
+    # mode shapes at the outputs, one row per mode, padded with zero rows to a multiple of 4
+    n4 = (n_modes + 3) // 4 * 4
+    xT4 = np.zeros((n4, n_p))
+    xT4[:n_modes] = phi_x.T
+    fT4 = np.zeros((n4, n_f))
+    fT4[:n_modes] = phi_f.T
+    zero_row = np.zeros(max(n_p, n_f))
+    n_r = R.shape[1] if use_residual else 0
+    n_rf = Rf.shape[1]
     for job in numba.prange(n_tr * n_sp):
         i = job // n_sp
         k = job % n_sp
-        q = np.zeros(n_modes)
-        qd = np.zeros(n_modes)
-        qdd = np.zeros(n_modes)
+        qh = np.empty((n_cap[k] + 1, n_modes))  # modal coordinates of every step
+        qddh = np.empty((n_cap[k] + 1, n_modes))  # and their accelerations
+        q = np.zeros(n4)
+        qd = np.zeros(n4)
+        qdd = np.zeros(n4)
         amp = np.zeros(n_modes)
-        bu, pu, nu, lu = _zeros4(n_p)
+        bu = np.zeros(n_p)
         tu = np.full(n_p, -2, dtype=np.int64)
-        ba, pa, na, la = _zeros4(n_p)
+        ba = np.zeros(n_p)
         ta = np.full(n_p, -2, dtype=np.int64)
-        n_f = phi_f.shape[0]
-        # force extremes: columns 0..n_f-1 the maxima, n_f.. the negated minima of moments
-        fb, fp, fn, fl = _zeros4(n_f + n_signed)
+        # force extremes: 0..n_f-1 the maxima, n_f.. the negated minima of the moments
+        fb = np.zeros(n_f + n_signed)
         ft = np.full(n_f + n_signed, -2, dtype=np.int64)
         uu = np.empty(n_p)
         aa = np.empty(n_p)
         ff = np.empty(n_f)
+        qm = q[:n_modes]
+        qdm = qd[:n_modes]
         t = 0
         while True:
             for j in range(n_modes):
                 f = F[i, t, j] if t < n_steps else 0.0
                 qdd[j] = f - 2.0 * sigma[j] * qd[j] - omega[j] * omega[j] * q[j]
-            _track_deck(uu, aa, phi_xT, q, qdd, R, i, t, use_residual, bu, pu, nu, lu, tu)
-            _track_acc(aa, t, ba, pa, na, la, ta)
+                qh[t, j] = q[j]
+                qddh[t, j] = qdd[j]
+            r = R[i, t] if t < n_r else zero_row
+            _deck_step(xT4, q, qdd, r, t, uu, aa, bu, tu, ba, ta)
             if n_f > 0:
-                _track_forces(ff, Rf, phi_fT, q, i, t, n_signed, hogging, fb, fp, fn, fl, ft)
+                rf = Rf[i, t] if t < n_rf else zero_row
+                _force_step(fT4, q, rf, t, n_signed, hogging, ff, fb, ft)
             if t >= n_cap[k]:
                 break
             if (
                 t >= n_on
                 and _free_vibration_done(
-                    q, qd, sigma, omega, omega_d, amp, phi_x, bu, ba, tu, ta, t
+                    qm, qdm, sigma, omega, omega_d, amp, phi_x, bu, ba, tu, ta, t
                 )
                 and _forces_done(amp, phi_f, n_signed, hogging, fb, ft, t)
             ):
                 break  # free vibration: no mode's decaying amplitude can raise a maximum
-            _advance(q, qd, F, S, Phi, W, i, k, t)
+            _advance(qm, qdm, F, S, Phi, W, i, k, t)
             t += 1
+        # the samples beside each maximum, from the modal history, for the parabola
         for p in range(n_p):
-            out_u[i, k, p] = _refined(bu[p], pu[p], nu[p], tu[p], bound) if refine else bu[p]
-            out_a[i, k, p] = _refined(ba[p], pa[p], na[p], ta[p], bound) if refine else ba[p]
-        for p in range(n_f + (n_signed if hogging else 0)):
+            c = phi_x[p]
+            s = tu[p]
+            prev = 0.0
+            nxt = -1.0
+            if s >= 1:
+                prev = abs(_sum_at(0.0, c, qh, s - 1) + (R[i, s - 1, p] if s - 1 < n_r else 0.0))
+            if s + 1 <= t:
+                nxt = abs(_sum_at(0.0, c, qh, s + 1) + (R[i, s + 1, p] if s + 1 < n_r else 0.0))
+            out_u[i, k, p] = _refined(bu[p], prev, nxt, s, bound) if refine else bu[p]
+            s = ta[p]
+            prev = abs(_sum_at(0.0, c, qddh, s - 1)) if s >= 1 else 0.0
+            nxt = abs(_sum_at(0.0, c, qddh, s + 1)) if s + 1 <= t else -1.0
+            out_a[i, k, p] = _refined(ba[p], prev, nxt, s, bound) if refine else ba[p]
+        for o in range(n_f + n_hog):
+            val = fb[o]
             # a shear jumps as an axle passes: no parabola through its samples
-            smooth = p < n_signed or p >= n_f
-            val = _refined(fb[p], fp[p], fn[p], ft[p], bound) if refine and smooth else fb[p]
-            if p < n_f:
-                out_fmax[i, k, p] = val
+            if refine and (o < n_signed or o >= n_f):
+                pf = o if o < n_f else o - n_f
+                sign = 1.0 if o < n_f else -1.0
+                c = phi_f[pf]
+                s = ft[o]
+                prev = 0.0
+                nxt = -1.0
+                if s >= 1:
+                    prev = sign * _sum_at(Rf[i, s - 1, pf] if s - 1 < n_rf else 0.0, c, qh, s - 1)
+                if s + 1 <= t:
+                    nxt = sign * _sum_at(Rf[i, s + 1, pf] if s + 1 < n_rf else 0.0, c, qh, s + 1)
+                val = _refined(val, prev, nxt, s, bound)
+            if o < n_f:
+                out_fmax[i, k, o] = val
             else:
-                out_fmin[i, k, p - n_f] = -val
+                out_fmin[i, k, o - n_f] = -val

@@ -91,7 +91,20 @@ def loaded_fields(
     With ``element_wise`` the fields are element fields (4 n_elements, k). The sums are
     accumulated by a compiled loop over the axles and their positions on the bridge (the
     same sums as ``train_load_operator(...) @ nodal``, to round-off, without building the
-    sparse operator)."""
+    sparse operator). :func:`loaded_fields_by_step` gives the same sums step-major."""
+    return loaded_fields_by_step(mesh, train, dx, n_steps, nodal, derivative, element_wise).T
+
+
+def loaded_fields_by_step(
+    mesh: BridgeMesh,
+    train: Train,
+    dx: float,
+    n_steps: int,
+    nodal: NDArray[np.float64],
+    derivative: int = 0,
+    element_wise: bool = False,
+) -> NDArray[np.float64]:
+    """As :func:`loaded_fields`, shape (n_steps, k): one contiguous row per front position."""
     if derivative not in (0, 1):
         raise ValueError(f"derivative = {derivative!r}: expected 0 or 1")
     L = mesh.bridge.length
@@ -118,7 +131,7 @@ def loaded_fields(
         float(L),
         int(derivative),
     )
-    return out.T
+    return out
 
 
 @numba.njit(cache=True)

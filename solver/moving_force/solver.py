@@ -35,7 +35,7 @@ from solver.limits import MAX_LOAD_STEPS, MAX_TABLE_ENTRIES, WorkLimitError
 from solver.model.bridge import Bridge
 from solver.model.trains import Train
 from solver.moving_force._kernel import envelope_band
-from solver.moving_force._train_load import front_positions_count, loaded_fields
+from solver.moving_force._train_load import front_positions_count, loaded_fields_by_step
 from solver.moving_force.forces import ForceOutputs, element_fields, force_outputs
 from solver.moving_force.modal import ModalBasis
 
@@ -360,11 +360,14 @@ def _speed_bands(speeds: FloatArray, h_max: float, ratio: float) -> list[_Band]:
 
 @dataclass(frozen=True, eq=False)
 class _Tables:
-    F: FloatArray  # (n_trains, n_modes, n_steps) modal loads
-    S: FloatArray  # (n_trains, n_modes, n_steps) dx × d(modal load)/d(position)
-    R: FloatArray | None  # (n_trains, n_points, n_steps) static residual
+    """Load tables of a speed band, step-major (one contiguous row per front position), the
+    layout the compiled sweep reads."""
+
+    F: FloatArray  # (n_trains, n_steps, n_modes) modal loads
+    S: FloatArray  # (n_trains, n_steps, n_modes) dx × d(modal load)/d(position)
+    R: FloatArray | None  # (n_trains, n_steps, n_points) static residual
     n_on: int
-    Rf: FloatArray | None  # (n_trains, n_forces, n_steps) static forces minus modal part
+    Rf: FloatArray | None  # (n_trains, n_steps, n_forces) static forces minus modal part
 
 
 class MovingForceSolver:
@@ -439,24 +442,30 @@ class MovingForceSolver:
         self._check_work(n_on, len(trains) * (n_fields + n_modes) * n_on, dx)
         nodal = shapes if self._residual is None else np.hstack((shapes, self._residual))
         n_nodal = nodal.shape[1]
-        table = np.empty((len(trains), n_nodal, n_on))
-        S = np.empty((len(trains), n_modes, n_on))
+        n_tr = len(trains)
+        F = np.empty((n_tr, n_on, n_modes))
+        S = np.empty((n_tr, n_on, n_modes))
+        R = None if self._residual is None else np.empty((n_tr, n_on, n_nodal - n_modes))
         Rf = None
         if self._force_residual is not None:
             # one element-wise load operator per train serves the nodal fields and the forces
             if self._elem_fields is None:
                 self._elem_fields = np.hstack((element_fields(mesh, nodal), self._force_residual))
-            Rf = np.empty((len(trains), self._force_residual.shape[1], n_on))
+            Rf = np.empty((n_tr, n_on, self._force_residual.shape[1]))
         for i, t in enumerate(trains):
             if Rf is not None and self._elem_fields is not None:
-                both = loaded_fields(mesh, t, dx, n_on, self._elem_fields, element_wise=True)
-                table[i] = both[:n_nodal]
-                Rf[i] = both[n_nodal:]
+                both = loaded_fields_by_step(
+                    mesh, t, dx, n_on, self._elem_fields, element_wise=True
+                )
+                Rf[i] = both[:, n_nodal:]
             else:
-                table[i] = loaded_fields(mesh, t, dx, n_on, nodal)
-            S[i] = dx * loaded_fields(mesh, t, dx, n_on, shapes, derivative=1)
-        R = None if self._residual is None else table[:, n_modes:]
-        return _Tables(table[:, :n_modes], S, R, n_on, Rf)
+                both = loaded_fields_by_step(mesh, t, dx, n_on, nodal)
+            F[i] = both[:, :n_modes]
+            if R is not None:
+                R[i] = both[:, n_modes:n_nodal]
+            S[i] = loaded_fields_by_step(mesh, t, dx, n_on, shapes, derivative=1)
+            S[i] *= dx
+        return _Tables(F, S, R, n_on, Rf)
 
     def _cap_steps(self, v: float, dx: float) -> int:
         t_tail = self.settings.max_tail_periods / float(self.basis.frequencies[0])
@@ -522,11 +531,9 @@ class MovingForceSolver:
             out_fmax = np.empty((n_tr, band.speeds.size, n_f))
             out_fmin = np.zeros((n_tr, band.speeds.size, n_m))
             envelope_band(
-                np.ascontiguousarray(tab.F.transpose(0, 2, 1)),
-                np.ascontiguousarray(tab.S.transpose(0, 2, 1)),
-                np.ascontiguousarray(tab.R.transpose(0, 2, 1))
-                if tab.R is not None
-                else np.zeros((1, 1, 1)),
+                tab.F,
+                tab.S,
+                tab.R if tab.R is not None else np.zeros((1, 1, 1)),
                 tab.n_on,
                 n_cap,
                 Phi,
@@ -540,9 +547,7 @@ class MovingForceSolver:
                 out_u,
                 out_a,
                 self._phi_f,
-                np.ascontiguousarray(tab.Rf.transpose(0, 2, 1))
-                if tab.Rf is not None
-                else np.zeros((1, 1, 1)),
+                tab.Rf if tab.Rf is not None else np.zeros((1, 1, 1)),
                 n_m,
                 self._hogging,
                 out_fmax,
@@ -575,8 +580,8 @@ class MovingForceSolver:
         n_tail = math.ceil(tail_periods / float(self.basis.frequencies[0]) * speed / dx)
         n_t = tab.n_on + n_tail
         pad = ((0, 0), (0, n_tail))
-        F = np.pad(tab.F[0], pad)
-        S = np.pad(tab.S[0], pad)
+        F = np.pad(tab.F[0].T, pad)
+        S = np.pad(tab.S[0].T, pad)
         Phi, W = (arr[0] for arr in hold_matrices(self._omega, self._zeta, np.array([dx / speed])))
         bq_f, bqd_f = _iir(Phi, W[:, 0], W[:, 2])
         bq_s, bqd_s = _iir(Phi, W[:, 1], W[:, 3])
@@ -601,10 +606,10 @@ class MovingForceSolver:
         qdd = F - (2.0 * self._zeta * self._omega)[:, None] * qd - (self._omega**2)[:, None] * q
         u = self._phi_x @ q
         if tab.R is not None:
-            u = u + np.pad(tab.R[0], pad)
+            u = u + np.pad(tab.R[0].T, pad)
         moment = shear = None
         if tab.Rf is not None and self.forces is not None:
-            forces = self._phi_f @ q + np.pad(tab.Rf[0], pad)
+            forces = self._phi_f @ q + np.pad(tab.Rf[0].T, pad)
             n_m = self.forces.x_moment.size
             moment, shear = forces[:n_m], forces[n_m:]
         return PassageHistory(

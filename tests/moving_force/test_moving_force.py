@@ -411,6 +411,50 @@ def test_envelopes_equal_history_maxima(train: Train, speed: float) -> None:
     np.testing.assert_allclose(A[0, 0], np.abs(h.acceleration).max(axis=1), rtol=1e-9)
 
 
+def _parabola_peak(y: np.ndarray, bound: float) -> float:
+    """Largest sample of ``y`` (its first occurrence) raised to the vertex of the parabola
+    through it and its two neighbours, capped at ``bound`` times the sample: the peak
+    refinement as docs/verification.md defines it, evaluated on a stored history."""
+    k = int(np.argmax(y))
+    best = float(y[k])
+    if k == 0 or k + 1 >= y.size or y[k + 1] < 0:
+        return best
+    curv = y[k - 1] - 2 * best + y[k + 1]
+    if curv >= 0:
+        return best
+    return best + min(-((y[k + 1] - y[k - 1]) ** 2) / (8 * curv), bound * best)
+
+
+@pytest.mark.parametrize("n_modes", [3, 5, 9])
+def test_refined_envelopes_equal_the_parabola_through_the_history_samples(n_modes: int) -> None:
+    """The compiled sweep with peak refinement, internal forces and hogging moments against
+    the lfilter histories of the same recurrence (a second implementation in the project):
+    each maximum is the largest sample raised to the parabola through its neighbours, for
+    the deck displacement and acceleration, the sagging and hogging moments (shears are not
+    refined). Three, five and nine modes: the sweep adds the modes four at a time."""
+    basis = compute_modes(mesh((L, 25.0), 0.015), n_modes=n_modes)
+    settings = SweepSettings(internal_forces=True, max_tail_periods=4.0)
+    sol = MovingForceSolver(basis, settings=settings)
+    bound = 1 / math.cos(math.pi / settings.samples_per_period) - 1
+    for train, v in ((hslm_a(1), 62.0), (hslm_a(7), 91.0)):
+        env = sol.envelopes_all([train], [v])
+        h = sol.history(train, v, tail_periods=4.0)
+        assert env.max_moment is not None and env.min_moment is not None and h.moment is not None
+        assert env.max_shear is not None and h.shear is not None
+        for got, series in (
+            (env.displacement, np.abs(h.displacement)),
+            (env.acceleration, np.abs(h.acceleration)),
+            (env.max_moment, h.moment),
+            (env.min_moment, -h.moment),
+        ):
+            ref = np.array([_parabola_peak(y, bound) for y in series])
+            sign = -1.0 if got is env.min_moment else 1.0
+            np.testing.assert_allclose(sign * got[0, 0], ref, rtol=1e-9, atol=1e-9 * ref.max())
+        np.testing.assert_allclose(
+            env.max_shear[0, 0], np.abs(h.shear).max(axis=1), rtol=1e-9, atol=1e-9
+        )
+
+
 # ============================================================================ convergence
 
 
