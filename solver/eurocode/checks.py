@@ -344,19 +344,14 @@ def check_comfort_dynamic(
     top = float(table.speeds.max())
     out = []
     for s, L in enumerate(span_lengths):
-        limits = np.array(
-            [
-                delta_limit_comfort(
-                    float(L), min(float(v), top), n, continuous, b_v, table, factors
-                )
-                for v in speeds[use]
-            ],
-            dtype=object,
-        )
-        dmax = np.array([lim.delta_max for lim in limits])
+        v_read = np.minimum(speeds[use], top)
+        # the first speed's limit also validates the span and the table (same messages)
+        first = delta_limit_comfort(float(L), float(v_read[0]), n, continuous, b_v, table, factors)
+        scaled = table.l_over_delta_at(float(L), v_read) * first.k_span / b_v
+        dmax = float(L) / np.maximum(table.floor, scaled)  # as delta_limit_comfort, per speed
         util = span_max[:, use, s] / dmax[None, :]
         i, k = nan_argmax(util)
-        lim = limits[k]
+        lim = delta_limit_comfort(float(L), float(v_read[k]), n, continuous, b_v, table, factors)
         value = float(span_max[i, use[k], s])
         out.append(
             CheckResult.of(

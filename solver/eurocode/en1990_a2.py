@@ -361,6 +361,28 @@ class FigureA23Table:
             provenance=" | ".join(str(c.provenance) for c, _ in used),
         )
 
+    def l_over_delta_at(self, L: float, V: FloatArray) -> FloatArray:
+        """``lookup(L, v).l_over_delta`` for every speed of ``V`` [m/s], the same arithmetic
+        (so the same values to the last bit) without a reading object per speed; the speeds
+        must lie in (0, highest curve speed] and ``L`` in (0, L_max] (:meth:`lookup` says
+        so when they do not).
+
+        Returns
+        -------
+        ndarray, shape of ``V``
+            Figure values of L/δ [-].
+        """
+        v = np.asarray(V, dtype=np.float64)
+        cs = self.speeds
+        at = np.array([c.at(L) for c in self.curves])
+        if cs.size == 1:
+            return np.full(v.shape, at[0])
+        j = np.clip(np.searchsorted(cs, v, side="left"), 1, cs.size - 1)
+        lo, hi, a_lo, a_hi = cs[j - 1], cs[j], at[j - 1], at[j]
+        w = (v - lo) / (hi - lo)
+        mixed = np.where(v == hi, a_hi, (1.0 - w) * a_lo + w * a_hi)
+        return np.asarray(np.where(v <= cs[0], at[0], mixed), dtype=np.float64)
+
 
 FIGURE_A2_3_SOURCE = (
     "eurocode-facts Addendum 2, A2-1: French railway-bridge checking module (JavaScript), "

@@ -325,3 +325,18 @@ def test_delta_limit_comfort_user_table() -> None:
     assert d.l_over_delta == pytest.approx(2000.0)
     assert not d.provisional
     assert "user digitisation" in d.provenance
+
+
+@pytest.mark.parametrize("L", [4.0, 12.5, 20.0, 33.3, 80.0, 120.0])
+def test_figure_values_for_many_speeds_equal_one_lookup_each(L: float) -> None:
+    """The array reading of Figure A2.3 that the dynamic comfort check uses gives, at every
+    speed, what :meth:`FigureA23Table.lookup` gives for that speed alone, to the last bit:
+    below the lowest curve, on a curve's speed, between curves and on the highest one."""
+    table = FIGURE_A2_3_DEFAULT
+    curves = table.speeds
+    speeds = np.concatenate(
+        (np.linspace(10.0, float(curves.max()), 157), curves, [curves[0] * 0.5])
+    )
+    got = table.l_over_delta_at(L, speeds)
+    want = np.array([table.lookup(L, float(v)).l_over_delta for v in speeds])
+    assert np.array_equal(got, want)
