@@ -8,11 +8,29 @@ share would run alone while the other workers idle, so the tests marked
 longest first, each to the share with the least cost so far, and put at its head; the other
 tests keep their collection order (module by module, so that module fixtures are set up
 once per share). Without xdist the order is unchanged.
+
+With two or more workers, each worker (and every process a test starts) runs numba's
+parallel kernels on one thread: the workers already fill the cores, and two processes whose
+OpenMP threads wait by spinning take the cores from each other. Two sizing trend tests side
+by side took 120 s each with two threads per process and 40 s each with one
+(docs/performance.md). The kernels' results do not depend on their thread count.
 """
 
 from __future__ import annotations
 
+import os
+
 import pytest
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    workerinput = getattr(config, "workerinput", None)
+    if workerinput is None or int(workerinput["workercount"]) < 2:
+        return
+    os.environ["NUMBA_NUM_THREADS"] = "1"  # for the processes the tests start
+    import numba
+
+    numba.set_num_threads(1)
 
 
 def _cost(item: pytest.Item) -> float:
