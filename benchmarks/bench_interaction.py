@@ -57,7 +57,9 @@ def _peak_dev(a: np.ndarray, b: np.ndarray) -> float:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--no-reference", action="store_true", help="skip the full-FE reference")
-    ap.add_argument("--study-speeds", type=int, default=2, help="speeds of the study slice")
+    ap.add_argument(
+        "--study-speeds", type=int, default=2, help="speeds of the study slice (0: no study)"
+    )
     ap.add_argument(
         "--study-steps",
         type=float,
@@ -142,6 +144,8 @@ def main() -> None:
             )
 
     n = args.study_speeds
+    if n < 1:
+        return  # --study-speeds 0: the passage and the reference only
     speeds = tuple(np.linspace(148.0, 400.0, 51)[:: max(1, 51 // n)][:n] / 3.6)
     # the study draws its 24 profiles (each the worst of 1000 samples) once, before the
     # speeds: time that separately, so that only the per-speed part is scaled to 51 speeds
