@@ -10,9 +10,11 @@ decaying amplitude bound of every mode can no longer raise any maximum.
 Each step evaluates every output and keeps, per output, its largest value and the first
 step it was met, without branches (so the loop over the points runs in vector registers);
 the modal sums take the modes four at a time. The modal coordinates of every step are kept
-(a few kB per passage), and the two samples beside each maximum, which the parabolic peak
-refinement needs, are evaluated again from them at the end, with the same additions in the
-same order, so the values are those of the step itself to the last bit.
+(16 bytes per mode and step: about 0.25 MB for the longest passage of the benchmark case of
+docs/performance.md), and the two samples beside each
+maximum, which the parabolic peak refinement needs, are evaluated again from them at the
+end, with the same additions in the same order, so the values are those of the step itself
+to the last bit.
 
 The numpy path ``MovingForceSolver.history`` evaluates the same recurrence with
 :func:`scipy.signal.lfilter`; the tests check one against the other.
