@@ -41,7 +41,7 @@ def _input(
 ) -> EurocodeCheckInput:
     bridge = Bridge.uniform([20.0] * n_spans, EI=EI, mass=MASS, damping=0.01)
     speeds = tuple(np.linspace(150.0, 400.0, n_speeds) / 3.6)
-    trains: list[Train] = list(hslm_a_all())[:n_trains]
+    trains: tuple[Train, ...] = tuple(hslm_a_all())[:n_trains]
     return EurocodeCheckInput(bridge, trains, speeds, line_speed=300 / 3.6, n_modes=n_modes)
 
 
