@@ -16,9 +16,9 @@ from pathlib import Path
 
 
 def run_side_by_side(
-    script: str, dirs: list[str], reps: int
+    script: str, dirs: list[str], reps: int, worker_args: tuple[str, ...] = ()
 ) -> tuple[list[list[str]], list[Path], tempfile.TemporaryDirectory[str]]:
-    """Run ``script --worker`` once per tree, ``reps`` turns each.
+    """Run ``script --worker [worker_args]`` once per tree, ``reps`` turns each.
 
     Returns the answer lines per tree and repetition, the output files of the first
     repetition (one per tree), and the temporary directory holding them (clean it up when
@@ -29,7 +29,7 @@ def run_side_by_side(
         env = dict(os.environ, PYTHONPATH=str(Path(d).resolve()))
         procs.append(
             subprocess.Popen(
-                [sys.executable, str(Path(script).resolve()), "--worker"],
+                [sys.executable, str(Path(script).resolve()), "--worker", *worker_args],
                 stdin=subprocess.PIPE,
                 stdout=subprocess.PIPE,
                 text=True,

@@ -9,7 +9,9 @@ turn, so that the load of a shared machine falls on both alike. Wall times per p
 (passages of the sweep, refinement included) are printed with their best and median ratios,
 and the largest relative difference of the deck displacement and acceleration envelopes.
 
-Run: ``python benchmarks/ab_check.py OLD_DIR NEW_DIR [--reps N]``.
+``--spans K`` runs K continuous spans of 20 m instead of two (one span: three modes).
+
+Run: ``python benchmarks/ab_check.py OLD_DIR NEW_DIR [--reps N] [--spans K]``.
 """
 
 from __future__ import annotations
@@ -22,13 +24,13 @@ from pathlib import Path
 import numpy as np
 
 
-def worker() -> None:
+def worker(n_spans: int = 2) -> None:
     """Build the case with the ``solver`` on the path, then time one check per line."""
     from solver.model.bridge import Bridge
     from solver.model.trains import hslm_a_all
     from solver.moving_force.check import EurocodeCheckInput, run_eurocode_check
 
-    bridge = Bridge.uniform([20.0, 20.0], EI=2.4317e10, mass=15000.0, damping=0.01)
+    bridge = Bridge.uniform([20.0] * n_spans, EI=2.4317e10, mass=15000.0, damping=0.01)
     speeds = tuple(np.arange(150.0, 400.0 + 1e-9, 2.5) / 3.6)
     inp = EurocodeCheckInput(bridge, hslm_a_all(), speeds, line_speed=300 / 3.6)
     run_eurocode_check(inp)  # compile (numba cache) and warm up outside the timing
@@ -50,10 +52,11 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dirs", nargs="*", help="OLD_DIR NEW_DIR, each holding a solver package")
     ap.add_argument("--reps", type=int, default=6)
+    ap.add_argument("--spans", type=int, default=2, help="continuous spans of 20 m")
     ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.worker:
-        worker()
+        worker(args.spans)
         return
     if len(args.dirs) != 2:
         ap.error("expected OLD_DIR NEW_DIR")
@@ -62,7 +65,9 @@ def main() -> None:
     sys.path.append(str(Path(__file__).resolve().parents[1]))
     from benchmarks._ab import run_side_by_side
 
-    answers, files, tmp = run_side_by_side(__file__, args.dirs, args.reps)
+    answers, files, tmp = run_side_by_side(
+        __file__, args.dirs, args.reps, ("--spans", str(args.spans))
+    )
     per = [[float(a.split()[0]) / int(a.split()[1]) for a in ans] for ans in answers]
     counts = [int(ans[0].split()[1]) for ans in answers]
     with tmp:

@@ -134,6 +134,7 @@ def _forces_done(
 @numba.njit(cache=True, inline="always")
 def _deck_step(
     xT4: FloatArray,
+    n_modes: int,
     q: FloatArray,
     qdd: FloatArray,
     r: FloatArray,
@@ -152,10 +153,21 @@ def _deck_step(
     multiple of four (``q``/``qdd`` padded with zeros alike: a padded mode adds +0.0). The
     modes are added one after the other from 0.0, as a plain loop over the modes would, so
     the sums are the same to the last bit; with up to four modes there is one pass over the
-    points, which also tracks the maxima.
+    points, which also tracks the maxima (three modes, the usual count of one span, without
+    the padded term).
     """
     n_p = uu.shape[0]
     n4 = xT4.shape[0]
+    if n_modes == 3:  # one span's usual count: three terms, no padded one
+        c0, c1, c2 = q[0], q[1], q[2]
+        d0, d1, d2 = qdd[0], qdd[1], qdd[2]
+        x0, x1, x2 = xT4[0], xT4[1], xT4[2]
+        for p in range(n_p):
+            u = abs((((0.0 + x0[p] * c0) + x1[p] * c1) + x2[p] * c2) + r[p])
+            a = abs(((0.0 + x0[p] * d0) + x1[p] * d1) + x2[p] * d2)
+            _running_max(u, t, bu, tu, p)
+            _running_max(a, t, ba, ta, p)
+        return
     for j0 in range(0, n4, 4):
         c0, c1, c2, c3 = q[j0], q[j0 + 1], q[j0 + 2], q[j0 + 3]
         d0, d1, d2, d3 = qdd[j0], qdd[j0 + 1], qdd[j0 + 2], qdd[j0 + 3]
@@ -181,6 +193,7 @@ def _deck_step(
 @numba.njit(cache=True, inline="always")
 def _force_step(
     fT4: FloatArray,
+    n_modes: int,
     q: FloatArray,
     r: FloatArray,
     t: int,
@@ -195,12 +208,18 @@ def _force_step(
     extremes: sagging and, with ``hogging``, hogging moments (negated, after the ``n_f``
     maxima), shears by their largest absolute value."""
     n_f = ff.shape[0]
-    ff[:] = r[:n_f]
-    for j0 in range(0, fT4.shape[0], 4):
-        c0, c1, c2, c3 = q[j0], q[j0 + 1], q[j0 + 2], q[j0 + 3]
-        y0, y1, y2, y3 = fT4[j0], fT4[j0 + 1], fT4[j0 + 2], fT4[j0 + 3]
+    if n_modes == 3:
+        c0, c1, c2 = q[0], q[1], q[2]
+        y0, y1, y2 = fT4[0], fT4[1], fT4[2]
         for p in range(n_f):
-            ff[p] = (((ff[p] + y0[p] * c0) + y1[p] * c1) + y2[p] * c2) + y3[p] * c3
+            ff[p] = ((r[p] + y0[p] * c0) + y1[p] * c1) + y2[p] * c2
+    else:
+        ff[:] = r[:n_f]
+        for j0 in range(0, fT4.shape[0], 4):
+            c0, c1, c2, c3 = q[j0], q[j0 + 1], q[j0 + 2], q[j0 + 3]
+            y0, y1, y2, y3 = fT4[j0], fT4[j0 + 1], fT4[j0 + 2], fT4[j0 + 3]
+            for p in range(n_f):
+                ff[p] = (((ff[p] + y0[p] * c0) + y1[p] * c1) + y2[p] * c2) + y3[p] * c3
     for p in range(n_signed):
         _running_max(ff[p], t, fb, ft, p)
     for p in range(n_signed, n_f):
@@ -375,10 +394,10 @@ def envelope_band(
                 qh[t, j] = q[j]
                 qddh[t, j] = qdd[j]
             r = R[i, t] if t < n_r else zero_row
-            _deck_step(xT4, q, qdd, r, t, uu, aa, bu, tu, ba, ta)
+            _deck_step(xT4, n_modes, q, qdd, r, t, uu, aa, bu, tu, ba, ta)
             if n_f > 0:
                 rf = Rf[i, t] if t < n_rf else zero_row
-                _force_step(fT4, q, rf, t, n_signed, hogging, ff, fb, ft)
+                _force_step(fT4, n_modes, q, rf, t, n_signed, hogging, ff, fb, ft)
             if t >= n_cap[k]:
                 break
             if (
