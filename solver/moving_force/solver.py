@@ -463,8 +463,7 @@ class MovingForceSolver:
             F[i] = both[:, :n_modes]
             if R is not None:
                 R[i] = both[:, n_modes:n_nodal]
-            S[i] = loaded_fields_by_step(mesh, t, dx, n_on, shapes, derivative=1)
-            S[i] *= dx
+            S[i] = dx * loaded_fields_by_step(mesh, t, dx, n_on, shapes, derivative=1)
         return _Tables(F, S, R, n_on, Rf)
 
     def _cap_steps(self, v: float, dx: float) -> int:

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ttbi_excel.excel import report
 from ttbi_excel.excel import schema as sc
-from ttbi_excel.excel.app import run_workbook
+from ttbi_excel.excel.app import RunOutcome, run_workbook
 from ttbi_excel.excel.examples import EXAMPLES, build_example, fill_inputs
 from ttbi_excel.excel.ports import OpenpyxlPort
 
@@ -29,18 +29,24 @@ def _older(version: str) -> OpenpyxlPort:
     return port
 
 
-def test_a_2_2_workbook_runs_and_names_the_results_it_cannot_show() -> None:
-    """A 2.2 workbook (before the design load effects, span peaks, variants and data-status
-    blocks) runs the check: the checks are written, a NOTE lists the blocks it lacks."""
-    port = _older("2.2.0")
+def _run_with_one_note(port: OpenpyxlPort, checks_block: sc.ResultBlock) -> tuple[RunOutcome, str]:
+    """Run the older workbook: it succeeds, ``checks_block`` holds one row per check, and one
+    NOTE says which result blocks have no room. Returns the outcome and that note."""
     outcome = run_workbook(port)
     assert outcome.status == "ok", outcome.messages
-    rows = [r for r in port.read(sc.CHECKS.sheet, sc.CHECKS.ref.local) if r[0]]
+    rows = [r for r in port.read(checks_block.sheet, checks_block.ref.local) if r[0]]
     assert outcome.result is not None and len(rows) == len(outcome.result.checks)
     notes = [m.text for m in outcome.messages if m.level == "NOTE" and "has no room" in m.text]
     assert len(notes) == 1
+    return outcome, notes[0]
+
+
+def test_a_2_2_workbook_runs_and_names_the_results_it_cannot_show() -> None:
+    """A 2.2 workbook (before the design load effects, span peaks, variants and data-status
+    blocks) runs the check: the checks are written, a NOTE lists the blocks it lacks."""
+    _, note = _run_with_one_note(_older("2.2.0"), sc.CHECKS)
     for block in (sc.DESIGN_LOAD_EFFECTS, sc.SPAN_PEAKS, sc.VARIANTS_OUT, sc.CHECK_STATUS):
-        assert block.name in notes[0]
+        assert block.name in note
 
 
 def test_a_2_4_workbook_runs_without_the_report_sections(tmp_path: Path) -> None:
@@ -49,15 +55,10 @@ def test_a_2_4_workbook_runs_without_the_report_sections(tmp_path: Path) -> None
     sheet's title-block fields) runs: the Report's checks are written, a NOTE lists the
     blocks it lacks, and the title-block fields read as blank."""
     port = _older("2.4.0")
-    outcome = run_workbook(port)
-    assert outcome.status == "ok", outcome.messages
-    checks = [r for r in port.read(sc.REPORT_CHECKS.sheet, sc.REPORT_CHECKS.ref.local) if r[0]]
-    assert outcome.result is not None and len(checks) == len(outcome.result.checks)
-    notes = [m.text for m in outcome.messages if m.level == "NOTE" and "has no room" in m.text]
-    assert len(notes) == 1
+    outcome, note = _run_with_one_note(port, sc.REPORT_CHECKS)
     for block in sc.RESULT_BLOCKS:
         if block.since == sc.REPORT_SINCE:
-            assert block.name in notes[0]
+            assert block.name in note
     rep = outcome.conversion.report
     assert (rep["structure"], rep["checker"], rep["revision"], rep["date"]) == ("",) * 4
     # the Markdown report of such a workbook falls back to the report tables
