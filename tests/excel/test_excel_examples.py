@@ -178,6 +178,27 @@ def test_envelopes_match(runs: dict[str, Run], name: str) -> None:
     assert len(_rows(run, sc.DISP_LIMIT_LINE)) > 0
 
 
+@pytest.mark.parametrize("name", FILES)
+def test_written_values_carry_their_columns_number_format(runs: dict[str, Run], name: str) -> None:
+    """Every number and text a run writes into a result block has its column's number format
+    (the schema's), and the block's unused rows hold no cells: the template leaves the
+    bodies unformatted and the writer formats what it writes."""
+    wb = runs[name].wb
+    formats = sc.block_formats()
+    checked = 0
+    for b in sc.RESULT_BLOCKS:
+        ws = wb[b.sheet]
+        for (r, c), x in ws._cells.items():
+            if not (b.row <= r < b.row + b.n_rows and b.col <= c < b.col + b.n_cols):
+                continue
+            if x.value is None:
+                assert x.number_format == "General", (b.name, x.coordinate)
+                continue
+            assert x.number_format == formats[b.name][c - b.col], (b.name, x.coordinate)
+            checked += formats[b.name][c - b.col] != "General"
+    assert checked > 1000
+
+
 def test_inputs_byte_identical(runs: dict[str, Run]) -> None:
     """ttbi run never writes the input workbook."""
     assert all(r.input_unchanged for r in runs.values())

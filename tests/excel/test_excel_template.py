@@ -165,19 +165,25 @@ def test_protection(fresh: Workbook) -> None:
         assert c.data_type == "f" and c.protection.locked is True
 
 
-def test_result_blocks_and_formats(fresh: Workbook) -> None:
-    """Result blocks: headers above the body and the column number formats."""
-    for b in sc.RESULT_BLOCKS:
+def test_result_blocks_have_headers_and_unformatted_bodies(fresh: Workbook) -> None:
+    """Result blocks: headers above the body; the body's cells are not made in advance with
+    their number formats (the writer sets them with the values: tests/excel/
+    test_excel_examples.py), since every cell costs time in each load and save: the empty
+    template's blocks hold 65 000 cells' worth of formats otherwise."""
+    for b in (*sc.RESULT_BLOCKS, *sc.STUDY_LAYOUT.blocks):
         ws = fresh[b.sheet]
         if b.header:
             assert [ws.cell(b.row - 1, b.col + j).value for j in range(b.n_cols)] == list(
                 b.headers
             ), b.name
-        for j in range(b.n_cols):
-            fmt = b.format_of(j)
-            if fmt != "General":
-                assert ws.cell(b.row, b.col + j).number_format == fmt
-                assert ws.cell(b.row + b.n_rows - 1, b.col + j).number_format == fmt
+        body = [
+            (r, c)
+            for (r, c), x in ws._cells.items()
+            if b.row <= r < b.row + b.n_rows
+            and b.col <= c < b.col + b.n_cols
+            and x.number_format != "General"
+        ]
+        assert body == [], b.name
 
 
 def _chart_ref(text: str) -> Ref:

@@ -31,7 +31,8 @@ def _excel_value(cell: Any, err_to_str: bool = False) -> Any:
 
 
 class FakeRange:
-    """``sheet.range(ref)``: value get/set, ``options(ndim=2)``, ``clear_contents()``."""
+    """``sheet.range(ref)``: value get/set, ``options(ndim=2)``, ``number_format`` get/set,
+    ``clear_contents()``."""
 
     def __init__(
         self, sheet: FakeSheet, ref: str, ndim: int | None = None, err_to_str: bool = False
@@ -80,6 +81,17 @@ class FakeRange:
                 elif isinstance(v, int) and not isinstance(v, bool):
                     v = float(v)
                 ws.cell(self.r0 + i, self.c0 + j).value = v
+
+    @property
+    def number_format(self) -> str:
+        return str(self.sheet.ws.cell(self.r0, self.c0).number_format)
+
+    @number_format.setter
+    def number_format(self, fmt: str) -> None:
+        ws = self.sheet.ws
+        for r in range(self.r0, self.r1 + 1):
+            for c in range(self.c0, self.c1 + 1):
+                ws.cell(r, c).number_format = fmt
 
     def clear_contents(self) -> None:
         ws = self.sheet.ws

@@ -57,6 +57,7 @@ from openpyxl.utils.cell import range_boundaries
 
 from ttbi_excel.excel import schema as sc
 from ttbi_excel.excel import writer as wr
+from ttbi_excel.excel._refs import cell_range
 from ttbi_excel.excel.app import RunOutcome, run_workbook
 from ttbi_excel.excel.ports import Formulas, Rows
 from ttbi_excel.excel.schema import CellValue
@@ -169,13 +170,27 @@ class XlwingsPort:
         n_cols = 1 if c0 is None or c1 is None else c1 - c0 + 1
         return [[None] * n_cols for _ in range(n_rows)]
 
-    def write(self, sheet: str, anchor: str, rows: Sequence[Sequence[CellValue]]) -> None:
-        """Write rows from ``anchor`` in one call; text is written as text (``'`` prefix)."""
+    def write(
+        self,
+        sheet: str,
+        anchor: str,
+        rows: Sequence[Sequence[CellValue]],
+        formats: Sequence[str] = (),
+    ) -> None:
+        """Write rows from ``anchor`` in one call; text is written as text (``'`` prefix).
+        The number formats (``formats``, one per column) are set on the written range, one
+        call per run of neighbouring columns with the same format."""
         if not rows:
             return
         width = max(len(r) for r in rows)
         data = [[_text(v) for v in r] + [None] * (width - len(r)) for r in rows]
-        self.book.sheets[sheet].range(anchor).value = data
+        ws = self.book.sheets[sheet]
+        ws.range(anchor).value = data
+        c0, r0, _, _ = range_boundaries(anchor)
+        assert c0 is not None and r0 is not None
+        r1 = r0 + len(rows) - 1
+        for j0, j1, fmt in _format_runs(formats[:width]):
+            ws.range(cell_range(r0, c0 + j0, r1, c0 + j1)).number_format = fmt
 
     def clear(self, sheet: str, ref: str) -> None:
         """Empty the values of a range (formats stay)."""
@@ -270,6 +285,20 @@ class XlwingsPort:
         finally:
             with contextlib.suppress(Exception):
                 app.screen_updating = before
+
+
+def _format_runs(formats: Sequence[str]) -> list[tuple[int, int, str]]:
+    """Runs of neighbouring columns with one number format: ``(first, last, format)``,
+    ``"General"`` left out."""
+    runs: list[tuple[int, int, str]] = []
+    for j, fmt in enumerate(formats):
+        if fmt == "General":
+            continue
+        if runs and runs[-1][1] == j - 1 and runs[-1][2] == fmt:
+            runs[-1] = (runs[-1][0], j, fmt)
+        else:
+            runs.append((j, j, fmt))
+    return runs
 
 
 def _text(v: CellValue) -> CellValue:

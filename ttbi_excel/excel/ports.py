@@ -112,8 +112,16 @@ class WorkbookPort(Protocol):
         cell, and wherever the port does not tell)."""
         ...
 
-    def write(self, sheet: str, anchor: str, rows: Sequence[Sequence[CellValue]]) -> None:
-        """Write rows of values with their top-left cell at ``anchor``."""
+    def write(
+        self,
+        sheet: str,
+        anchor: str,
+        rows: Sequence[Sequence[CellValue]],
+        formats: Sequence[str] = (),
+    ) -> None:
+        """Write rows of values with their top-left cell at ``anchor``; ``formats`` holds
+        the number format of each column's values (``"General"`` or a missing entry leaves
+        the column's format as it is)."""
         ...
 
     def clear(self, sheet: str, ref: str) -> None:
@@ -245,12 +253,21 @@ class OpenpyxlPort:
 
         return re.sub(r"\[(\d+)\]", name, text)
 
-    def write(self, sheet: str, anchor: str, rows: Sequence[Sequence[CellValue]]) -> None:
-        """Write rows of values from ``anchor``; ``None`` empties a cell."""
+    def write(
+        self,
+        sheet: str,
+        anchor: str,
+        rows: Sequence[Sequence[CellValue]],
+        formats: Sequence[str] = (),
+    ) -> None:
+        """Write rows of values from ``anchor``; ``None`` empties a cell. A column's number
+        format (``formats``) goes to the cells given a value: the empty cells of a
+        block's unused rows are not created (each cell costs time in every load and save)."""
         ws = self._ws(sheet)
         c0, r0, _, _ = range_boundaries(anchor)
         assert c0 is not None and r0 is not None
         cells: dict[tuple[int, int], Any] = ws._cells
+        fmts = [f if f != "General" else None for f in formats]
         for i, row in enumerate(rows):
             for j, v in enumerate(row):
                 key = (r0 + i, c0 + j)
@@ -263,6 +280,9 @@ class OpenpyxlPort:
                 c.value = v
                 if isinstance(v, str):
                     c.data_type = "s"  # text is never turned into a formula
+                fmt = fmts[j] if j < len(fmts) else None
+                if fmt is not None and c.number_format != fmt:
+                    c.number_format = fmt
 
     def clear(self, sheet: str, ref: str) -> None:
         """Empty the values of a range."""

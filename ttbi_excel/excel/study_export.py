@@ -237,8 +237,9 @@ def build_study_sheets(
     wb: Workbook, layout: sc.StudyLayout, names: dict[str, str], charts: bool = True
 ) -> None:
     """Lay out the study result sheets of ``layout`` in ``wb`` (created when missing):
-    titles, headers, number formats, column widths and the charts; ``names`` receives the
-    defined names (name → absolute reference)."""
+    titles, headers, column widths and the charts (the number formats come with the values,
+    :func:`write_study_results`); ``names`` receives the defined names (name → absolute
+    reference)."""
     summary_sheet = layout.summary.sheet
     sheets = (
         (summary_sheet, "Parametric study: summary per bridge and track quality"),
@@ -263,12 +264,7 @@ def build_study_sheets(
         _head_row(ws, b.row - 1, b.col, b.headers)
     for j, c in enumerate(sc.STUDY_SUMMARY_COLUMNS):
         letter = cell(1, layout.summary.col + j)[:-1]
-        ws.column_dimensions[letter].width = c.width
-        if c.number_format != "General":
-            for i in range(layout.summary.n_rows):
-                ws.cell(
-                    layout.summary.row + i, layout.summary.col + j
-                ).number_format = c.number_format
+        ws.column_dimensions[letter].width = c.width  # number formats: with the values
     ws.row_dimensions[layout.summary.row - 1].height = 45
     ws.freeze_panes = ws.cell(layout.summary.row, layout.summary.col + 1)
     if charts:

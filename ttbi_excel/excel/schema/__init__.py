@@ -79,7 +79,7 @@ from ttbi_excel.excel.schema.inputs import (
     TABLES_BY_NAME,
     input_field,
 )
-from ttbi_excel.excel.schema.names import defined_names
+from ttbi_excel.excel.schema.names import block_formats, defined_names
 from ttbi_excel.excel.schema.project_bridge import (
     DAMPING_TABLE,
     DAMPING_USER,
@@ -383,6 +383,7 @@ __all__ = [
     "ResultBlock",
     "StudyColumn",
     "StudyLayout",
+    "block_formats",
     "defined_names",
     "input_field",
     "span_marker_col",

@@ -23,3 +23,11 @@ def defined_names() -> dict[str, Ref]:
     out[STUDY_LISTS.name] = STUDY_LISTS.ref
     out.update(STUDY_LAYOUT.names())
     return out
+
+
+def block_formats() -> dict[str, tuple[str, ...]]:
+    """The number format of each column of every result block, by the block's defined name
+    (the writer sets them with the values; the template leaves the empty blocks unformatted,
+    which keeps the workbook small and quick to load and save)."""
+    blocks = (*RESULT_BLOCKS, *STUDY_LAYOUT.blocks)
+    return {b.name: tuple(b.format_of(j) for j in range(b.n_cols)) for b in blocks}

@@ -82,11 +82,9 @@ def _block(ws: Worksheet, b: sc.ResultBlock, names: dict[str, str]) -> None:
             c.font = F_BOLD
             c.fill = FILL_HEAD
             c.alignment = Alignment(wrap_text=True, vertical="top")
+    # the body stays unformatted: the writer sets each column's number format with the
+    # values (schema.block_formats), so the unused rows do not exist as cells
     for j in range(b.n_cols):
-        fmt = b.format_of(j)
-        if fmt != "General":
-            for i in range(b.n_rows):
-                ws.cell(ref.row + i, ref.col + j).number_format = fmt
         if j < len(b.widths) and b.widths[j]:
             ws.column_dimensions[cell(1, ref.col + j)[:-1]].width = b.widths[j]
     names[b.name] = _abs(ref)

@@ -107,7 +107,8 @@ def write_blocks(
     ----------
     port : WorkbookPort
     blocks : dict
-        Block name → rows; each block is written whole (padded to capacity).
+        Block name → rows; each block is written whole (padded to capacity), with its
+        columns' number formats (:func:`~ttbi_excel.excel.schema.block_formats`).
     cells : dict, optional
         Single-cell name → value.
 
@@ -117,6 +118,7 @@ def write_blocks(
         Names of the blocks whose rows did not all fit.
     """
     names = port.defined_names()
+    formats = sc.block_formats()
     cut_blocks = []
     for name, rows in blocks.items():
         ref = parse_ref(names[name])
@@ -124,7 +126,7 @@ def write_blocks(
         data, cut = fit(rows, ref)
         if cut:
             cut_blocks.append(name)
-        port.write(ref.sheet, cell_anchor(ref), data)
+        port.write(ref.sheet, cell_anchor(ref), data, formats.get(name, ()))
     for name, value in (cells or {}).items():
         ref = parse_ref(names[name])
         assert ref is not None
