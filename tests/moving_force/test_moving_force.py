@@ -671,7 +671,9 @@ def test_modal_solver_equals_full_fe_direct_integration(
     mode, Δt = 0.1 ms), HSLM-A1/A4 at resonant and non-resonant speeds: max displacement at
     midspan and over the deck, both with 200 Hz and with the default cut-off (static
     residual added); max acceleration like for like, i.e. the modal solver with modes up to
-    200 Hz against the part of the full-model acceleration carried by the same modes."""
+    200 Hz against the part of the full-model acceleration carried by the same modes; and
+    the default cut-off's acceleration against the full model's, within what the truncated
+    modes carry (one reference passage serves both: it is the test's cost)."""
     ref = direct_maxima(spans, number, speed, DT_REFERENCE)
     mid = midspan_index(spans)
     U200, A200 = modal_maxima(spans, number, speed, F_LIKE_FOR_LIKE)
@@ -695,23 +697,16 @@ def test_modal_solver_equals_full_fe_direct_integration(
     assert A30.max() == pytest.approx(a30_deck, rel=5e-3)
     assert A30[mid] == pytest.approx(ref.a_lowest[0][mid], rel=5e-3)
     np.testing.assert_allclose(A30, ref.a_lowest[0], rtol=0, atol=1e-2 * a30_deck)
-
-
-@pytest.mark.slow
-def test_default_cutoff_acceleration_differs_from_full_fe_only_by_the_truncated_modes() -> None:
-    """Full-model acceleration (every FE mode) vs the modal solver at the default cut-off:
-    the difference of the maxima is bounded by the largest contribution of the truncated
-    modes, max_t |a_full − a_lowest| (triangle inequality), plus the 0.5 % like-for-like
-    tolerance above. At resonance the truncated modes add ≤ 12 % to the peak; off resonance,
-    where the peak is small, the axle entries and exits (slope jumps of the modal loads,
-    contributions decaying only as 1/j with the mode number) make them large."""
-    for spans, number, speed in CASES:
-        ref = direct_maxima(spans, number, speed, DT_REFERENCE)
-        _, A30 = modal_maxima(spans, number, speed, None)
-        slack = 5e-3 * ref.a.max()  # like-for-like tolerance of the previous test
-        assert np.all(np.abs(A30 - ref.a) <= ref.truncated[0] + slack)
-        if speed in (90.0, 105.0):  # resonant: the retained modes carry the peak
-            assert ref.truncated[0].max() <= 0.15 * ref.a.max()  # measured 2.6 … 11.9 %
+    # full-model acceleration (every FE mode) against the default cut-off: the difference
+    # of the maxima is bounded by the largest contribution of the truncated modes,
+    # max_t |a_full − a_lowest| (triangle inequality), plus the 0.5 % like-for-like
+    # tolerance above. At resonance the truncated modes add ≤ 12 % to the peak; off
+    # resonance, where the peak is small, the axle entries and exits (slope jumps of the
+    # modal loads, contributions decaying only as 1/j with the mode number) make them large.
+    slack = 5e-3 * ref.a.max()
+    assert np.all(np.abs(A30 - ref.a) <= ref.truncated[0] + slack)
+    if speed in (90.0, 105.0):  # resonant: the retained modes carry the peak
+        assert ref.truncated[0].max() <= 0.15 * ref.a.max()  # measured 2.6 … 11.9 %
 
 
 @pytest.mark.slow

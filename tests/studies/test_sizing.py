@@ -85,10 +85,14 @@ def test_sized_heights_do_not_decrease_with_span(kind: str) -> None:
     resonance (composite 25 → 30 m: −6 %, docs/studies.md); the governing criterion of every
     result is acceleration, deflection or the band floor, never a section below the band.
     The 40 m slab of this sweep is also the case of :func:`_assert_40_m_slab_in_the_band`
-    (one sizing serves both)."""
+    (one sizing serves both).
+
+    The stiff-side search starts at span / 4 (at most the default 6 m): the sections of the
+    10 m spans come out below 1.2 m, and their evaluations at 6 m and 4.2 m (f1 ≈ 130 and
+    90 Hz, f3 ≈ 1.2 and 0.8 kHz: the finest time steps of the test) took a third of it."""
     heights = []
     for span in (10.0, 20.0, 30.0, 40.0, 50.0):
-        res = _size(kind, span, height_min=0.3)
+        res = _size(kind, span, height_min=0.3, height_max=min(6.0, span / 4))
         assert res.frequency_band.within is not False or res.n0 > res.frequency_band.n0_lower  # type: ignore[operator]
         if kind == "slab" and span == 40.0:
             _assert_40_m_slab_in_the_band(res)
