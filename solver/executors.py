@@ -6,7 +6,8 @@ runner wraps every case so that an error becomes part of its result), and must b
 module-level function so that it can be sent to another process.
 
 - :class:`SerialExecutor`: one case after the other in this process (debugging, profiling).
-- :class:`LocalExecutor` (the default): a pool of local processes, all cores by default.
+- :class:`LocalExecutor` (the default): a pool of local processes, all cores by default
+  (:func:`usable_cores`: those this process may run on).
 - :class:`DaskExecutor`: the workers of a ``dask.distributed`` scheduler, e.g.
   ``tcp://host:8786``; every worker needs ttbi installed. ``distributed`` is an optional
   dependency (``pip install 'ttbi[dask]'``).
@@ -48,6 +49,7 @@ __all__ = [
     "LocalExecutor",
     "SerialExecutor",
     "make_executor",
+    "usable_cores",
 ]
 
 T = TypeVar("T")
@@ -111,13 +113,24 @@ class SerialExecutor:
         self.close()
 
 
+def usable_cores() -> int:
+    """The number of cores this process may run on: its CPU affinity where the system keeps
+    one (Linux: ``taskset``, a container's or a batch job's cpuset), else every core of the
+    machine. What "all cores" means for a pool of local processes."""
+    try:
+        return len(os.sched_getaffinity(0)) or 1
+    except AttributeError:  # pragma: no cover - macOS, Windows: no affinity call
+        return os.cpu_count() or 1
+
+
 class LocalExecutor:
     """A pool of local processes.
 
     Parameters
     ----------
     workers : int
-        Number of processes; 0 (default) = all cores.
+        Number of processes; 0 (default) = all cores this process may run on
+        (:func:`usable_cores`).
 
     Notes
     -----
@@ -139,7 +152,7 @@ class LocalExecutor:
     def __init__(self, workers: int = 0) -> None:
         if isinstance(workers, bool) or not isinstance(workers, int) or workers < 0:
             raise ValueError(f"workers = {workers!r}: expected 0 (all cores) or a positive integer")
-        self.workers = workers or os.cpu_count() or 1
+        self.workers = workers or usable_cores()
         self._pool: ProcessPoolExecutor | None = None
         self._lifeline: tuple[Connection, Connection] | None = None
 

@@ -18,7 +18,6 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
-import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -29,7 +28,7 @@ import pandas as pd
 
 from solver.eurocode.checks import CheckResult
 from solver.eurocode.en1990_a2 import b_v
-from solver.executors import LocalExecutor
+from solver.executors import LocalExecutor, usable_cores
 from solver.interaction.indices import (
     CAR_BODY_ACCELERATION,
     CONTACT_LOSS,
@@ -601,7 +600,7 @@ def run_interaction_study(
     if study.references:
         jobs.append(("smooth", "smooth", 0, None))
     total = len(jobs) * len(study.speeds)
-    workers = study.workers or os.cpu_count() or 1
+    workers = study.workers or usable_cores()
     rows: list[dict[str, object]] = []
     done = 0
     if workers == 1:

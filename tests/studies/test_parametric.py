@@ -15,7 +15,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from solver.executors import DaskExecutor, LocalExecutor, SerialExecutor, make_executor
+from solver.executors import (
+    DaskExecutor,
+    LocalExecutor,
+    SerialExecutor,
+    make_executor,
+    usable_cores,
+)
 from solver.interaction.irregularity import LOWER_QUALITY
 from solver.interaction.study import InteractionStudy, InteractionStudyResult, run_interaction_study
 from solver.moving_force.check import run_eurocode_check
@@ -276,6 +282,19 @@ def test_local_processes_give_the_same_numbers_as_serial(serial_interaction, tmp
     pd.testing.assert_frame_equal(
         _numbers(local.cases), _numbers(serial_interaction.cases), rtol=1e-12
     )
+
+
+def test_all_cores_are_the_cores_the_process_may_run_on(monkeypatch):
+    """``workers = 0`` (all cores) counts the cores of the process's CPU affinity (taskset, a
+    container's or a batch job's cpuset), not every core of the machine: a study confined to
+    one core runs one process, the interaction study its single-process path."""
+    if not hasattr(os, "sched_getaffinity"):
+        pytest.skip("no CPU affinity on this system")
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {3})
+    assert usable_cores() == 1
+    assert LocalExecutor(0).workers == 1
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0, 1, 2, 5})
+    assert LocalExecutor(0).workers == 4 and LocalExecutor(2).workers == 2
 
 
 def test_dask_gives_the_same_numbers_as_serial(serial_interaction, tmp_path):
