@@ -76,7 +76,7 @@ def test_a_40_m_slab_below_the_frequency_band_only_when_asked() -> None:
     assert any("below the EN 1991-2 Figure 6.10 band" in w for w in low.warnings)
 
 
-@pytest.mark.slow(cost=130)
+@pytest.mark.slow(cost=40)
 @pytest.mark.parametrize("kind", ["slab", "beam", "composite"])
 def test_sized_heights_do_not_decrease_with_span(kind: str) -> None:
     """Invariance an engineer relies on: a longer span needs at least as deep a section
@@ -87,12 +87,13 @@ def test_sized_heights_do_not_decrease_with_span(kind: str) -> None:
     The 40 m slab of this sweep is also the case of :func:`_assert_40_m_slab_in_the_band`
     (one sizing serves both).
 
-    The stiff-side search starts at span / 4 (at most the default 6 m): the sections of the
-    10 m spans come out below 1.2 m, and their evaluations at 6 m and 4.2 m (f1 ≈ 130 and
-    90 Hz, f3 ≈ 1.2 and 0.8 kHz: the finest time steps of the test) took a third of it."""
+    The stiff-side search starts at span / 6 (at most the default 6 m), 1.4–2.9 times the
+    sized heights: the sections of the 10 m spans come out below 1.2 m, and their
+    evaluations from 6 m down (f1 ≈ 130 Hz, f3 ≈ 1.2 kHz at 6 m for the composite: the finest
+    time steps of the test) took half of it."""
     heights = []
     for span in (10.0, 20.0, 30.0, 40.0, 50.0):
-        res = _size(kind, span, height_min=0.3, height_max=min(6.0, span / 4))
+        res = _size(kind, span, height_min=0.3, height_max=min(6.0, span / 6))
         assert res.frequency_band.within is not False or res.n0 > res.frequency_band.n0_lower  # type: ignore[operator]
         if kind == "slab" and span == 40.0:
             _assert_40_m_slab_in_the_band(res)
