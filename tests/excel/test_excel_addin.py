@@ -136,6 +136,23 @@ def test_ports_write_the_same_blocks(runs: dict[str, Any]) -> None:
                     assert x == y, b.name
 
 
+def test_both_ports_give_the_written_values_their_number_formats(runs: dict[str, Any]) -> None:
+    """The number format of each column (schema.block_formats) reaches every written value
+    through both ports: the openpyxl port per cell, the xlwings port per run of columns on the
+    written range (the fake sets them on its cells)."""
+    (p1, _), (p2, _) = runs["openpyxl"], runs["xlwings-fake"]
+    formats = sc.block_formats()
+    for b in (sc.CHECKS, sc.SPAN_CURVES, sc.ENVELOPE, sc.MODES, sc.REPORT_CHECKS):
+        for ws in (p1.wb[b.sheet], p2.book.sheets[b.sheet].ws):
+            n = len(_block(p1, b))
+            assert n > 0, b.name
+            for j, fmt in enumerate(formats[b.name]):
+                for i in (0, n - 1):
+                    c = ws.cell(b.row + i, b.col + j)
+                    if c.value is not None:
+                        assert c.number_format == fmt, (b.name, c.coordinate)
+
+
 def test_page_header_through_both_ports(runs: dict[str, Any]) -> None:
     """The Report header (project, date, ttbi version) reaches both ports."""
     p1, _ = runs["openpyxl"]
