@@ -283,6 +283,32 @@ def _envelope_rows(
 
 
 @lru_cache(maxsize=8)
+def _surface_map(reduced: ReducedStructure) -> tuple[IntArray, FloatArray, IntArray]:
+    """Per surface element: the reduced DOFs its four DOFs depend on (``el_gen``, padded
+    with -1), the rows of ``T`` for its DOFs on those (``el_map``, (n_el, 4, m)), and the
+    rows of the residual flexibility (-1 where none). They depend on the reduced structure
+    only, not on the time step: built once for every speed's operator."""
+    surf = reduced.structure.surface
+    d = surf.dofs
+    n_el = d.shape[0]
+    rows = reduced.T.tocsr()[np.maximum(d, 0).ravel()]
+    rows = sp.csr_matrix(rows.multiply((d.ravel() >= 0)[:, None]))
+    rows.eliminate_zeros()
+    ptr, idx, val = rows.indptr, rows.indices, rows.data
+    gens = [np.unique(idx[ptr[4 * e] : ptr[4 * e + 4]]).astype(np.int64) for e in range(n_el)]
+    m = max(len(g) for g in gens)
+    el_gen = -np.ones((n_el, m), dtype=np.int64)
+    el_map = np.zeros((n_el, 4, m))
+    for e, g in enumerate(gens):
+        el_gen[e, : len(g)] = g
+        for r in range(4):
+            a, b = ptr[4 * e + r], ptr[4 * e + r + 1]
+            np.add.at(el_map[e, r], np.searchsorted(g, idx[a:b]), val[a:b])
+    el_res = np.where(d >= 0, reduced.residual_index[np.maximum(d, 0)], -1)
+    return el_gen, el_map, el_res
+
+
+@lru_cache(maxsize=8)
 def step_operator(reduced: ReducedStructure, dt: float) -> StepOperator:
     """Factorise ``K̂ = K + a0 M + a1 C`` and precompute the contact columns."""
     a = newmark_constants(dt)
@@ -292,23 +318,7 @@ def step_operator(reduced: ReducedStructure, dt: float) -> StepOperator:
     lu = spla.splu(Kh, permc_spec="NATURAL", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
     parts = split_lu(lu)
     surf = reduced.structure.surface
-    T = reduced.T.tocsr()
-    d = surf.dofs
-    n_el = d.shape[0]
-    rows = T[np.maximum(d, 0).ravel()]
-    rows = sp.csr_matrix(rows.multiply((d.ravel() >= 0)[:, None]))
-    rows.eliminate_zeros()
-    gens: list[IntArray] = []
-    for e in range(n_el):
-        blk = rows[4 * e : 4 * e + 4]
-        gens.append(np.unique(blk.indices).astype(np.int64))
-    m = max(len(g) for g in gens)
-    el_gen = -np.ones((n_el, m), dtype=np.int64)
-    el_map = np.zeros((n_el, 4, m))
-    for e, g in enumerate(gens):
-        el_gen[e, : len(g)] = g
-        el_map[e, :, : len(g)] = rows[4 * e : 4 * e + 4][:, g].toarray()
-    el_res = np.where(d >= 0, reduced.residual_index[np.maximum(d, 0)], -1)
+    el_gen, el_map, el_res = _surface_map(reduced)
     contact_dofs = np.unique(el_gen[el_gen >= 0]).astype(np.int64)
     cols = truncated_columns(contact_dofs, COLUMN_TOLERANCE, parts)
     sweep_rows = structure_rows(reduced.M.tocsr(), reduced.C.tocsr(), parts)

@@ -110,3 +110,30 @@ def test_bad_track_inputs() -> None:
         build_structure(BRIDGE, SlabTrack(), track_length=100.0, x_bridge=95.0)
     with pytest.raises(ValueError, match="needs a bridge"):
         build_structure(None, None)
+
+
+def test_surface_map_is_the_rows_of_the_reduction_per_element() -> None:
+    """The per-element map of the step operator (built once per reduced structure from the
+    CSR arrays) against a second construction: for each surface element, the rows of the
+    reduction ``T`` at its four DOFs restricted to the reduced DOFs they touch, from the
+    dense rows of ``T`` (a DOF off the model, -1, has a zero row)."""
+    from solver.interaction._operator import _surface_map
+
+    reduced = reduce_structure(build_structure(BRIDGE, SlabTrack(), track_length=100.0))
+    el_gen, el_map, el_res = _surface_map(reduced)
+    T = reduced.T.tocsr()
+    d = reduced.structure.surface.dofs
+    assert el_gen.shape[0] == d.shape[0] and el_map.shape == (d.shape[0], 4, el_gen.shape[1])
+    for e in range(0, d.shape[0], 7):
+        dense = np.zeros((4, T.shape[1]))
+        for r in range(4):
+            if d[e, r] >= 0:
+                dense[r] = T[d[e, r]].toarray()[0]
+        touched = np.flatnonzero(np.any(dense != 0.0, axis=0))
+        k = len(touched)
+        np.testing.assert_array_equal(el_gen[e, :k], touched)
+        assert np.all(el_gen[e, k:] == -1)
+        np.testing.assert_array_equal(el_map[e, :, :k], dense[:, touched])
+        assert np.all(el_map[e, :, k:] == 0.0)
+        res = [reduced.residual_index[x] if x >= 0 else -1 for x in d[e]]
+        np.testing.assert_array_equal(el_res[e], res)
