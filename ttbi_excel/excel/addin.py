@@ -118,7 +118,8 @@ class XlwingsPort:
 
     Uses only: ``book.name``, ``book.sheets`` (iteration, ``[name]``, ``.name``),
     ``book.names`` (``.name``, ``.refers_to``), ``sheet.range(ref).options(ndim=2).value``
-    (read), ``sheet.range(anchor).value = rows`` (write), ``range.clear_contents()``,
+    (read), ``sheet.range(anchor).value = rows`` (write), ``range.number_format = text`` (the
+    written blocks' number formats), ``range.clear_contents()``,
     ``sheet.api.PageSetup`` (the printed header, Windows), ``sheet.activate()`` and
     ``book.app`` (``status_bar``, ``screen_updating``, ``alert``).
 
