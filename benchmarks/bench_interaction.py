@@ -29,10 +29,12 @@ import argparse
 import os
 import platform
 import time
+from unittest import mock
 
 import numpy as np
 import scipy.linalg as sla
 
+from solver.interaction import passage
 from solver.interaction.irregularity import (
     GERMAN_LOW,
     LOWER_QUALITY,
@@ -86,16 +88,33 @@ def main() -> None:
     simulate(reduced, vehicle, SPEED, profile, settings, x_front_end=1.0)
     t_setup = time.perf_counter() - t0
     times = []
+    fixed = []  # the part of each call outside the compiled time loop
+    kernel = passage.run_kernel
+    spent: list[float] = []
+
+    def timed_kernel(*a: object) -> None:
+        t = time.perf_counter()
+        kernel(*a)
+        spent.append(time.perf_counter() - t)
+
     for _ in range(3):
-        t0 = time.perf_counter()
-        res = simulate(reduced, vehicle, SPEED, profile, settings)
-        times.append(time.perf_counter() - t0)
+        spent.clear()
+        with mock.patch.object(passage, "run_kernel", timed_kernel):
+            t0 = time.perf_counter()
+            res = simulate(reduced, vehicle, SPEED, profile, settings)
+            times.append(time.perf_counter() - t0)
+        fixed.append(times[-1] - sum(spent))
     t_prod = min(times)
     print(
         f"model: {structure.n_dof} physical DOFs -> {reduced.n_dof} reduced "
         f"({len(reduced.frequencies)} bridge-zone modes ≤ 400 Hz); built in {t_model:.2f} s"
     )
     print(f"operator of the time step + compile/cache load: {t_setup:.2f} s (once per speed)")
+    print(
+        "fixed cost of a simulate call (outside the time loop, operator cached): "
+        + ", ".join(f"{x * 1e3:.1f}" for x in fixed)
+        + " ms"
+    )
     print(
         f"product passage: {t_prod:.2f} s (best of 3: "
         f"{', '.join(f'{t:.2f}' for t in times)}), {res.t.size} steps of "

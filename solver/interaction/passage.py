@@ -460,7 +460,12 @@ def _taper(x: FloatArray, x_min: float, x_max: float, length: float) -> FloatArr
     if length <= 0:
         return ((x >= x_min) & (x <= x_max)).astype(float)
     u = np.clip(np.minimum(x - x_min, x_max - x) / length, 0.0, 1.0)
-    return 0.5 - 0.5 * np.cos(np.pi * u)
+    # the cosine only inside the ramps (a few per cent of the wheel positions of a passage);
+    # at u = 0 and u = 1 the ramp is exactly 0 and 1
+    out = (u >= 1.0).astype(float)
+    ramp = (u > 0.0) & (u < 1.0)
+    out[ramp] = 0.5 - 0.5 * np.cos(np.pi * u[ramp])
+    return out
 
 
 def _static_vehicle(vehicle: VehicleModel, k: FloatArray, r0: FloatArray) -> FloatArray:

@@ -406,3 +406,20 @@ def test_bad_csv_messages_name_file_line_and_value(tmp_path: Path, text: str, me
     path.write_text(text, encoding="utf-8")
     with pytest.raises(ValueError, match=message):
         read_profile_csv(path)
+
+
+def test_profile_fades_in_and_out_over_the_taper_at_the_track_ends() -> None:
+    """The irregularity under a wheel is faded in and out by a cosine ramp over the taper
+    length at each end of the modelled track, 0 off it: against the closed form
+    ½ − ½ cos(π u), u = clip(min(x − x_min, x_max − x) / taper, 0, 1), evaluated at every
+    position (the passage evaluates the cosine only inside the ramps), bit for bit."""
+    from solver.interaction.passage import _taper
+
+    x = np.concatenate([np.linspace(-5.0, 405.0, 41001), [0.0, 20.0, 380.0, 400.0]])
+    for taper in (20.0, 7.3):
+        u = np.clip(np.minimum(x, 400.0 - x) / taper, 0.0, 1.0)
+        np.testing.assert_array_equal(_taper(x, 0.0, 400.0, taper), 0.5 - 0.5 * np.cos(np.pi * u))
+    ramp = _taper(x, 0.0, 400.0, 20.0)
+    assert ramp[(x <= 0.0) | (x >= 400.0)].max() == 0.0
+    assert ramp[(x >= 20.0) & (x <= 380.0)].min() == 1.0
+    np.testing.assert_array_equal(_taper(x, 0.0, 400.0, 0.0), ((x >= 0) & (x <= 400)) * 1.0)
