@@ -87,7 +87,7 @@ def test_sized_heights_do_not_decrease_with_span(kind: str) -> None:
     The 40 m slab of this sweep is also the case of :func:`_assert_40_m_slab_in_the_band`
     (one sizing serves both).
 
-    The stiff-side search starts at span / 6 (at most the default 6 m), 1.4–2.9 times the
+    The stiff-side search starts at span / 6 (at most the default 6 m), 1.2–2.9 times the
     sized heights: the sections of the 10 m spans come out below 1.2 m, and their
     evaluations from 6 m down (f1 ≈ 130 Hz, f3 ≈ 1.2 kHz at 6 m for the composite: the finest
     time steps of the test) took half of it."""
