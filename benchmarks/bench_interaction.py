@@ -9,7 +9,8 @@ Measured in one run, side by side:
 
 1. the product: ``simulate`` on the reduced model (bridge zone by Craig–Bampton up to
    400 Hz + residual flexibility, physical approach tracks), the model built once and
-   the per-speed operator once (reported separately), the passage timed;
+   the per-speed operator once (reported separately), the passage timed, and the fixed
+   cost of each call (its time outside the compiled time loop);
 2. the project's full-FE reference (``reference_simulate``: one sparse solve of the whole
    physical model per step), on the same case, and the deviations of the product from
    it (peak wheel–rail force, deck displacement and acceleration, car-body acceleration);
