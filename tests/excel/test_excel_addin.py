@@ -143,9 +143,9 @@ def test_both_ports_give_the_written_values_their_number_formats(runs: dict[str,
     (p1, _), (p2, _) = runs["openpyxl"], runs["xlwings-fake"]
     formats = sc.block_formats()
     for b in (sc.CHECKS, sc.SPAN_CURVES, sc.ENVELOPE, sc.MODES, sc.REPORT_CHECKS):
+        n = len(_block(p1, b))
+        assert n > 0, b.name
         for ws in (p1.wb[b.sheet], p2.book.sheets[b.sheet].ws):
-            n = len(_block(p1, b))
-            assert n > 0, b.name
             for j, fmt in enumerate(formats[b.name]):
                 for i in (0, n - 1):
                     c = ws.cell(b.row + i, b.col + j)
