@@ -3,18 +3,22 @@
 One call handles every (train, speed) passage of a speed band: it advances the exact
 recurrence of each mode (load cubic in time between samples, see
 :func:`solver.moving_force.solver.hold_matrices`) and reduces the deck displacement and
-acceleration at the output points to their maxima on the fly, so no output history is
-stored. After the last axle has left, it continues the free vibration only until the
-decaying amplitude bound of every mode can no longer raise any maximum.
+acceleration (and the internal forces where asked) at the output points to their maxima, so
+no output history is stored. After the last axle has left, it continues the free vibration
+only until the decaying amplitude bound of every mode can no longer raise any maximum.
 
-Each step evaluates every output and keeps, per output, its largest value and the first
-step it was met, without branches (so the loop over the points runs in vector registers);
-the modal sums take the modes four at a time. The modal coordinates of every step are kept
-(16 bytes per mode and step: about 0.25 MB for the longest passage of the benchmark case of
-docs/performance.md), and the two samples beside each
-maximum, which the parabolic peak refinement needs, are evaluated again from them at the
-end, with the same additions in the same order, so the values are those of the step itself
-to the last bit.
+The modal coordinates of every step are kept, mode-major (16 bytes per mode and step: about
+0.25 MB for the longest passage of the benchmark case of docs/performance.md). While the
+train is on the bridge, the passage first runs the recurrence alone, then evaluates each
+output over blocks of :data:`BLOCK` steps with the time innermost, each block's largest
+value an integer maximum of the IEEE bit patterns (:func:`_bits`) that the loops run in
+vector registers, and finally finds the first step of each maximum by evaluating its block
+again. In the free vibration the outputs are evaluated step by step, since the end of the
+passage is decided per step. Every value is formed with the additions of a step in their
+order (modes in order from 0.0, the residual last for the deck, first for the forces), so
+the maxima, the steps they were met and the two samples beside each maximum (for the
+parabolic peak refinement, evaluated again at the end) are those of a plain step-by-step
+evaluation to the last bit.
 
 The numpy path ``MovingForceSolver.history`` evaluates the same recurrence with
 :func:`scipy.signal.lfilter`; the tests check one against the other.
@@ -23,22 +27,72 @@ The numpy path ``MovingForceSolver.history`` evaluates the same recurrence with
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import cast
 
 import numba
 import numpy as np
+from llvmlite import ir
+from numba import types
+from numba.extending import intrinsic
 from numpy.typing import NDArray
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 
+#: Steps of a block of the forced part of a passage (the modal coordinates of a block, 1 kB
+#: per mode, stay in the first-level cache while every output runs over them).
+BLOCK = 128
+
+
+@intrinsic
+def _bits_intrinsic(typingctx, x):  # type: ignore[no-untyped-def]
+    """The IEEE bit pattern of a float64 as an int64. For values >= +0.0 the integers are in
+    the order of the values, and every negative value (−0.0 too) maps to a negative integer:
+    an integer maximum starting from 0 is the float maximum of the values >= 0, exactly, and
+    the loops run it in vector registers (a float maximum with its NaN rules they do not)."""
+    sig = types.int64(types.float64)
+
+    def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
+        return builder.bitcast(args[0], ir.IntType(64))
+
+    return sig, codegen
+
+
+@intrinsic
+def _from_bits_intrinsic(typingctx, x):  # type: ignore[no-untyped-def]
+    """The float64 of an IEEE bit pattern (the inverse of :func:`_bits`)."""
+    sig = types.float64(types.int64)
+
+    def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
+        return builder.bitcast(args[0], ir.DoubleType())
+
+    return sig, codegen
+
+
+# as compiled code calls them
+_bits = cast(Callable[[float], int], _bits_intrinsic)
+_from_bits = cast(Callable[[int], float], _from_bits_intrinsic)
+
+
 @numba.njit(cache=True, inline="always")
-def _running_max(v: float, t: int, best: FloatArray, best_t: IntArray, o: int) -> None:
-    """``best[o]`` the largest value so far, ``best_t[o]`` the first step it was met."""
-    b = best[o]
-    new = v > b
-    best[o] = v if new else b
-    best_t[o] = t if new else best_t[o]
+def _raise(blk: FloatArray, p: int, v: float) -> None:
+    """``blk[p] = max(blk[p], v)`` as a select."""
+    b = blk[p]
+    blk[p] = v if v > b else b
+
+
+@numba.njit(cache=True, inline="always")
+def _close_block(blk: FloatArray, best: FloatArray, best_t: IntArray, tag: int) -> None:
+    """Each output's value of a step of the free vibration (``blk``) into its maximum so far
+    (``best_t`` the step ``tag`` where it was first met); ``blk`` reset to 0."""
+    for o in range(blk.shape[0]):
+        v = blk[o]
+        new = v > best[o]
+        best[o] = v if new else best[o]
+        best_t[o] = tag if new else best_t[o]
+        blk[o] = 0.0
 
 
 @numba.njit(cache=True, inline="always")
@@ -138,23 +192,20 @@ def _deck_step(
     q: FloatArray,
     qdd: FloatArray,
     r: FloatArray,
-    t: int,
     uu: FloatArray,
     aa: FloatArray,
     bu: FloatArray,
-    tu: IntArray,
     ba: FloatArray,
-    ta: IntArray,
 ) -> None:
     """|Deck displacement| (modal sum plus the static residual ``r``) and |acceleration| of
-    step ``t`` into their running maxima.
+    one step of the free vibration into ``bu`` and ``ba`` (raised to the step's values, then
+    taken into the maxima by :func:`_close_block`).
 
     ``xT4`` holds the mode shapes at the points, one row per mode, padded with zero rows to a
     multiple of four (``q``/``qdd`` padded with zeros alike: a padded mode adds +0.0). The
     modes are added one after the other from 0.0, as a plain loop over the modes would, so
     the sums are the same to the last bit; with up to four modes there is one pass over the
-    points, which also tracks the maxima (three modes, the usual count of one span, without
-    the padded term).
+    points (three modes, the usual count of one span, without the padded term).
     """
     n_p = uu.shape[0]
     n4 = xT4.shape[0]
@@ -163,10 +214,8 @@ def _deck_step(
         d0, d1, d2 = qdd[0], qdd[1], qdd[2]
         x0, x1, x2 = xT4[0], xT4[1], xT4[2]
         for p in range(n_p):
-            u = abs((((0.0 + x0[p] * c0) + x1[p] * c1) + x2[p] * c2) + r[p])
-            a = abs(((0.0 + x0[p] * d0) + x1[p] * d1) + x2[p] * d2)
-            _running_max(u, t, bu, tu, p)
-            _running_max(a, t, ba, ta, p)
+            _raise(bu, p, abs((((0.0 + x0[p] * c0) + x1[p] * c1) + x2[p] * c2) + r[p]))
+            _raise(ba, p, abs(((0.0 + x0[p] * d0) + x1[p] * d1) + x2[p] * d2))
         return
     for j0 in range(0, n4, 4):
         c0, c1, c2, c3 = q[j0], q[j0 + 1], q[j0 + 2], q[j0 + 3]
@@ -174,10 +223,9 @@ def _deck_step(
         x0, x1, x2, x3 = xT4[j0], xT4[j0 + 1], xT4[j0 + 2], xT4[j0 + 3]
         if n4 == 4:
             for p in range(n_p):
-                u = abs(((((0.0 + x0[p] * c0) + x1[p] * c1) + x2[p] * c2) + x3[p] * c3) + r[p])
-                a = abs((((0.0 + x0[p] * d0) + x1[p] * d1) + x2[p] * d2) + x3[p] * d3)
-                _running_max(u, t, bu, tu, p)
-                _running_max(a, t, ba, ta, p)
+                u = ((((0.0 + x0[p] * c0) + x1[p] * c1) + x2[p] * c2) + x3[p] * c3) + r[p]
+                _raise(bu, p, abs(u))
+                _raise(ba, p, abs((((0.0 + x0[p] * d0) + x1[p] * d1) + x2[p] * d2) + x3[p] * d3))
             return
         if j0 == 0:
             uu[:] = 0.0
@@ -186,8 +234,8 @@ def _deck_step(
             uu[p] = (((uu[p] + x0[p] * c0) + x1[p] * c1) + x2[p] * c2) + x3[p] * c3
             aa[p] = (((aa[p] + x0[p] * d0) + x1[p] * d1) + x2[p] * d2) + x3[p] * d3
     for p in range(n_p):
-        _running_max(abs(uu[p] + r[p]), t, bu, tu, p)
-        _running_max(abs(aa[p]), t, ba, ta, p)
+        _raise(bu, p, abs(uu[p] + r[p]))
+        _raise(ba, p, abs(aa[p]))
 
 
 @numba.njit(cache=True, inline="always")
@@ -196,17 +244,15 @@ def _force_step(
     n_modes: int,
     q: FloatArray,
     r: FloatArray,
-    t: int,
     n_signed: int,
     hogging: bool,
     ff: FloatArray,
     fb: FloatArray,
-    ft: IntArray,
 ) -> None:
-    """The internal forces of step ``t`` (the static correction ``r`` plus the modal sum, the
-    modes added in order, four at a time as in :func:`_deck_step`) into their running
-    extremes: sagging and, with ``hogging``, hogging moments (negated, after the ``n_f``
-    maxima), shears by their largest absolute value."""
+    """The internal forces of one step (the static correction ``r`` plus the modal sum, the
+    modes added in order, four at a time as in :func:`_deck_step`) into ``fb`` as there:
+    sagging and, with ``hogging``, hogging moments (negated, after the ``n_f`` maxima),
+    shears by their largest absolute value."""
     n_f = ff.shape[0]
     if n_modes == 3:
         c0, c1, c2 = q[0], q[1], q[2]
@@ -214,27 +260,216 @@ def _force_step(
         for p in range(n_f):
             ff[p] = ((r[p] + y0[p] * c0) + y1[p] * c1) + y2[p] * c2
     else:
-        ff[:] = r[:n_f]
         for j0 in range(0, fT4.shape[0], 4):
             c0, c1, c2, c3 = q[j0], q[j0 + 1], q[j0 + 2], q[j0 + 3]
             y0, y1, y2, y3 = fT4[j0], fT4[j0 + 1], fT4[j0 + 2], fT4[j0 + 3]
+            acc = r if j0 == 0 else ff
             for p in range(n_f):
-                ff[p] = (((ff[p] + y0[p] * c0) + y1[p] * c1) + y2[p] * c2) + y3[p] * c3
+                ff[p] = (((acc[p] + y0[p] * c0) + y1[p] * c1) + y2[p] * c2) + y3[p] * c3
     for p in range(n_signed):
-        _running_max(ff[p], t, fb, ft, p)
+        _raise(fb, p, ff[p])
     for p in range(n_signed, n_f):
         # a shear jumps as an axle passes: its maximum is kept unrefined
-        _running_max(abs(ff[p]), t, fb, ft, p)
+        _raise(fb, p, abs(ff[p]))
     if hogging:
         for p in range(n_signed):
-            _running_max(-ff[p], t, fb, ft, n_f + p)
+            _raise(fb, n_f + p, -ff[p])
+
+
+@numba.njit(cache=True, inline="always")
+def _series(
+    H: FloatArray, c: FloatArray, a: int, m: int, r: FloatArray, deck: bool, acc: FloatArray
+) -> None:
+    """``acc[:m]`` the output with coefficients ``c`` at the steps ``a .. a + m - 1`` from the
+    mode-major history ``H``, the additions of the step in their order: for the deck
+    ``(0 + Σ_j c_j H[j, s]) + r[s]``, for a force ``r[s] + Σ_j c_j H[j, s]``; ``r`` of length 0
+    adds nothing. (Where the step adds a padded mode's +0.0, only a −0.0 becomes +0.0.)"""
+    n = H.shape[0]
+    has_r = r.shape[0] > 0
+    if n == 3 or n == 4:
+        h0, h1, h2, h3 = H[0], H[1], H[2], H[n - 1]
+        c0, c1, c2, c3 = c[0], c[1], c[2], c[n - 1]
+        for t in range(m):
+            s = a + t
+            rr = r[s] if has_r else 0.0
+            v = ((0.0 if deck else rr) + c0 * h0[s]) + c1 * h1[s]
+            v = v + c2 * h2[s]
+            if n == 4:
+                v = v + c3 * h3[s]
+            acc[t] = v + rr if deck and has_r else v
+        return
+    for t in range(m):
+        acc[t] = 0.0 if deck or not has_r else r[a + t]
+    for j in range(n):
+        cj = c[j]
+        hj = H[j]
+        for t in range(m):
+            acc[t] = acc[t] + cj * hj[a + t]
+    if deck and has_r:
+        for t in range(m):
+            acc[t] = acc[t] + r[a + t]
+
+
+@numba.njit(cache=True, inline="always")
+def _max_abs(acc: FloatArray, m: int) -> float:
+    """The largest |acc[t]|, t < m (0 for none): an integer maximum of the bit patterns."""
+    top = 0
+    for t in range(m):
+        v = _bits(abs(acc[t]))
+        top = v if v > top else top
+    return _from_bits(top)
+
+
+@numba.njit(cache=True, inline="always")
+def _max_signed(acc: FloatArray, m: int) -> tuple[float, float]:
+    """The largest value of ``acc[:m]`` and of its negation, each at least 0."""
+    top = 0
+    low = 0
+    for t in range(m):
+        v = _bits(acc[t])
+        w = _bits(-acc[t])
+        top = v if v > top else top
+        low = w if w > low else low
+    return _from_bits(top), _from_bits(low)
+
+
+@numba.njit(cache=True, inline="always")
+def _block_max(
+    H: FloatArray,
+    c: FloatArray,
+    a: int,
+    m: int,
+    r: FloatArray,
+    deck: bool,
+    signed: bool,
+    acc: FloatArray,
+) -> tuple[float, float]:
+    """The largest value of an output over the steps ``a .. a + m - 1`` (the values of
+    :func:`_series`): its largest absolute value, or with ``signed`` its largest value and
+    the largest of its negation, each at least 0. For three and four modes in one pass
+    without storing the values; ``acc`` is work space for other counts."""
+    n = H.shape[0]
+    if n != 3 and n != 4:
+        _series(H, c, a, m, r, deck, acc)
+        return _max_signed(acc, m) if signed else (_max_abs(acc, m), 0.0)
+    has_r = r.shape[0] > 0
+    h0, h1, h2, h3 = H[0], H[1], H[2], H[n - 1]
+    c0, c1, c2, c3 = c[0], c[1], c[2], c[n - 1]
+    top = 0
+    low = 0
+    for t in range(m):
+        s = a + t
+        rr = r[s] if has_r else 0.0
+        v = ((0.0 if deck else rr) + c0 * h0[s]) + c1 * h1[s]
+        v = v + c2 * h2[s]
+        if n == 4:
+            v = v + c3 * h3[s]
+        if deck and has_r:
+            v = v + rr
+        if signed:
+            w = _bits(-v)
+            low = w if w > low else low
+        else:
+            v = abs(v)
+        u = _bits(v)
+        top = u if u > top else top
+    return _from_bits(top), _from_bits(low)
+
+
+@numba.njit(cache=True, inline="always")
+def _keep(best: FloatArray, best_t: IntArray, o: int, v: float, tag: int) -> None:
+    """A block's largest value ``v`` of output ``o`` into its maximum so far (``best_t`` the
+    ``tag`` of the first block that held it)."""
+    if v > best[o]:
+        best[o] = v
+        best_t[o] = tag
+
+
+@numba.njit(cache=True, inline="always")
+def _forced_maxima(
+    qh: FloatArray,
+    qddh: FloatArray,
+    t1: int,
+    phi_x: FloatArray,
+    R: FloatArray,
+    phi_f: FloatArray,
+    Rf: FloatArray,
+    n_signed: int,
+    hogging: bool,
+    bu: FloatArray,
+    tu: IntArray,
+    ba: FloatArray,
+    ta: IntArray,
+    fb: FloatArray,
+    ft: IntArray,
+    acc: FloatArray,
+    no_r: FloatArray,
+) -> None:
+    """The maxima of every output over the steps ``0 .. t1 - 1`` from the mode-major modal
+    history (``qh``, ``qddh``) and the residual tables ``R`` (points × steps, no rows without
+    the residual) and ``Rf`` (forces × steps): block by block of :data:`BLOCK` steps, each
+    output's block at once with the time innermost; then each maximum's first step, from its
+    block evaluated again. The values are those of a step-by-step evaluation to the bit."""
+    n_p = phi_x.shape[0]
+    n_f = phi_f.shape[0]
+    has_r = R.shape[0] > 0
+    for b in range((t1 + BLOCK - 1) // BLOCK):
+        a = b * BLOCK
+        m = min(BLOCK, t1 - a)
+        for p in range(n_p):
+            top = _block_max(qh, phi_x[p], a, m, R[p] if has_r else no_r, True, False, acc)[0]
+            _keep(bu, tu, p, top, b)
+            top = _block_max(qddh, phi_x[p], a, m, no_r, True, False, acc)[0]
+            _keep(ba, ta, p, top, b)
+        for p in range(n_f):
+            top, low = _block_max(qh, phi_f[p], a, m, Rf[p], False, p < n_signed, acc)
+            _keep(fb, ft, p, top, b)
+            if hogging and p < n_signed:
+                _keep(fb, ft, n_f + p, low, b)
+    for p in range(n_p):
+        _first_step(bu, tu, p, phi_x[p], qh, R[p] if has_r else no_r, 1.0, True, t1, acc)
+        _first_step(ba, ta, p, phi_x[p], qddh, no_r, 1.0, True, t1, acc)
+    for o in range(n_f + (n_signed if hogging else 0)):
+        pf = o if o < n_f else o - n_f
+        sign = 1.0 if o < n_signed else (0.0 if o < n_f else -1.0)
+        _first_step(fb, ft, o, phi_f[pf], qh, Rf[pf], sign, False, t1, acc)
+
+
+@numba.njit(cache=True, inline="always")
+def _first_step(
+    best: FloatArray,
+    best_t: IntArray,
+    o: int,
+    c: FloatArray,
+    H: FloatArray,
+    r: FloatArray,
+    sign: float,
+    deck: bool,
+    t1: int,
+    acc: FloatArray,
+) -> None:
+    """Replace the block ``best_t[o]`` (negative: none) by the first of its steps at which
+    output ``o`` met its maximum ``best[o]``: the block's values evaluated again
+    (:func:`_series`), absolute for the deck and a shear (``sign`` 0), else times ``sign``."""
+    b = best_t[o]
+    if b < 0:
+        return
+    a = b * BLOCK
+    m = min(BLOCK, t1 - a)
+    _series(H, c, a, m, r, deck, acc)
+    for t in range(m):
+        v = abs(acc[t]) if deck or sign == 0.0 else sign * acc[t]
+        if v == best[o]:
+            best_t[o] = a + t
+            return
 
 
 @numba.njit(cache=True, inline="always")
 def _sum_at(a: float, c: FloatArray, H: FloatArray, s: int) -> float:
-    """``a + Σ_j c[j] H[s, j]``, the modes added in order (the sums of the step loop)."""
-    for j in range(H.shape[1]):
-        a += c[j] * H[s, j]
+    """``a + Σ_j c[j] H[j, s]`` (``H`` mode-major), the modes added in order (the sums of
+    the step loop)."""
+    for j in range(H.shape[0]):
+        a += c[j] * H[j, s]
     return a
 
 
@@ -288,6 +523,56 @@ def _advance(
         )
 
 
+@numba.njit(cache=True, inline="always")
+def _step_coefficients(
+    Phi: FloatArray, W: FloatArray, sigma: FloatArray, omega: FloatArray
+) -> FloatArray:
+    """The coefficients of one step of each mode at each speed in one contiguous row, shape
+    (n_speeds, n_modes, 14): the new q from ``q, q̇, F_n, S_n, F_{n+1}, S_{n+1}`` (0–5), the
+    new q̇ from the same (6–11), then ``2σ`` and ``ω²`` of the acceleration (12, 13), each
+    computed as :func:`_advance` and the step loop compute them."""
+    n_sp, n_modes = Phi.shape[0], Phi.shape[1]
+    c = np.empty((n_sp, n_modes, 14))
+    for k in range(n_sp):
+        for j in range(n_modes):
+            for r in range(2):
+                c[k, j, 6 * r] = Phi[k, j, r, 0]
+                c[k, j, 6 * r + 1] = Phi[k, j, r, 1]
+                for w in range(4):
+                    c[k, j, 6 * r + 2 + w] = W[k, j, w, r]
+            c[k, j, 12] = 2.0 * sigma[j]
+            c[k, j, 13] = omega[j] * omega[j]
+    return c
+
+
+@numba.njit(cache=True, inline="always")
+def _forced_history(
+    q: FloatArray,
+    qd: FloatArray,
+    F: FloatArray,
+    S: FloatArray,
+    coef: FloatArray,
+    n: int,
+    qh: FloatArray,
+    qddh: FloatArray,
+) -> None:
+    """Steps ``0 .. n - 1`` of every mode from the state ``q``, ``qd`` (unpadded, advanced in
+    place), each step's ``q`` and ``q̈`` into the mode-major history ``qh``, ``qddh``: the
+    operations of the step loop and :func:`_advance` in their order, for steps that have a
+    next row of loads (``n`` below the rows of ``F``, ``S``: (n_steps, n_modes) of one train)."""
+    for t in range(n):
+        f_t, s_t, f_n, s_n = F[t], S[t], F[t + 1], S[t + 1]
+        for j in range(q.shape[0]):
+            c = coef[j]
+            f0, s0, f1, s1 = f_t[j], s_t[j], f_n[j], s_n[j]
+            q0 = q[j]
+            v0 = qd[j]
+            qh[j, t] = q0
+            qddh[j, t] = f0 - c[12] * v0 - c[13] * q0
+            q[j] = c[0] * q0 + c[1] * v0 + c[2] * f0 + c[3] * s0 + c[4] * f1 + c[5] * s1
+            qd[j] = c[6] * q0 + c[7] * v0 + c[8] * f0 + c[9] * s0 + c[10] * f1 + c[11] * s1
+
+
 @numba.njit(cache=True, parallel=True)
 def envelope_band(
     F: FloatArray,
@@ -321,7 +606,7 @@ def envelope_band(
         Modal loads at the front-axle positions ``n dx`` [N kg^-1/2] (step-major).
     S : ndarray, shape (n_trains, n_steps, n_modes)
         ``dx`` times the rate of change of the modal loads per metre of travel [N kg^-1/2].
-    R : ndarray, shape (n_trains, n_steps, n_points)
+    R : ndarray, shape (n_trains, n_points, n_steps)
         Static residual displacement of the truncated modes [m] (ignored unless
         ``use_residual``).
     n_on : int
@@ -341,7 +626,7 @@ def envelope_band(
     phi_f : ndarray, shape (n_forces, n_modes)
         Internal force of each mode at the force outputs (none when ``n_forces`` is 0):
         ``n_signed`` bending moments [N m] first, then shears [N].
-    Rf : ndarray, shape (n_trains, n_steps, n_forces)
+    Rf : ndarray, shape (n_trains, n_forces, n_steps)
         Static correction of the forces for the truncated modes (always applied).
     hogging : bool
         Also the most negative moments (hogging); otherwise ``out_fmin`` is left as given.
@@ -349,11 +634,10 @@ def envelope_band(
         Filled with the largest value of each moment (its largest sagging value, >= 0) and
         the largest |shear|, and with the most negative moment (hogging, <= 0).
     """
-    n_tr, n_steps, n_modes = F.shape
+    n_tr, n_modes = F.shape[0], F.shape[2]
     n_sp = n_cap.shape[0]
     n_p = phi_x.shape[0]
     n_f = phi_f.shape[0]
-    n_hog = n_signed if hogging else 0
     sigma = zeta * omega
     omega_d = omega * np.sqrt(1.0 - zeta * zeta)
     # mode shapes at the outputs, one row per mode, padded with zero rows to a multiple of 4
@@ -362,85 +646,202 @@ def envelope_band(
     xT4[:n_modes] = phi_x.T
     fT4 = np.zeros((n4, n_f))
     fT4[:n_modes] = phi_f.T
-    zero_row = np.zeros(max(n_p, n_f))
-    n_r = R.shape[1] if use_residual else 0
-    n_rf = Rf.shape[1]
+    n_r = R.shape[2] if use_residual else 0
+    n_rf = Rf.shape[2]
+    coef = _step_coefficients(Phi, W, sigma, omega)
     for job in numba.prange(n_tr * n_sp):
-        i = job // n_sp
-        k = job % n_sp
-        qh = np.empty((n_cap[k] + 1, n_modes))  # modal coordinates of every step
-        qddh = np.empty((n_cap[k] + 1, n_modes))  # and their accelerations
-        q = np.zeros(n4)
-        qd = np.zeros(n4)
-        qdd = np.zeros(n4)
-        amp = np.zeros(n_modes)
-        bu = np.zeros(n_p)
-        tu = np.full(n_p, -2, dtype=np.int64)
-        ba = np.zeros(n_p)
-        ta = np.full(n_p, -2, dtype=np.int64)
-        # force extremes: 0..n_f-1 the maxima, n_f.. the negated minima of the moments
-        fb = np.zeros(n_f + n_signed)
-        ft = np.full(n_f + n_signed, -2, dtype=np.int64)
-        uu = np.empty(n_p)
-        aa = np.empty(n_p)
-        ff = np.empty(n_f)
-        qm = q[:n_modes]
-        qdm = qd[:n_modes]
-        t = 0
-        while True:
-            for j in range(n_modes):
-                f = F[i, t, j] if t < n_steps else 0.0
-                qdd[j] = f - 2.0 * sigma[j] * qd[j] - omega[j] * omega[j] * q[j]
-                qh[t, j] = q[j]
-                qddh[t, j] = qdd[j]
-            r = R[i, t] if t < n_r else zero_row
-            _deck_step(xT4, n_modes, q, qdd, r, t, uu, aa, bu, tu, ba, ta)
-            if n_f > 0:
-                rf = Rf[i, t] if t < n_rf else zero_row
-                _force_step(fT4, n_modes, q, rf, t, n_signed, hogging, ff, fb, ft)
-            if t >= n_cap[k]:
-                break
-            if (
-                t >= n_on
-                and _free_vibration_done(
-                    qm, qdm, sigma, omega, omega_d, amp, phi_x, bu, ba, tu, ta, t
-                )
-                and _forces_done(amp, phi_f, n_signed, hogging, fb, ft, t)
-            ):
-                break  # free vibration: no mode's decaying amplitude can raise a maximum
-            _advance(qm, qdm, F, S, Phi, W, i, k, t)
-            t += 1
-        # the samples beside each maximum, from the modal history, for the parabola
-        for p in range(n_p):
-            c = phi_x[p]
-            s = tu[p]
+        _passage(
+            job // n_sp,
+            job % n_sp,
+            F,
+            S,
+            R,
+            Rf,
+            n_on,
+            n_cap,
+            Phi,
+            W,
+            coef,
+            sigma,
+            omega,
+            omega_d,
+            phi_x,
+            xT4,
+            phi_f,
+            fT4,
+            n_r,
+            n_rf,
+            n_signed,
+            hogging,
+            refine,
+            bound,
+            out_u,
+            out_a,
+            out_fmax,
+            out_fmin,
+        )
+
+
+@numba.njit(cache=True)
+def _passage(
+    i: int,
+    k: int,
+    F: FloatArray,
+    S: FloatArray,
+    R: FloatArray,
+    Rf: FloatArray,
+    n_on: int,
+    n_cap: IntArray,
+    Phi: FloatArray,
+    W: FloatArray,
+    coef: FloatArray,
+    sigma: FloatArray,
+    omega: FloatArray,
+    omega_d: FloatArray,
+    phi_x: FloatArray,
+    xT4: FloatArray,
+    phi_f: FloatArray,
+    fT4: FloatArray,
+    n_r: int,
+    n_rf: int,
+    n_signed: int,
+    hogging: bool,
+    refine: bool,
+    bound: float,
+    out_u: FloatArray,
+    out_a: FloatArray,
+    out_fmax: FloatArray,
+    out_fmin: FloatArray,
+) -> None:
+    """The passage of train ``i`` at speed ``k`` of :func:`envelope_band` (its arguments, and
+    the per-band arrays it prepares: ``coef`` of :func:`_step_coefficients`, the decay
+    ``sigma``, the damped ``omega_d``, the padded mode shapes ``xT4``, ``fT4``), its maxima
+    into ``out_*[i, k]``. A function of its own, so that the parallel loop that calls it stays
+    small to compile."""
+    n_steps, n_modes = F.shape[1], F.shape[2]
+    n4 = xT4.shape[0]
+    n_p = phi_x.shape[0]
+    n_f = phi_f.shape[0]
+    n_hog = n_signed if hogging else 0
+    no_r = np.zeros(0)
+    no_rows = np.zeros((0, 1))
+    qh = np.empty((n_modes, n_cap[k] + 1))  # modal coordinates of every step
+    qddh = np.empty((n_modes, n_cap[k] + 1))  # and their accelerations
+    q = np.zeros(n4)
+    qd = np.zeros(n4)
+    qdd = np.zeros(n4)
+    amp = np.zeros(n_modes)
+    bu = np.zeros(n_p)
+    tu = np.full(n_p, -2, dtype=np.int64)
+    ba = np.zeros(n_p)
+    ta = np.full(n_p, -2, dtype=np.int64)
+    # force extremes: 0..n_f-1 the maxima, n_f.. the negated minima of the moments
+    fb = np.zeros(n_f + n_signed)
+    ft = np.full(n_f + n_signed, -2, dtype=np.int64)
+    Ri = R[i] if n_r > 0 else no_rows  # points × steps, no rows without the residual
+    Rfi = Rf[min(i, Rf.shape[0] - 1)]  # forces × steps
+    qm = q[:n_modes]
+    qdm = qd[:n_modes]
+    # while the train is on the bridge: the modal history first, then every output's
+    # maximum over it, block by block
+    t1 = min(n_on, n_cap[k])
+    t_next = min(t1, n_steps - 1)  # the steps with a next row of loads
+    _forced_history(qm, qdm, F[i], S[i], coef[k], t_next, qh, qddh)
+    for t in range(t_next, t1):
+        for j in range(n_modes):
+            f = F[i, t, j] if t < n_steps else 0.0
+            qdd[j] = f - 2.0 * sigma[j] * qd[j] - omega[j] * omega[j] * q[j]
+            qh[j, t] = q[j]
+            qddh[j, t] = qdd[j]
+        _advance(qm, qdm, F, S, Phi, W, i, k, t)
+    acc = np.empty(BLOCK)
+    _forced_maxima(
+        qh,
+        qddh,
+        t1,
+        phi_x,
+        Ri,
+        phi_f,
+        Rfi,
+        n_signed,
+        hogging,
+        bu,
+        tu,
+        ba,
+        ta,
+        fb,
+        ft,
+        acc,
+        no_r,
+    )
+    # then step by step, since the end of the free vibration is decided per step: each
+    # step's values (``*_blk``) into the maxima
+    bu_blk = np.zeros(n_p)
+    ba_blk = np.zeros(n_p)
+    fb_blk = np.zeros(n_f + n_signed)
+    r_row = np.zeros(n_p)
+    rf_row = np.zeros(n_f)
+    uu = np.empty(n_p)
+    aa = np.empty(n_p)
+    ff = np.empty(n_f)
+    t = t1
+    while True:
+        for j in range(n_modes):
+            f = F[i, t, j] if t < n_steps else 0.0
+            qdd[j] = f - 2.0 * sigma[j] * qd[j] - omega[j] * omega[j] * q[j]
+            qh[j, t] = q[j]
+            qddh[j, t] = qdd[j]
+        for p in range(Ri.shape[0]):
+            r_row[p] = Ri[p, t] if t < n_r else 0.0
+        _deck_step(xT4, n_modes, q, qdd, r_row, uu, aa, bu_blk, ba_blk)
+        if n_f > 0:
+            for p in range(n_f):
+                rf_row[p] = Rfi[p, t] if t < n_rf else 0.0
+            _force_step(fT4, n_modes, q, rf_row, n_signed, hogging, ff, fb_blk)
+        _close_block(bu_blk, bu, tu, t)
+        _close_block(ba_blk, ba, ta, t)
+        _close_block(fb_blk, fb, ft, t)
+        if t >= n_cap[k]:
+            break
+        if (
+            t >= n_on
+            and _free_vibration_done(qm, qdm, sigma, omega, omega_d, amp, phi_x, bu, ba, tu, ta, t)
+            and _forces_done(amp, phi_f, n_signed, hogging, fb, ft, t)
+        ):
+            break  # free vibration: no mode's decaying amplitude can raise a maximum
+        _advance(qm, qdm, F, S, Phi, W, i, k, t)
+        t += 1
+    # the samples beside each maximum, from the modal history, for the parabola
+    for p in range(n_p):
+        c = phi_x[p]
+        s = tu[p]
+        prev = 0.0
+        nxt = -1.0
+        if s >= 1:
+            prev = abs(_sum_at(0.0, c, qh, s - 1) + (Ri[p, s - 1] if s - 1 < n_r else 0.0))
+        if s + 1 <= t:
+            nxt = abs(_sum_at(0.0, c, qh, s + 1) + (Ri[p, s + 1] if s + 1 < n_r else 0.0))
+        out_u[i, k, p] = _refined(bu[p], prev, nxt, s, bound) if refine else bu[p]
+        s = ta[p]
+        prev = abs(_sum_at(0.0, c, qddh, s - 1)) if s >= 1 else 0.0
+        nxt = abs(_sum_at(0.0, c, qddh, s + 1)) if s + 1 <= t else -1.0
+        out_a[i, k, p] = _refined(ba[p], prev, nxt, s, bound) if refine else ba[p]
+    for o in range(n_f + n_hog):
+        val = fb[o]
+        # a shear jumps as an axle passes: no parabola through its samples
+        if refine and (o < n_signed or o >= n_f):
+            pf = o if o < n_f else o - n_f
+            sign = 1.0 if o < n_f else -1.0
+            c = phi_f[pf]
+            s = ft[o]
             prev = 0.0
             nxt = -1.0
             if s >= 1:
-                prev = abs(_sum_at(0.0, c, qh, s - 1) + (R[i, s - 1, p] if s - 1 < n_r else 0.0))
+                prev = sign * _sum_at(Rfi[pf, s - 1] if s - 1 < n_rf else 0.0, c, qh, s - 1)
             if s + 1 <= t:
-                nxt = abs(_sum_at(0.0, c, qh, s + 1) + (R[i, s + 1, p] if s + 1 < n_r else 0.0))
-            out_u[i, k, p] = _refined(bu[p], prev, nxt, s, bound) if refine else bu[p]
-            s = ta[p]
-            prev = abs(_sum_at(0.0, c, qddh, s - 1)) if s >= 1 else 0.0
-            nxt = abs(_sum_at(0.0, c, qddh, s + 1)) if s + 1 <= t else -1.0
-            out_a[i, k, p] = _refined(ba[p], prev, nxt, s, bound) if refine else ba[p]
-        for o in range(n_f + n_hog):
-            val = fb[o]
-            # a shear jumps as an axle passes: no parabola through its samples
-            if refine and (o < n_signed or o >= n_f):
-                pf = o if o < n_f else o - n_f
-                sign = 1.0 if o < n_f else -1.0
-                c = phi_f[pf]
-                s = ft[o]
-                prev = 0.0
-                nxt = -1.0
-                if s >= 1:
-                    prev = sign * _sum_at(Rf[i, s - 1, pf] if s - 1 < n_rf else 0.0, c, qh, s - 1)
-                if s + 1 <= t:
-                    nxt = sign * _sum_at(Rf[i, s + 1, pf] if s + 1 < n_rf else 0.0, c, qh, s + 1)
-                val = _refined(val, prev, nxt, s, bound)
-            if o < n_f:
-                out_fmax[i, k, o] = val
-            else:
-                out_fmin[i, k, o - n_f] = -val
+                nxt = sign * _sum_at(Rfi[pf, s + 1] if s + 1 < n_rf else 0.0, c, qh, s + 1)
+            val = _refined(val, prev, nxt, s, bound)
+        if o < n_f:
+            out_fmax[i, k, o] = val
+        else:
+            out_fmin[i, k, o - n_f] = -val

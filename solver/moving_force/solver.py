@@ -360,14 +360,15 @@ def _speed_bands(speeds: FloatArray, h_max: float, ratio: float) -> list[_Band]:
 
 @dataclass(frozen=True, eq=False)
 class _Tables:
-    """Load tables of a speed band, step-major (one contiguous row per front position), the
-    layout the compiled sweep reads."""
+    """Load tables of a speed band in the layouts the compiled sweep reads: the modal loads
+    step-major (one contiguous row per front position, read step by step), the residuals
+    point-major (one contiguous row per output, read block by block along the time)."""
 
     F: FloatArray  # (n_trains, n_steps, n_modes) modal loads
     S: FloatArray  # (n_trains, n_steps, n_modes) dx × d(modal load)/d(position)
-    R: FloatArray | None  # (n_trains, n_steps, n_points) static residual
+    R: FloatArray | None  # (n_trains, n_points, n_steps) static residual
     n_on: int
-    Rf: FloatArray | None  # (n_trains, n_steps, n_forces) static forces minus modal part
+    Rf: FloatArray | None  # (n_trains, n_forces, n_steps) static forces minus modal part
 
 
 class MovingForceSolver:
@@ -445,24 +446,25 @@ class MovingForceSolver:
         n_tr = len(trains)
         F = np.empty((n_tr, n_on, n_modes))
         S = np.empty((n_tr, n_on, n_modes))
-        R = None if self._residual is None else np.empty((n_tr, n_on, n_nodal - n_modes))
+        # the residual tables point-major (a row per output), the layout the sweep reads
+        R = None if self._residual is None else np.empty((n_tr, n_nodal - n_modes, n_on))
         Rf = None
         if self._force_residual is not None:
             # one element-wise load operator per train serves the nodal fields and the forces
             if self._elem_fields is None:
                 self._elem_fields = np.hstack((element_fields(mesh, nodal), self._force_residual))
-            Rf = np.empty((n_tr, n_on, self._force_residual.shape[1]))
+            Rf = np.empty((n_tr, self._force_residual.shape[1], n_on))
         for i, t in enumerate(trains):
             if Rf is not None and self._elem_fields is not None:
                 both = loaded_fields_by_step(
                     mesh, t, dx, n_on, self._elem_fields, element_wise=True
                 )
-                Rf[i] = both[:, n_nodal:]
+                Rf[i] = both[:, n_nodal:].T
             else:
                 both = loaded_fields_by_step(mesh, t, dx, n_on, nodal)
             F[i] = both[:, :n_modes]
             if R is not None:
-                R[i] = both[:, n_modes:n_nodal]
+                R[i] = both[:, n_modes:n_nodal].T
             S[i] = dx * loaded_fields_by_step(mesh, t, dx, n_on, shapes, derivative=1)
         return _Tables(F, S, R, n_on, Rf)
 
@@ -605,10 +607,10 @@ class MovingForceSolver:
         qdd = F - (2.0 * self._zeta * self._omega)[:, None] * qd - (self._omega**2)[:, None] * q
         u = self._phi_x @ q
         if tab.R is not None:
-            u = u + np.pad(tab.R[0].T, pad)
+            u = u + np.pad(tab.R[0], pad)
         moment = shear = None
         if tab.Rf is not None and self.forces is not None:
-            forces = self._phi_f @ q + np.pad(tab.Rf[0].T, pad)
+            forces = self._phi_f @ q + np.pad(tab.Rf[0], pad)
             n_m = self.forces.x_moment.size
             moment, shear = forces[:n_m], forces[n_m:]
         return PassageHistory(

@@ -425,13 +425,15 @@ def _parabola_peak(y: np.ndarray, bound: float) -> float:
     return best + min(-((y[k + 1] - y[k - 1]) ** 2) / (8 * curv), bound * best)
 
 
-@pytest.mark.parametrize("n_modes", [3, 5, 9])
+@pytest.mark.parametrize("n_modes", [3, 4, 5, 9])
 def test_refined_envelopes_equal_the_parabola_through_the_history_samples(n_modes: int) -> None:
     """The compiled sweep with peak refinement, internal forces and hogging moments against
     the lfilter histories of the same recurrence (a second implementation in the project):
     each maximum is the largest sample raised to the parabola through its neighbours, for
     the deck displacement and acceleration, the sagging and hogging moments (shears are not
-    refined). Three, five and nine modes: the sweep adds the modes four at a time."""
+    refined). Three, four, five and nine modes: the blocks of the forced part have loops of
+    their own for three and four modes, the free vibration adds the modes four at a time; a
+    maximum found in the wrong step of its block would take the wrong neighbours."""
     basis = compute_modes(mesh((L, 25.0), 0.015), n_modes=n_modes)
     settings = SweepSettings(internal_forces=True, max_tail_periods=4.0)
     sol = MovingForceSolver(basis, settings=settings)
