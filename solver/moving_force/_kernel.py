@@ -286,18 +286,6 @@ def _series(
     adds nothing. (Where the step adds a padded mode's +0.0, only a −0.0 becomes +0.0.)"""
     n = H.shape[0]
     has_r = r.shape[0] > 0
-    if n == 3 or n == 4:
-        h0, h1, h2, h3 = H[0], H[1], H[2], H[n - 1]
-        c0, c1, c2, c3 = c[0], c[1], c[2], c[n - 1]
-        for t in range(m):
-            s = a + t
-            rr = r[s] if has_r else 0.0
-            v = ((0.0 if deck else rr) + c0 * h0[s]) + c1 * h1[s]
-            v = v + c2 * h2[s]
-            if n == 4:
-                v = v + c3 * h3[s]
-            acc[t] = v + rr if deck and has_r else v
-        return
     for t in range(m):
         acc[t] = 0.0 if deck or not has_r else r[a + t]
     for j in range(n):
@@ -474,53 +462,57 @@ def _sum_at(a: float, c: FloatArray, H: FloatArray, s: int) -> float:
 
 
 @numba.njit(cache=True, inline="always")
+def _mode_step(
+    c: FloatArray, q0: float, v0: float, f0: float, s0: float, f1: float, s1: float
+) -> tuple[float, float]:
+    """The new ``(q, q̇)`` of one mode after one exact step (load cubic in time) from
+    ``q0, v0`` and the loads ``F_n, S_n, F_{n+1}, S_{n+1}``, with the mode's row ``c`` of
+    :func:`_step_coefficients`."""
+    q = c[0] * q0 + c[1] * v0 + c[2] * f0 + c[3] * s0 + c[4] * f1 + c[5] * s1
+    qd = c[6] * q0 + c[7] * v0 + c[8] * f0 + c[9] * s0 + c[10] * f1 + c[11] * s1
+    return q, qd
+
+
+@numba.njit(cache=True, inline="always")
+def _acceleration(c: FloatArray, f: float, q0: float, v0: float) -> float:
+    """``q̈ = f − 2σ q̇ − ω² q`` of one mode (its row ``c`` of :func:`_step_coefficients`)."""
+    return f - c[12] * v0 - c[13] * q0
+
+
+@numba.njit(cache=True, inline="always")
 def _advance(
+    q: FloatArray, qd: FloatArray, F: FloatArray, S: FloatArray, coef: FloatArray, t: int
+) -> None:
+    """One exact step from step ``t`` of every mode, in place: ``F``, ``S`` the loads of one
+    train (n_steps, n_modes), zero past their rows; ``coef`` of :func:`_step_coefficients` at
+    the passage's speed."""
+    n_steps = F.shape[0]
+    for j in range(q.shape[0]):
+        f0 = F[t, j] if t < n_steps else 0.0
+        s0 = S[t, j] if t < n_steps else 0.0
+        f1 = F[t + 1, j] if t + 1 < n_steps else 0.0
+        s1 = S[t + 1, j] if t + 1 < n_steps else 0.0
+        q[j], qd[j] = _mode_step(coef[j], q[j], qd[j], f0, s0, f1, s1)
+
+
+@numba.njit(cache=True, inline="always")
+def _record(
     q: FloatArray,
     qd: FloatArray,
+    qdd: FloatArray,
     F: FloatArray,
-    S: FloatArray,
-    Phi: FloatArray,
-    W: FloatArray,
-    i: int,
-    k: int,
+    coef: FloatArray,
     t: int,
+    qh: FloatArray,
+    qddh: FloatArray,
 ) -> None:
-    """One exact step of every mode of train ``i`` at speed ``k`` (load cubic in time), in place."""
-    n_steps = F.shape[1]
-    for j in range(q.shape[0]):
-        if t + 1 < n_steps:
-            f0 = F[i, t, j]
-            s0 = S[i, t, j]
-            f1 = F[i, t + 1, j]
-            s1 = S[i, t + 1, j]
-        elif t < n_steps:
-            f0 = F[i, t, j]
-            s0 = S[i, t, j]
-            f1 = 0.0
-            s1 = 0.0
-        else:
-            f0 = 0.0
-            s0 = 0.0
-            f1 = 0.0
-            s1 = 0.0
-        q0 = q[j]
-        v0 = qd[j]
-        q[j] = (
-            Phi[k, j, 0, 0] * q0
-            + Phi[k, j, 0, 1] * v0
-            + W[k, j, 0, 0] * f0
-            + W[k, j, 1, 0] * s0
-            + W[k, j, 2, 0] * f1
-            + W[k, j, 3, 0] * s1
-        )
-        qd[j] = (
-            Phi[k, j, 1, 0] * q0
-            + Phi[k, j, 1, 1] * v0
-            + W[k, j, 0, 1] * f0
-            + W[k, j, 1, 1] * s0
-            + W[k, j, 2, 1] * f1
-            + W[k, j, 3, 1] * s1
-        )
+    """The accelerations ``qdd`` of step ``t`` (loads ``F`` of one train, zero past its rows),
+    and the step's ``q``, ``q̈`` into the mode-major history ``qh``, ``qddh``."""
+    for j in range(qh.shape[0]):
+        f = F[t, j] if t < F.shape[0] else 0.0
+        qdd[j] = _acceleration(coef[j], f, q[j], qd[j])
+        qh[j, t] = q[j]
+        qddh[j, t] = qdd[j]
 
 
 @numba.njit(cache=True, inline="always")
@@ -529,8 +521,8 @@ def _step_coefficients(
 ) -> FloatArray:
     """The coefficients of one step of each mode at each speed in one contiguous row, shape
     (n_speeds, n_modes, 14): the new q from ``q, q̇, F_n, S_n, F_{n+1}, S_{n+1}`` (0–5), the
-    new q̇ from the same (6–11), then ``2σ`` and ``ω²`` of the acceleration (12, 13), each
-    computed as :func:`_advance` and the step loop compute them."""
+    new q̇ from the same (6–11), then ``2σ`` and ``ω²`` of the acceleration (12, 13): the rows
+    :func:`_mode_step` and :func:`_acceleration` read."""
     n_sp, n_modes = Phi.shape[0], Phi.shape[1]
     c = np.empty((n_sp, n_modes, 14))
     for k in range(n_sp):
@@ -558,7 +550,7 @@ def _forced_history(
 ) -> None:
     """Steps ``0 .. n - 1`` of every mode from the state ``q``, ``qd`` (unpadded, advanced in
     place), each step's ``q`` and ``q̈`` into the mode-major history ``qh``, ``qddh``: the
-    operations of the step loop and :func:`_advance` in their order, for steps that have a
+    operations of :func:`_record` and :func:`_advance`, for steps that have a
     next row of loads (``n`` below the rows of ``F``, ``S``: (n_steps, n_modes) of one train)."""
     for t in range(n):
         f_t, s_t, f_n, s_n = F[t], S[t], F[t + 1], S[t + 1]
@@ -568,9 +560,8 @@ def _forced_history(
             q0 = q[j]
             v0 = qd[j]
             qh[j, t] = q0
-            qddh[j, t] = f0 - c[12] * v0 - c[13] * q0
-            q[j] = c[0] * q0 + c[1] * v0 + c[2] * f0 + c[3] * s0 + c[4] * f1 + c[5] * s1
-            qd[j] = c[6] * q0 + c[7] * v0 + c[8] * f0 + c[9] * s0 + c[10] * f1 + c[11] * s1
+            qddh[j, t] = _acceleration(c, f0, q0, v0)
+            q[j], qd[j] = _mode_step(c, q0, v0, f0, s0, f1, s1)
 
 
 @numba.njit(cache=True, parallel=True)
@@ -659,8 +650,6 @@ def envelope_band(
             Rf,
             n_on,
             n_cap,
-            Phi,
-            W,
             coef,
             sigma,
             omega,
@@ -692,8 +681,6 @@ def _passage(
     Rf: FloatArray,
     n_on: int,
     n_cap: IntArray,
-    Phi: FloatArray,
-    W: FloatArray,
     coef: FloatArray,
     sigma: FloatArray,
     omega: FloatArray,
@@ -748,12 +735,8 @@ def _passage(
     t_next = min(t1, n_steps - 1)  # the steps with a next row of loads
     _forced_history(qm, qdm, F[i], S[i], coef[k], t_next, qh, qddh)
     for t in range(t_next, t1):
-        for j in range(n_modes):
-            f = F[i, t, j] if t < n_steps else 0.0
-            qdd[j] = f - 2.0 * sigma[j] * qd[j] - omega[j] * omega[j] * q[j]
-            qh[j, t] = q[j]
-            qddh[j, t] = qdd[j]
-        _advance(qm, qdm, F, S, Phi, W, i, k, t)
+        _record(q, qd, qdd, F[i], coef[k], t, qh, qddh)
+        _advance(qm, qdm, F[i], S[i], coef[k], t)
     acc = np.empty(BLOCK)
     _forced_maxima(
         qh,
@@ -786,11 +769,7 @@ def _passage(
     ff = np.empty(n_f)
     t = t1
     while True:
-        for j in range(n_modes):
-            f = F[i, t, j] if t < n_steps else 0.0
-            qdd[j] = f - 2.0 * sigma[j] * qd[j] - omega[j] * omega[j] * q[j]
-            qh[j, t] = q[j]
-            qddh[j, t] = qdd[j]
+        _record(q, qd, qdd, F[i], coef[k], t, qh, qddh)
         for p in range(Ri.shape[0]):
             r_row[p] = Ri[p, t] if t < n_r else 0.0
         _deck_step(xT4, n_modes, q, qdd, r_row, uu, aa, bu_blk, ba_blk)
@@ -809,7 +788,7 @@ def _passage(
             and _forces_done(amp, phi_f, n_signed, hogging, fb, ft, t)
         ):
             break  # free vibration: no mode's decaying amplitude can raise a maximum
-        _advance(qm, qdm, F, S, Phi, W, i, k, t)
+        _advance(qm, qdm, F[i], S[i], coef[k], t)
         t += 1
     # the samples beside each maximum, from the modal history, for the parabola
     for p in range(n_p):
