@@ -70,6 +70,9 @@ def main() -> None:
         default=None,
         help="step lengths of the study slice [m] (default: the default step and twice it)",
     )
+    ap.add_argument(
+        "--calls", type=int, default=3, help="timed simulate calls of the product (default 3)"
+    )
     args = ap.parse_args()
     print(
         f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
@@ -98,7 +101,7 @@ def main() -> None:
         kernel(*a)
         spent.append(time.perf_counter() - t)
 
-    for _ in range(3):
+    for _ in range(args.calls):
         spent.clear()
         with mock.patch.object(passage, "run_kernel", timed_kernel):
             t0 = time.perf_counter()
@@ -114,10 +117,10 @@ def main() -> None:
     print(
         "fixed cost of a simulate call (outside the time loop, operator cached): "
         + ", ".join(f"{x * 1e3:.1f}" for x in fixed)
-        + " ms"
+        + f" ms (best {min(fixed) * 1e3:.1f}, median {np.median(fixed) * 1e3:.1f} ms)"
     )
     print(
-        f"product passage: {t_prod:.2f} s (best of 3: "
+        f"product passage: {t_prod:.2f} s (best of {args.calls}: "
         f"{', '.join(f'{t:.2f}' for t in times)}), {res.t.size} steps of "
         f"{res.dt * 1e3:.3f} ms, {vehicle.n_wheels} wheelsets, {vehicle.n_dof} vehicle DOFs"
     )

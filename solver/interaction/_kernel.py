@@ -51,6 +51,8 @@ class _Wheels(NamedTuple):
     residual_row: IntArray  # (nw, 4) rows of the residual flexibility, -1 where none
     shape: FloatArray  # (nw, 4) Hermite weights of the element DOFs at the wheel
     column: FloatArray  # (nw, n) the column K̂s⁻¹ g_j of each wheel (window only is valid)
+    irregularity: FloatArray  # (nw,) rail irregularity under the wheel [m]
+    profile_at: IntArray  # (nw,) the profile interval of the wheel's last position
 
 
 class _Work(NamedTuple):
@@ -161,6 +163,8 @@ def _new_wheels(nw, m, n):  # type: ignore[no-untyped-def]
         residual_row=np.empty((nw, 4), dtype=np.int64),
         shape=np.zeros((nw, 4)),
         column=np.zeros((nw, n)),
+        irregularity=np.zeros(nw),
+        profile_at=np.zeros(nw, dtype=np.int64),
     )
 
 
@@ -204,11 +208,48 @@ def _new_work(n, nv, nw, Gv, F_prev, unilateral):  # type: ignore[no-untyped-def
 
 
 @njit(inline="always")
+def _profile_at(x, px, pr, slope, j):  # type: ignore[no-untyped-def]
+    """The profile ``(px, pr)`` at ``x`` [m] by linear interpolation, 0 outside it, with
+    ``np.interp``'s arithmetic (the same value bit for bit); ``j`` is the interval of an
+    earlier position (a start for the search, the wheels move forward). Returns the value and
+    the interval of ``x``."""
+    n = px.shape[0]
+    if n == 0 or x < px[0] or x > px[n - 1]:
+        return 0.0, j
+    if x == px[n - 1]:
+        return pr[n - 1], j
+    if px[j] > x:
+        j = np.searchsorted(px, x, side="right") - 1
+    while px[j + 1] <= x:
+        j += 1
+    if px[j] == x:
+        return pr[j], j
+    return slope[j] * (x - px[j]) + pr[j], j
+
+
+@njit(inline="always")
+def _taper_at(x, taper):  # type: ignore[no-untyped-def]
+    """The cosine fade ``taper = [x_min, x_max, length]`` at ``x`` [m] (0 off the track,
+    1 beyond the ramps), as :func:`solver.interaction.passage._taper`."""
+    x_min, x_max, length = taper[0], taper[1], taper[2]
+    if length <= 0.0:
+        return 1.0 if x >= x_min and x <= x_max else 0.0
+    u = min(max(min(x - x_min, x_max - x) / length, 0.0), 1.0)
+    if u >= 1.0:
+        return 1.0
+    if u > 0.0:
+        return 0.5 - 0.5 * np.cos(np.pi * u)
+    return 0.0
+
+
+@njit(inline="always")
 def _locate_wheels(t1, motion, surface, wh):  # type: ignore[no-untyped-def]
-    """Wheel positions at time ``t1`` [s] and their coupling to the structure: weights
-    ``wh.coef``, Hermite weights ``wh.shape`` and structure columns ``wh.column``
-    (independent of the state)."""
+    """Wheel positions at time ``t1`` [s], the irregularity under them
+    (``wh.irregularity``) and their coupling to the structure: weights ``wh.coef``, Hermite
+    weights ``wh.shape`` and structure columns ``wh.column`` (independent of the state)."""
     x_wheel0, speed = motion.x_wheel0, motion.speed
+    px, pr, slope, taper = motion.profile_x, motion.profile_r, motion.profile_slope, motion.taper
+    r_w, r_at = wh.irregularity, wh.profile_at
     sf = surface
     el_x, el_h, el_gen, el_mk = sf.x_start, sf.length, sf.gen, sf.n_gen
     el_A, el_gmin, el_gmax, el_res = sf.coef, sf.gen_min, sf.gen_max, sf.residual_row
@@ -222,6 +263,8 @@ def _locate_wheels(t1, motion, surface, wh):  # type: ignore[no-untyped-def]
     x_max = el_x[n_el - 1] + el_h[n_el - 1]
     for i in range(nw):
         x = x_wheel0[i] + speed * t1
+        r, r_at[i] = _profile_at(x, px, pr, slope, r_at[i])
+        r_w[i] = r * _taper_at(x, taper)
         on[i] = False
         if x >= x_min and x <= x_max:
             e = np.searchsorted(el_x, x, side="right") - 1
@@ -352,12 +395,12 @@ def _rail_predictor(wh, wk):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
-def _contact_gap(step, r_wheel, wheel_dof, wk):  # type: ignore[no-untyped-def]
+def _contact_gap(r_wheel, wheel_dof, wk):  # type: ignore[no-untyped-def]
     """``wk.gap``: right-hand side of the contact system, the predicted wheel minus rail
-    displacement minus the irregularity ``r_wheel[:, step]``."""
+    displacement minus the irregularity ``r_wheel`` under each wheel."""
     yv, ur0, b = wk.yv, wk.rail0, wk.gap
     for i in range(b.shape[0]):
-        b[i] = yv[wheel_dof[i]] - ur0[i] - r_wheel[i, step]
+        b[i] = yv[wheel_dof[i]] - ur0[i] - r_wheel[i]
 
 
 @njit(inline="always")
@@ -566,7 +609,7 @@ def run_kernel(motion, surface, structure, vehicle, contact, state, out):  # typ
     Parameters
     ----------
     motion : Motion
-        Time grid, wheel positions and the irregularity under each wheel.
+        Time grid, wheel positions and the irregularity profile.
     surface : SurfaceCoupling
         The contact surface per element.
     structure : StructureOperator
@@ -587,7 +630,7 @@ def run_kernel(motion, surface, structure, vehicle, contact, state, out):  # typ
     """
     a = motion.newmark
     dt = motion.dt
-    r_wheel, wheel_dof = motion.irregularity, vehicle.wheel_dof
+    wheel_dof = vehicle.wheel_dof
     n = state.z.shape[0]
     nv = state.u.shape[0]
     nw = motion.x_wheel0.shape[0]
@@ -604,7 +647,7 @@ def run_kernel(motion, surface, structure, vehicle, contact, state, out):  # typ
         _vehicle_predictor(a, vehicle, state, wk)
         # ---- the contact system and its forces
         _compliance(structure.residual, vehicle.compliance, wh, wk)
-        _contact_gap(step, r_wheel, wheel_dof, wk)
+        _contact_gap(wh.irregularity, wheel_dof, wk)
         out.iterations[step] = _contact_forces(contact, wk)
         # ---- updates and outputs
         _update_structure(a, dt, wh, state, wk)

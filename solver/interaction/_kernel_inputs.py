@@ -293,8 +293,16 @@ class Motion(NamedTuple):
         Track position of each wheelset at t = 0 [m].
     speed : float
         Train speed [m/s].
-    irregularity : ndarray, shape (nw, n_steps)
-        Rail irregularity under each wheelset at the end of each step [m].
+    profile_x, profile_r : ndarray, shape (np,)
+        The rail irregularity profile: positions, strictly increasing [m], and values
+        (positive down) [m]; empty for a smooth rail. The kernel interpolates it linearly
+        under each wheel at each step, as ``np.interp`` with 0 outside the profile.
+    profile_slope : ndarray, shape (np - 1,)
+        ``diff(profile_r) / diff(profile_x)`` [-].
+    taper : ndarray, shape (3,)
+        ``[x_min, x_max, length]`` [m]: the profile is faded in and out by a cosine ramp of
+        ``length`` from each end of the modelled track ``[x_min, x_max]``, 0 off it
+        (:func:`solver.interaction.passage.wheel_irregularity`).
     """
 
     n_steps: int
@@ -302,7 +310,10 @@ class Motion(NamedTuple):
     newmark: FloatArray
     x_wheel0: FloatArray
     speed: float
-    irregularity: FloatArray
+    profile_x: FloatArray
+    profile_r: FloatArray
+    profile_slope: FloatArray
+    taper: FloatArray
 
 
 class State(NamedTuple):

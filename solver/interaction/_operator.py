@@ -13,7 +13,8 @@ kernel (:mod:`solver.interaction._kernel`) needs and that depends on the time st
   (:class:`~solver.interaction._kernel_inputs.VehicleOperator`).
 
 :func:`step_operator` builds (and caches) the structure's part per reduced structure and
-time step; :func:`vehicle_operator` the train's.
+time step; :func:`vehicle_operator` the train's (:func:`vehicle_step_operator` cached per
+time step).
 """
 
 from __future__ import annotations
@@ -56,6 +57,7 @@ __all__ = [
     "structure_rows",
     "truncated_columns",
     "vehicle_operator",
+    "vehicle_step_operator",
 ]
 
 #: Columns ``K̂⁻¹ e_k`` are cut where they fall below this fraction of their peak [-].
@@ -437,6 +439,14 @@ def csr_parts(A: npt.ArrayLike) -> tuple[IntArray, IntArray, FloatArray]:
 
 
 # --------------------------------------------------------------------------- train
+
+
+@lru_cache(maxsize=8)
+def vehicle_step_operator(vehicle: VehicleModel, dt: float) -> VehicleOperator:
+    """:func:`vehicle_operator` for the time step ``dt`` [s], kept for the train's next
+    passages at that step (a study passes one train at one speed over many profiles; the
+    kernel only reads it)."""
+    return vehicle_operator(vehicle, newmark_constants(dt))
 
 
 def vehicle_operator(vehicle: VehicleModel, a: FloatArray) -> VehicleOperator:

@@ -34,6 +34,7 @@ import logging
 import math
 import time
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 import numpy.typing as npt
@@ -54,7 +55,7 @@ from solver.interaction._operator import (  # the operator's truncations, re-exp
 from solver.interaction._operator import (
     VEHICLE_COUPLING_TOLERANCE as VEHICLE_COUPLING_TOLERANCE,
 )
-from solver.interaction._operator import step_operator, vehicle_operator
+from solver.interaction._operator import step_operator, vehicle_step_operator
 from solver.interaction.contact import ContactLaw
 from solver.interaction.indices import car_body_acceleration, filter_settling_time
 from solver.interaction.irregularity import Profile
@@ -307,14 +308,19 @@ def simulate(
     op = step_operator(reduced, dt)
     x0_w = x_front0 - np.asarray(vehicle.wheel_offsets, dtype=float)
     t: FloatArray = dt * np.arange(1, n_steps + 1, dtype=np.float64)
-    xw = x0_w[:, None] + speed * t[None, :]
+    px, pr = (profile.x, profile.r) if profile is not None else (np.zeros(0), np.zeros(0))
     motion = Motion(
         n_steps=n_steps,
         dt=dt,
         newmark=a,
         x_wheel0=x0_w,
         speed=float(speed),
-        irregularity=wheel_irregularity(profile, xw, s, st.profile_taper),
+        # the kernel interpolates the profile under each wheel at each step, with the
+        # arithmetic of wheel_irregularity (np.interp and _taper)
+        profile_x=np.asarray(px, dtype=np.float64),
+        profile_r=np.asarray(pr, dtype=np.float64),
+        profile_slope=np.diff(pr) / np.diff(px),
+        taper=np.array([s.surface.x_min, s.surface.x_max, st.profile_taper], dtype=np.float64),
     )
     contact = ContactSystem(
         inv_stiffness=np.where(np.isinf(k), 0.0, 1.0 / k),
@@ -326,9 +332,10 @@ def simulate(
         reduced, vehicle, k, wheel_irregularity(profile, x0_w, s, st.profile_taper)
     )
     xp = np.asarray(st.deck_points or _default_deck_points(s), dtype=float)
-    out = _outputs(reduced, vehicle, xp, n_steps)
+    out = _outputs(reduced, vehicle, tuple(float(x) for x in xp), n_steps)
     t_kernel = time.perf_counter()
-    run_kernel(motion, op.surface, op.structure, vehicle_operator(vehicle, a), contact, state, out)
+    vop = vehicle_step_operator(vehicle, dt)
+    run_kernel(motion, op.surface, op.structure, vop, contact, state, out)
     log.info("kernel %.3f s for %d steps", time.perf_counter() - t_kernel, n_steps)
     if np.any(out.iterations >= st.contact.max_iterations) and st.contact.unilateral:
         warnings.append(
@@ -341,7 +348,7 @@ def simulate(
         speed=float(speed),
         wheel_forces=out.wheel_forces,
         static_wheel_loads=np.asarray(vehicle.static_wheel_loads, dtype=float),
-        wheel_x=xw,
+        wheel_x=x0_w[:, None] + speed * t[None, :],
         body_acceleration=_body_acceleration(vehicle, out.vehicle_acceleration),
         deck_points=xp,
         deck_displacement=out.deck_displacement,
@@ -410,18 +417,26 @@ def _initial_state(
     )
 
 
+@lru_cache(maxsize=8)
+def _deck_matrix(reduced: ReducedStructure, deck_points: tuple[float, ...]) -> sp.csr_matrix:
+    """The deck displacement at ``deck_points`` [m from the bridge's left end] from the
+    reduced coordinates, ``w = H z`` in CSR (kept for the structure's next passages)."""
+    s = reduced.structure
+    if s.bridge is not None and len(deck_points):
+        return sp.csr_matrix(s.deck_interpolation(np.asarray(deck_points)) @ reduced.T)
+    return sp.csr_matrix((0, reduced.n_dof))
+
+
 def _outputs(
-    reduced: ReducedStructure, vehicle: VehicleModel, deck_points: FloatArray, n_steps: int
+    reduced: ReducedStructure,
+    vehicle: VehicleModel,
+    deck_points: tuple[float, ...],
+    n_steps: int,
 ) -> Outputs:
     """What the kernel records over ``n_steps`` steps: the deck at ``deck_points`` [m from
     the bridge's left end], the bounce and pitch of every car body (bounce twice for a car
     without pitch), the modal coordinates of the bridge component, zero-filled."""
-    s = reduced.structure
-    n_red = reduced.n_dof
-    if s.bridge is not None and len(deck_points):
-        H = sp.csr_matrix(s.deck_interpolation(deck_points) @ reduced.T)
-    else:
-        H = sp.csr_matrix((0, n_red))
+    H = _deck_matrix(reduced, deck_points)
     veh_dofs = []
     for c in vehicle.carriages:
         veh_dofs.append(c.bounce_dof)

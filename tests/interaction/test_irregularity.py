@@ -423,3 +423,33 @@ def test_profile_fades_in_and_out_over_the_taper_at_the_track_ends() -> None:
     assert ramp[(x <= 0.0) | (x >= 400.0)].max() == 0.0
     assert ramp[(x >= 20.0) & (x <= 380.0)].min() == 1.0
     np.testing.assert_array_equal(_taper(x, 0.0, 400.0, 0.0), ((x >= 0) & (x <= 400)) * 1.0)
+
+
+def test_kernel_irregularity_under_the_wheels_equals_np_interp_bit_for_bit() -> None:
+    """The passage kernel interpolates the profile under each wheel at each step itself
+    (solver.interaction._kernel._profile_at, _taper_at, walking each wheel's interval
+    forward). Reference: ``np.interp`` (0 outside the profile) times the cosine fade of
+    :func:`solver.interaction.passage._taper`, i.e. what :func:`wheel_irregularity` gives,
+    compared bit for bit on a non-uniform profile at positions that include its grid points,
+    both ends, positions off it and a search restarted from a later interval."""
+    from solver.interaction._kernel import _profile_at, _taper_at
+    from solver.interaction.passage import _taper
+
+    rng = np.random.default_rng(5)
+    px = np.cumsum(rng.uniform(0.05, 0.6, 400)) - 3.0
+    pr = rng.normal(0.0, 1e-3, px.size)
+    slope = np.diff(pr) / np.diff(px)
+    taper = np.array([0.0, 100.0, 12.5])
+    walk = np.sort(np.concatenate([rng.uniform(-8.0, 130.0, 3000), px[::7], px[[0, -1]]]))
+    for x_all, j0 in ((walk, 0), (walk[walk > 40.0], px.size - 2)):
+        got = np.empty_like(x_all)
+        j = j0
+        for i, x in enumerate(x_all):
+            r, j = _profile_at(x, px, pr, slope, j)
+            got[i] = r * _taper_at(x, taper)
+        ref = np.interp(x_all, px, pr, left=0.0, right=0.0) * _taper(x_all, 0.0, 100.0, 12.5)
+        np.testing.assert_array_equal(got, ref)
+    empty = np.zeros(0)
+    assert _profile_at(5.0, empty, empty, empty, 0) == (0.0, 0)
+    assert _taper_at(50.0, np.array([0.0, 100.0, 0.0])) == 1.0
+    assert _taper_at(100.5, np.array([0.0, 100.0, 0.0])) == 0.0
