@@ -205,34 +205,38 @@ def _deck_step(
     multiple of four (``q``/``qdd`` padded with zeros alike: a padded mode adds +0.0). The
     modes are added one after the other from 0.0, as a plain loop over the modes would, so
     the sums are the same to the last bit; with up to four modes there is one pass over the
-    points (three modes, the usual count of one span, without the padded term).
+    points (three modes, the usual count of one span, without the padded term). ``xT4`` is
+    indexed in two dimensions, not sliced into rows (a view per step costs a reference
+    count).
     """
     n_p = uu.shape[0]
     n4 = xT4.shape[0]
     if n_modes == 3:  # one span's usual count: three terms, no padded one
         c0, c1, c2 = q[0], q[1], q[2]
         d0, d1, d2 = qdd[0], qdd[1], qdd[2]
-        x0, x1, x2 = xT4[0], xT4[1], xT4[2]
         for p in range(n_p):
-            _raise(bu, p, abs((((0.0 + x0[p] * c0) + x1[p] * c1) + x2[p] * c2) + r[p]))
-            _raise(ba, p, abs(((0.0 + x0[p] * d0) + x1[p] * d1) + x2[p] * d2))
+            x0, x1, x2 = xT4[0, p], xT4[1, p], xT4[2, p]
+            _raise(bu, p, abs((((0.0 + x0 * c0) + x1 * c1) + x2 * c2) + r[p]))
+            _raise(ba, p, abs(((0.0 + x0 * d0) + x1 * d1) + x2 * d2))
         return
     for j0 in range(0, n4, 4):
         c0, c1, c2, c3 = q[j0], q[j0 + 1], q[j0 + 2], q[j0 + 3]
         d0, d1, d2, d3 = qdd[j0], qdd[j0 + 1], qdd[j0 + 2], qdd[j0 + 3]
-        x0, x1, x2, x3 = xT4[j0], xT4[j0 + 1], xT4[j0 + 2], xT4[j0 + 3]
+        j1, j2, j3 = j0 + 1, j0 + 2, j0 + 3
         if n4 == 4:
             for p in range(n_p):
-                u = ((((0.0 + x0[p] * c0) + x1[p] * c1) + x2[p] * c2) + x3[p] * c3) + r[p]
+                x0, x1, x2, x3 = xT4[0, p], xT4[1, p], xT4[2, p], xT4[3, p]
+                u = ((((0.0 + x0 * c0) + x1 * c1) + x2 * c2) + x3 * c3) + r[p]
                 _raise(bu, p, abs(u))
-                _raise(ba, p, abs((((0.0 + x0[p] * d0) + x1[p] * d1) + x2[p] * d2) + x3[p] * d3))
+                _raise(ba, p, abs((((0.0 + x0 * d0) + x1 * d1) + x2 * d2) + x3 * d3))
             return
         if j0 == 0:
             uu[:] = 0.0
             aa[:] = 0.0
         for p in range(n_p):
-            uu[p] = (((uu[p] + x0[p] * c0) + x1[p] * c1) + x2[p] * c2) + x3[p] * c3
-            aa[p] = (((aa[p] + x0[p] * d0) + x1[p] * d1) + x2[p] * d2) + x3[p] * d3
+            x0, x1, x2, x3 = xT4[j0, p], xT4[j1, p], xT4[j2, p], xT4[j3, p]
+            uu[p] = (((uu[p] + x0 * c0) + x1 * c1) + x2 * c2) + x3 * c3
+            aa[p] = (((aa[p] + x0 * d0) + x1 * d1) + x2 * d2) + x3 * d3
     for p in range(n_p):
         _raise(bu, p, abs(uu[p] + r[p]))
         _raise(ba, p, abs(aa[p]))
@@ -256,16 +260,20 @@ def _force_step(
     n_f = ff.shape[0]
     if n_modes == 3:
         c0, c1, c2 = q[0], q[1], q[2]
-        y0, y1, y2 = fT4[0], fT4[1], fT4[2]
         for p in range(n_f):
-            ff[p] = ((r[p] + y0[p] * c0) + y1[p] * c1) + y2[p] * c2
+            ff[p] = ((r[p] + fT4[0, p] * c0) + fT4[1, p] * c1) + fT4[2, p] * c2
     else:
         for j0 in range(0, fT4.shape[0], 4):
             c0, c1, c2, c3 = q[j0], q[j0 + 1], q[j0 + 2], q[j0 + 3]
-            y0, y1, y2, y3 = fT4[j0], fT4[j0 + 1], fT4[j0 + 2], fT4[j0 + 3]
-            acc = r if j0 == 0 else ff
-            for p in range(n_f):
-                ff[p] = (((acc[p] + y0[p] * c0) + y1[p] * c1) + y2[p] * c2) + y3[p] * c3
+            j1, j2, j3 = j0 + 1, j0 + 2, j0 + 3
+            if j0 == 0:
+                for p in range(n_f):
+                    y0, y1, y2, y3 = fT4[0, p], fT4[1, p], fT4[2, p], fT4[3, p]
+                    ff[p] = (((r[p] + y0 * c0) + y1 * c1) + y2 * c2) + y3 * c3
+            else:
+                for p in range(n_f):
+                    y0, y1, y2, y3 = fT4[j0, p], fT4[j1, p], fT4[j2, p], fT4[j3, p]
+                    ff[p] = (((ff[p] + y0 * c0) + y1 * c1) + y2 * c2) + y3 * c3
     for p in range(n_signed):
         _raise(fb, p, ff[p])
     for p in range(n_signed, n_f):
@@ -278,24 +286,33 @@ def _force_step(
 
 @numba.njit(cache=True, inline="always")
 def _series(
-    H: FloatArray, c: FloatArray, a: int, m: int, r: FloatArray, deck: bool, acc: FloatArray
+    H: FloatArray,
+    C: FloatArray,
+    p: int,
+    a: int,
+    m: int,
+    R: FloatArray,
+    rp: int,
+    deck: bool,
+    acc: FloatArray,
 ) -> None:
-    """``acc[:m]`` the output with coefficients ``c`` at the steps ``a .. a + m - 1`` from the
-    mode-major history ``H``, the additions of the step in their order: for the deck
-    ``(0 + Σ_j c_j H[j, s]) + r[s]``, for a force ``r[s] + Σ_j c_j H[j, s]``; ``r`` of length 0
-    adds nothing. (Where the step adds a padded mode's +0.0, only a −0.0 becomes +0.0.)"""
+    """``acc[:m]`` the output with coefficients ``C[p]`` at the steps ``a .. a + m - 1`` from
+    the mode-major history ``H``, the additions of the step in their order: for the deck
+    ``(0 + Σ_j C[p, j] H[j, s]) + R[rp, s]``, for a force ``R[rp, s] + Σ_j C[p, j] H[j, s]``;
+    ``rp`` < 0 adds no residual. (Where the step adds a padded mode's +0.0, only a −0.0
+    becomes +0.0.) The arrays are indexed in two dimensions, never sliced: a row view made
+    per block and output would cost a reference count, as much as the block's arithmetic."""
     n = H.shape[0]
-    has_r = r.shape[0] > 0
+    has_r = rp >= 0
     for t in range(m):
-        acc[t] = 0.0 if deck or not has_r else r[a + t]
+        acc[t] = 0.0 if deck or not has_r else R[rp, a + t]
     for j in range(n):
-        cj = c[j]
-        hj = H[j]
+        cj = C[p, j]
         for t in range(m):
-            acc[t] = acc[t] + cj * hj[a + t]
+            acc[t] = acc[t] + cj * H[j, a + t]
     if deck and has_r:
         for t in range(m):
-            acc[t] = acc[t] + r[a + t]
+            acc[t] = acc[t] + R[rp, a + t]
 
 
 @numba.njit(cache=True, inline="always")
@@ -322,36 +339,31 @@ def _max_signed(acc: FloatArray, m: int) -> tuple[float, float]:
 
 
 @numba.njit(cache=True, inline="always")
-def _block_max(
+def _block_loop(
     H: FloatArray,
-    c: FloatArray,
+    C: FloatArray,
+    p: int,
     a: int,
     m: int,
-    r: FloatArray,
+    R: FloatArray,
+    rp: int,
     deck: bool,
     signed: bool,
-    acc: FloatArray,
+    four: bool,
+    has_r: bool,
 ) -> tuple[float, float]:
-    """The largest value of an output over the steps ``a .. a + m - 1`` (the values of
-    :func:`_series`): its largest absolute value, or with ``signed`` its largest value and
-    the largest of its negation, each at least 0. For three and four modes in one pass
-    without storing the values; ``acc`` is work space for other counts."""
-    n = H.shape[0]
-    if n != 3 and n != 4:
-        _series(H, c, a, m, r, deck, acc)
-        return _max_signed(acc, m) if signed else (_max_abs(acc, m), 0.0)
-    has_r = r.shape[0] > 0
-    h0, h1, h2, h3 = H[0], H[1], H[2], H[n - 1]
-    c0, c1, c2, c3 = c[0], c[1], c[2], c[n - 1]
+    """The loop of :func:`_block_max` for three modes, or with ``four`` four, with the
+    residual row ``rp`` where ``has_r``. Every flag is a constant where it is inlined: the
+    loop has no condition left and runs in vector registers."""
+    c0, c1, c2 = C[p, 0], C[p, 1], C[p, 2]
+    c3 = C[p, 3] if four else 0.0
     top = 0
     low = 0
-    for t in range(m):
-        s = a + t
-        rr = r[s] if has_r else 0.0
-        v = ((0.0 if deck else rr) + c0 * h0[s]) + c1 * h1[s]
-        v = v + c2 * h2[s]
-        if n == 4:
-            v = v + c3 * h3[s]
+    for s in range(a, a + m):
+        rr = R[rp, s] if has_r else 0.0
+        v = (((0.0 if deck or not has_r else rr) + c0 * H[0, s]) + c1 * H[1, s]) + c2 * H[2, s]
+        if four:
+            v = v + c3 * H[3, s]
         if deck and has_r:
             v = v + rr
         if signed:
@@ -362,6 +374,38 @@ def _block_max(
         u = _bits(v)
         top = u if u > top else top
     return _from_bits(top), _from_bits(low)
+
+
+@numba.njit(cache=True, inline="always")
+def _block_max(
+    H: FloatArray,
+    C: FloatArray,
+    p: int,
+    a: int,
+    m: int,
+    R: FloatArray,
+    rp: int,
+    deck: bool,
+    signed: bool,
+    acc: FloatArray,
+) -> tuple[float, float]:
+    """The largest value of an output over the steps ``a .. a + m - 1`` (the values of
+    :func:`_series`): its largest absolute value, or with ``signed`` its largest value and
+    the largest of its negation, each at least 0. For three and four modes (fewer are padded
+    with zero rows to three) in one pass without storing the values (:func:`_block_loop`,
+    a loop of its own for each count of modes, with and without the residual; ``deck`` and
+    ``signed`` are constants where this is inlined). ``acc`` is work space for more modes."""
+    n = H.shape[0]
+    if n == 4:
+        if rp >= 0:
+            return _block_loop(H, C, p, a, m, R, rp, deck, signed, True, True)
+        return _block_loop(H, C, p, a, m, R, rp, deck, signed, True, False)
+    if n == 3:
+        if rp >= 0:
+            return _block_loop(H, C, p, a, m, R, rp, deck, signed, False, True)
+        return _block_loop(H, C, p, a, m, R, rp, deck, signed, False, False)
+    _series(H, C, p, a, m, R, rp, deck, acc)
+    return _max_signed(acc, m) if signed else (_max_abs(acc, m), 0.0)
 
 
 @numba.njit(cache=True, inline="always")
@@ -391,7 +435,6 @@ def _forced_maxima(
     fb: FloatArray,
     ft: IntArray,
     acc: FloatArray,
-    no_r: FloatArray,
 ) -> None:
     """The maxima of every output over the steps ``0 .. t1 - 1`` from the mode-major modal
     history (``qh``, ``qddh``) and the residual tables ``R`` (points × steps, no rows without
@@ -401,26 +444,35 @@ def _forced_maxima(
     n_p = phi_x.shape[0]
     n_f = phi_f.shape[0]
     has_r = R.shape[0] > 0
+    has_rf = Rf.shape[1] > 0
     for b in range((t1 + BLOCK - 1) // BLOCK):
         a = b * BLOCK
         m = min(BLOCK, t1 - a)
         for p in range(n_p):
-            top = _block_max(qh, phi_x[p], a, m, R[p] if has_r else no_r, True, False, acc)[0]
+            rp = p if has_r else -1
+            top = _block_max(qh, phi_x, p, a, m, R, rp, True, False, acc)[0]
             _keep(bu, tu, p, top, b)
-            top = _block_max(qddh, phi_x[p], a, m, no_r, True, False, acc)[0]
+            top = _block_max(qddh, phi_x, p, a, m, R, -1, True, False, acc)[0]
             _keep(ba, ta, p, top, b)
-        for p in range(n_f):
-            top, low = _block_max(qh, phi_f[p], a, m, Rf[p], False, p < n_signed, acc)
+        for p in range(n_signed):
+            rp = p if has_rf else -1
+            top, low = _block_max(qh, phi_f, p, a, m, Rf, rp, False, True, acc)
             _keep(fb, ft, p, top, b)
-            if hogging and p < n_signed:
+            if hogging:
                 _keep(fb, ft, n_f + p, low, b)
+        for p in range(n_signed, n_f):
+            rp = p if has_rf else -1
+            top = _block_max(qh, phi_f, p, a, m, Rf, rp, False, False, acc)[0]
+            _keep(fb, ft, p, top, b)
     for p in range(n_p):
-        _first_step(bu, tu, p, phi_x[p], qh, R[p] if has_r else no_r, 1.0, True, t1, acc)
-        _first_step(ba, ta, p, phi_x[p], qddh, no_r, 1.0, True, t1, acc)
+        rp = p if has_r else -1
+        _first_step(bu, tu, p, phi_x, p, qh, R, rp, 1.0, True, t1, acc)
+        _first_step(ba, ta, p, phi_x, p, qddh, R, -1, 1.0, True, t1, acc)
     for o in range(n_f + (n_signed if hogging else 0)):
         pf = o if o < n_f else o - n_f
         sign = 1.0 if o < n_signed else (0.0 if o < n_f else -1.0)
-        _first_step(fb, ft, o, phi_f[pf], qh, Rf[pf], sign, False, t1, acc)
+        rp = pf if has_rf else -1
+        _first_step(fb, ft, o, phi_f, pf, qh, Rf, rp, sign, False, t1, acc)
 
 
 @numba.njit(cache=True, inline="always")
@@ -428,23 +480,26 @@ def _first_step(
     best: FloatArray,
     best_t: IntArray,
     o: int,
-    c: FloatArray,
+    C: FloatArray,
+    p: int,
     H: FloatArray,
-    r: FloatArray,
+    R: FloatArray,
+    rp: int,
     sign: float,
     deck: bool,
     t1: int,
     acc: FloatArray,
 ) -> None:
     """Replace the block ``best_t[o]`` (negative: none) by the first of its steps at which
-    output ``o`` met its maximum ``best[o]``: the block's values evaluated again
-    (:func:`_series`), absolute for the deck and a shear (``sign`` 0), else times ``sign``."""
+    output ``o`` (coefficients ``C[p]``, residual row ``rp`` of ``R``) met its maximum
+    ``best[o]``: the block's values evaluated again (:func:`_series`), absolute for the deck
+    and a shear (``sign`` 0), else times ``sign``."""
     b = best_t[o]
     if b < 0:
         return
     a = b * BLOCK
     m = min(BLOCK, t1 - a)
-    _series(H, c, a, m, r, deck, acc)
+    _series(H, C, p, a, m, R, rp, deck, acc)
     for t in range(m):
         v = abs(acc[t]) if deck or sign == 0.0 else sign * acc[t]
         if v == best[o]:
@@ -463,20 +518,22 @@ def _sum_at(a: float, c: FloatArray, H: FloatArray, s: int) -> float:
 
 @numba.njit(cache=True, inline="always")
 def _mode_step(
-    c: FloatArray, q0: float, v0: float, f0: float, s0: float, f1: float, s1: float
+    c: FloatArray, j: int, q0: float, v0: float, f0: float, s0: float, f1: float, s1: float
 ) -> tuple[float, float]:
-    """The new ``(q, q̇)`` of one mode after one exact step (load cubic in time) from
-    ``q0, v0`` and the loads ``F_n, S_n, F_{n+1}, S_{n+1}``, with the mode's row ``c`` of
-    :func:`_step_coefficients`."""
-    q = c[0] * q0 + c[1] * v0 + c[2] * f0 + c[3] * s0 + c[4] * f1 + c[5] * s1
-    qd = c[6] * q0 + c[7] * v0 + c[8] * f0 + c[9] * s0 + c[10] * f1 + c[11] * s1
+    """The new ``(q, q̇)`` of mode ``j`` after one exact step (load cubic in time) from
+    ``q0, v0`` and the loads ``F_n, S_n, F_{n+1}, S_{n+1}``, with the coefficients ``c`` of
+    :func:`_step_coefficients` at the passage's speed (indexed, not sliced: a row view per
+    mode and step would cost a reference count each)."""
+    q = c[j, 0] * q0 + c[j, 1] * v0 + c[j, 2] * f0 + c[j, 3] * s0 + c[j, 4] * f1 + c[j, 5] * s1
+    qd = c[j, 6] * q0 + c[j, 7] * v0 + c[j, 8] * f0 + c[j, 9] * s0 + c[j, 10] * f1
+    qd = qd + c[j, 11] * s1
     return q, qd
 
 
 @numba.njit(cache=True, inline="always")
-def _acceleration(c: FloatArray, f: float, q0: float, v0: float) -> float:
-    """``q̈ = f − 2σ q̇ − ω² q`` of one mode (its row ``c`` of :func:`_step_coefficients`)."""
-    return f - c[12] * v0 - c[13] * q0
+def _acceleration(c: FloatArray, j: int, f: float, q0: float, v0: float) -> float:
+    """``q̈ = f − 2σ q̇ − ω² q`` of mode ``j`` (``c`` as in :func:`_mode_step`)."""
+    return f - c[j, 12] * v0 - c[j, 13] * q0
 
 
 @numba.njit(cache=True, inline="always")
@@ -492,7 +549,7 @@ def _advance(
         s0 = S[t, j] if t < n_steps else 0.0
         f1 = F[t + 1, j] if t + 1 < n_steps else 0.0
         s1 = S[t + 1, j] if t + 1 < n_steps else 0.0
-        q[j], qd[j] = _mode_step(coef[j], q[j], qd[j], f0, s0, f1, s1)
+        q[j], qd[j] = _mode_step(coef, j, q[j], qd[j], f0, s0, f1, s1)
 
 
 @numba.njit(cache=True, inline="always")
@@ -508,9 +565,9 @@ def _record(
 ) -> None:
     """The accelerations ``qdd`` of step ``t`` (loads ``F`` of one train, zero past its rows),
     and the step's ``q``, ``q̈`` into the mode-major history ``qh``, ``qddh``."""
-    for j in range(qh.shape[0]):
+    for j in range(F.shape[1]):
         f = F[t, j] if t < F.shape[0] else 0.0
-        qdd[j] = _acceleration(coef[j], f, q[j], qd[j])
+        qdd[j] = _acceleration(coef, j, f, q[j], qd[j])
         qh[j, t] = q[j]
         qddh[j, t] = qdd[j]
 
@@ -553,15 +610,13 @@ def _forced_history(
     operations of :func:`_record` and :func:`_advance`, for steps that have a
     next row of loads (``n`` below the rows of ``F``, ``S``: (n_steps, n_modes) of one train)."""
     for t in range(n):
-        f_t, s_t, f_n, s_n = F[t], S[t], F[t + 1], S[t + 1]
         for j in range(q.shape[0]):
-            c = coef[j]
-            f0, s0, f1, s1 = f_t[j], s_t[j], f_n[j], s_n[j]
+            f0, s0, f1, s1 = F[t, j], S[t, j], F[t + 1, j], S[t + 1, j]
             q0 = q[j]
             v0 = qd[j]
             qh[j, t] = q0
-            qddh[j, t] = _acceleration(c, f0, q0, v0)
-            q[j], qd[j] = _mode_step(c, q0, v0, f0, s0, f1, s1)
+            qddh[j, t] = _acceleration(coef, j, f0, q0, v0)
+            q[j], qd[j] = _mode_step(coef, j, q0, v0, f0, s0, f1, s1)
 
 
 @numba.njit(cache=True, parallel=True)
@@ -637,6 +692,12 @@ def envelope_band(
     xT4[:n_modes] = phi_x.T
     fT4 = np.zeros((n4, n_f))
     fT4[:n_modes] = phi_f.T
+    # the same, one row per output, padded with zero columns to three modes where fewer
+    n_h = max(n_modes, 3)
+    cx = np.zeros((n_p, n_h))
+    cx[:, :n_modes] = phi_x
+    cf = np.zeros((n_f, n_h))
+    cf[:, :n_modes] = phi_f
     n_r = R.shape[2] if use_residual else 0
     n_rf = Rf.shape[2]
     coef = _step_coefficients(Phi, W, sigma, omega)
@@ -656,8 +717,10 @@ def envelope_band(
             omega_d,
             phi_x,
             xT4,
+            cx,
             phi_f,
             fT4,
+            cf,
             n_r,
             n_rf,
             n_signed,
@@ -687,8 +750,10 @@ def _passage(
     omega_d: FloatArray,
     phi_x: FloatArray,
     xT4: FloatArray,
+    cx: FloatArray,
     phi_f: FloatArray,
     fT4: FloatArray,
+    cf: FloatArray,
     n_r: int,
     n_rf: int,
     n_signed: int,
@@ -702,18 +767,23 @@ def _passage(
 ) -> None:
     """The passage of train ``i`` at speed ``k`` of :func:`envelope_band` (its arguments, and
     the per-band arrays it prepares: ``coef`` of :func:`_step_coefficients`, the decay
-    ``sigma``, the damped ``omega_d``, the padded mode shapes ``xT4``, ``fT4``), its maxima
-    into ``out_*[i, k]``. A function of its own, so that the parallel loop that calls it stays
+    ``sigma``, the damped ``omega_d``, the padded mode shapes ``xT4``, ``fT4`` (a row per
+    mode) and ``cx``, ``cf`` (a row per output, at least three columns)), its maxima into
+    ``out_*[i, k]``. A function of its own, so that the parallel loop that calls it stays
     small to compile."""
     n_steps, n_modes = F.shape[1], F.shape[2]
     n4 = xT4.shape[0]
     n_p = phi_x.shape[0]
     n_f = phi_f.shape[0]
     n_hog = n_signed if hogging else 0
-    no_r = np.zeros(0)
     no_rows = np.zeros((0, 1))
-    qh = np.empty((n_modes, n_cap[k] + 1))  # modal coordinates of every step
-    qddh = np.empty((n_modes, n_cap[k] + 1))  # and their accelerations
+    # the modal coordinates of every step and their accelerations, with zero rows up to
+    # three modes (the coefficients ``cx``, ``cf`` padded alike)
+    n_h = cx.shape[1]
+    qh = np.empty((n_h, n_cap[k] + 1))
+    qddh = np.empty((n_h, n_cap[k] + 1))
+    qh[n_modes:] = 0.0
+    qddh[n_modes:] = 0.0
     q = np.zeros(n4)
     qd = np.zeros(n4)
     qdd = np.zeros(n4)
@@ -729,22 +799,27 @@ def _passage(
     Rfi = Rf[min(i, Rf.shape[0] - 1)]  # forces × steps
     qm = q[:n_modes]
     qdm = qd[:n_modes]
+    # the train's tables and the speed's coefficients, sliced once (a view made per step
+    # would cost a reference count per step)
+    Fi = F[i]
+    Si = S[i]
+    ck = coef[k]
     # while the train is on the bridge: the modal history first, then every output's
     # maximum over it, block by block
     t1 = min(n_on, n_cap[k])
     t_next = min(t1, n_steps - 1)  # the steps with a next row of loads
-    _forced_history(qm, qdm, F[i], S[i], coef[k], t_next, qh, qddh)
+    _forced_history(qm, qdm, Fi, Si, ck, t_next, qh, qddh)
     for t in range(t_next, t1):
-        _record(q, qd, qdd, F[i], coef[k], t, qh, qddh)
-        _advance(qm, qdm, F[i], S[i], coef[k], t)
+        _record(q, qd, qdd, Fi, ck, t, qh, qddh)
+        _advance(qm, qdm, Fi, Si, ck, t)
     acc = np.empty(BLOCK)
     _forced_maxima(
         qh,
         qddh,
         t1,
-        phi_x,
+        cx,
         Ri,
-        phi_f,
+        cf,
         Rfi,
         n_signed,
         hogging,
@@ -755,7 +830,6 @@ def _passage(
         fb,
         ft,
         acc,
-        no_r,
     )
     # then step by step, since the end of the free vibration is decided per step: each
     # step's values (``*_blk``) into the maxima
@@ -769,7 +843,7 @@ def _passage(
     ff = np.empty(n_f)
     t = t1
     while True:
-        _record(q, qd, qdd, F[i], coef[k], t, qh, qddh)
+        _record(q, qd, qdd, Fi, ck, t, qh, qddh)
         for p in range(Ri.shape[0]):
             r_row[p] = Ri[p, t] if t < n_r else 0.0
         _deck_step(xT4, n_modes, q, qdd, r_row, uu, aa, bu_blk, ba_blk)
@@ -788,11 +862,11 @@ def _passage(
             and _forces_done(amp, phi_f, n_signed, hogging, fb, ft, t)
         ):
             break  # free vibration: no mode's decaying amplitude can raise a maximum
-        _advance(qm, qdm, F[i], S[i], coef[k], t)
+        _advance(qm, qdm, Fi, Si, ck, t)
         t += 1
     # the samples beside each maximum, from the modal history, for the parabola
     for p in range(n_p):
-        c = phi_x[p]
+        c = cx[p]
         s = tu[p]
         prev = 0.0
         nxt = -1.0
@@ -811,7 +885,7 @@ def _passage(
         if refine and (o < n_signed or o >= n_f):
             pf = o if o < n_f else o - n_f
             sign = 1.0 if o < n_f else -1.0
-            c = phi_f[pf]
+            c = cf[pf]
             s = ft[o]
             prev = 0.0
             nxt = -1.0

@@ -19,6 +19,10 @@ from solver.model.beam import hermite_shape
 from solver.model.bridge import BridgeMesh
 from solver.model.trains import Train
 
+#: Rows (front positions) of a block of the compiled accumulation, the unit shared among
+#: threads.
+ROWS = 256
+
 
 def front_positions_count(train: Train, bridge_length: float, dx: float) -> int:
     """Number of front-axle positions ``0, dx, …`` until the last axle has left the bridge."""
@@ -134,7 +138,7 @@ def loaded_fields_by_step(
     return out
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, parallel=True)
 def _accumulate(
     out: NDArray[np.float64],
     fields: NDArray[np.float64],
@@ -150,44 +154,51 @@ def _accumulate(
     derivative: int,
 ) -> None:  # pragma: no cover - compiled
     """``out[n, j] += P_k Σ_i H_i(x) fields[cols[e, i], j]`` for every axle ``k`` and front
-    position ``n`` with the axle on the bridge, ``x = n dx - a_k`` in element ``e``."""
+    position ``n`` with the axle on the bridge, ``x = n dx - a_k`` in element ``e``.
+
+    The rows are shared out in blocks of :data:`ROWS` among the threads, each block summing
+    the axles in their order: the sums are the same whatever the number of threads."""
     n_el = x_start.size
     k = fields.shape[1]
-    for ax in range(a.size):
-        P = loads[ax]
-        for n in range(n_first[ax], n_last[ax] + 1):
-            x = min(max(n * dx - a[ax], 0.0), L)
-            lo, hi = 0, n_el  # searchsorted(x_start, x, "right") - 1, clipped
-            while lo < hi:
-                mid = (lo + hi) // 2
-                if x_start[mid] <= x:
-                    lo = mid + 1
+    n_rows = out.shape[0]
+    for blk in numba.prange((n_rows + ROWS - 1) // ROWS):
+        r0 = blk * ROWS
+        r1 = min(r0 + ROWS, n_rows)
+        for ax in range(a.size):
+            P = loads[ax]
+            for n in range(max(n_first[ax], r0), min(n_last[ax] + 1, r1)):
+                x = min(max(n * dx - a[ax], 0.0), L)
+                lo, hi = 0, n_el  # searchsorted(x_start, x, "right") - 1, clipped
+                while lo < hi:
+                    mid = (lo + hi) // 2
+                    if x_start[mid] <= x:
+                        lo = mid + 1
+                    else:
+                        hi = mid
+                e = min(max(lo - 1, 0), n_el - 1)
+                le = lengths[e]
+                s = min(max((x - x_start[e]) / le, 0.0), 1.0)
+                s2 = s * s
+                s3 = s2 * s
+                if derivative == 0:
+                    h0 = 1.0 - 3.0 * s2 + 2.0 * s3
+                    h1 = le * (s - 2.0 * s2 + s3)
+                    h2 = 3.0 * s2 - 2.0 * s3
+                    h3 = le * (-s2 + s3)
                 else:
-                    hi = mid
-            e = min(max(lo - 1, 0), n_el - 1)
-            le = lengths[e]
-            s = min(max((x - x_start[e]) / le, 0.0), 1.0)
-            s2 = s * s
-            s3 = s2 * s
-            if derivative == 0:
-                h0 = 1.0 - 3.0 * s2 + 2.0 * s3
-                h1 = le * (s - 2.0 * s2 + s3)
-                h2 = 3.0 * s2 - 2.0 * s3
-                h3 = le * (-s2 + s3)
-            else:
-                h0 = (-6.0 * s + 6.0 * s2) / le
-                h1 = 1.0 - 4.0 * s + 3.0 * s2
-                h2 = (6.0 * s - 6.0 * s2) / le
-                h3 = -2.0 * s + 3.0 * s2
-            c0, c1, c2, c3 = cols[e, 0], cols[e, 1], cols[e, 2], cols[e, 3]
-            h0 *= P
-            h1 *= P
-            h2 *= P
-            h3 *= P
-            for j in range(k):
-                out[n, j] += (
-                    h0 * fields[c0, j]
-                    + h1 * fields[c1, j]
-                    + h2 * fields[c2, j]
-                    + h3 * fields[c3, j]
-                )
+                    h0 = (-6.0 * s + 6.0 * s2) / le
+                    h1 = 1.0 - 4.0 * s + 3.0 * s2
+                    h2 = (6.0 * s - 6.0 * s2) / le
+                    h3 = -2.0 * s + 3.0 * s2
+                c0, c1, c2, c3 = cols[e, 0], cols[e, 1], cols[e, 2], cols[e, 3]
+                h0 *= P
+                h1 *= P
+                h2 *= P
+                h3 *= P
+                for j in range(k):
+                    out[n, j] += (
+                        h0 * fields[c0, j]
+                        + h1 * fields[c1, j]
+                        + h2 * fields[c2, j]
+                        + h3 * fields[c3, j]
+                    )

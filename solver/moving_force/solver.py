@@ -234,20 +234,20 @@ def _phi_functions(z: NDArray[np.complex128], n: int) -> list[NDArray[np.complex
 
     ``φ_0 = e^z`` and ``φ_{j+1}(z) = (φ_j(z) − 1/j!) / z``; the recurrence loses digits for
     small ``|z|``, so there the series is summed instead (30 terms: below 1e-30 for
-    ``|z| < 1``).
+    ``|z| < 1``), for all ``j`` at once (the coefficients of the Horner steps in a table).
     """
     small = np.abs(z) < 1.0
     zs = np.where(small, z, 0.0)
     zl = np.where(small, 1.0, z)
-    out: list[NDArray[np.complex128]] = []
-    rec = np.exp(zl)
+    rec = [np.exp(zl)]
     for j in range(1, n + 1):
-        rec = (rec - 1.0 / math.factorial(j - 1)) / zl
-        ser = np.zeros_like(z)
-        for m in range(29, -1, -1):  # Horner: Σ z^m / (m + j)!
-            ser = ser * zs + 1.0 / math.factorial(m + j)
-        out.append(np.where(small, ser, rec))
-    return out
+        rec.append((rec[-1] - 1.0 / math.factorial(j - 1)) / zl)
+    inv_fact = np.array([[1.0 / math.factorial(m + j) for m in range(30)] for j in range(1, n + 1)])
+    ser = np.zeros((n, *z.shape), dtype=np.complex128)
+    shape = (n, *((1,) * z.ndim))
+    for m in range(29, -1, -1):  # Horner: Σ z^m / (m + j)!
+        ser = ser * zs + inv_fact[:, m].reshape(shape)
+    return [np.where(small, ser[j - 1], rec[j]) for j in range(1, n + 1)]
 
 
 def hold_matrices(

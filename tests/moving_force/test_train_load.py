@@ -35,3 +35,39 @@ def test_compiled_sums_equal_the_sparse_operator(derivative: int, element_wise: 
             got = loaded_fields(mesh, train, dx, n, fields, derivative, element_wise)
             assert got.shape == ref.shape == (9, n)
             np.testing.assert_allclose(got, ref, rtol=0, atol=1e-13 * np.abs(ref).max())
+
+
+_THREADS_SCRIPT = """
+import numba, numpy as np
+from solver.model.bridge import Bridge, mesh_bridge
+from solver.model.trains import hslm_a
+from solver.moving_force._train_load import front_positions_count, loaded_fields
+bridge = Bridge.uniform([20.0, 20.0], EI=2.4e10, mass=15000.0, damping=0.01)
+mesh = mesh_bridge(bridge)
+fields = np.random.default_rng(3).standard_normal((mesh.n_dof, 7))
+train = hslm_a(1)
+n = front_positions_count(train, bridge.length, 0.05)
+got = []
+for k in (1, 2):
+    numba.set_num_threads(k)
+    got.append(loaded_fields(mesh, train, 0.05, n, fields))
+print(n, bool(np.array_equal(got[0], got[1])))
+"""
+
+
+def test_compiled_sums_do_not_depend_on_the_threads() -> None:
+    """The rows are shared out among the threads in blocks, each block summing the axles in
+    their order: one and two threads give the same sums to the last bit (in a process of its
+    own with two numba threads; the test processes may run with one)."""
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, NUMBA_NUM_THREADS="2")
+    run = subprocess.run(
+        [sys.executable, "-c", _THREADS_SCRIPT], env=env, capture_output=True, text=True
+    )
+    assert run.returncode == 0, run.stderr
+    n, same = run.stdout.split()
+    assert int(n) > 512  # more than one block of rows
+    assert same == "True"
