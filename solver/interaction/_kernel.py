@@ -37,7 +37,7 @@ BoolArray = npt.NDArray[np.bool_]
 
 class _Wheels(NamedTuple):
     """Per-wheel coupling data of the current step (``nw`` wheelsets, ``m`` DOFs per
-    element, ``n`` reduced DOFs); see :func:`_locate_wheels`."""
+    element); see :func:`_locate_wheels`."""
 
     on: BoolArray  # (nw,) on the modelled surface
     element: IntArray  # (nw,) current element, -1 off the surface
@@ -50,7 +50,8 @@ class _Wheels(NamedTuple):
     col_hi: IntArray  # (nw,)
     residual_row: IntArray  # (nw, 4) rows of the residual flexibility, -1 where none
     shape: FloatArray  # (nw, 4) Hermite weights of the element DOFs at the wheel
-    column: FloatArray  # (nw, n) the column K̂s⁻¹ g_j of each wheel (window only is valid)
+    s: FloatArray  # (nw,) local coordinate of the wheel in its element
+    col_ptr: IntArray  # (nw,) the element's cubic column K̂s⁻¹ g(s) in SurfaceCoupling.col_val
     irregularity: FloatArray  # (nw,) rail irregularity under the wheel [m]
     profile_at: IntArray  # (nw,) the profile interval of the wheel's last position
 
@@ -148,7 +149,7 @@ def _csr_matvec_add(p, idx, val, x, alpha, out):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
-def _new_wheels(nw, m, n):  # type: ignore[no-untyped-def]
+def _new_wheels(nw, m):  # type: ignore[no-untyped-def]
     """Zeroed per-wheel data (:class:`_Wheels`), no wheel in an element yet."""
     return _Wheels(
         on=np.zeros(nw, dtype=np.bool_),
@@ -162,7 +163,8 @@ def _new_wheels(nw, m, n):  # type: ignore[no-untyped-def]
         col_hi=np.zeros(nw, dtype=np.int64),
         residual_row=np.empty((nw, 4), dtype=np.int64),
         shape=np.zeros((nw, 4)),
-        column=np.zeros((nw, n)),
+        s=np.zeros(nw),
+        col_ptr=np.zeros(nw, dtype=np.int64),
         irregularity=np.zeros(nw),
         profile_at=np.zeros(nw, dtype=np.int64),
     )
@@ -246,17 +248,18 @@ def _taper_at(x, taper):  # type: ignore[no-untyped-def]
 def _locate_wheels(t1, motion, surface, wh):  # type: ignore[no-untyped-def]
     """Wheel positions at time ``t1`` [s], the irregularity under them
     (``wh.irregularity``) and their coupling to the structure: weights ``wh.coef``, Hermite
-    weights ``wh.shape`` and structure columns ``wh.column`` (independent of the state)."""
+    weights ``wh.shape``, and where their structure columns are: the cubic in ``wh.s`` at
+    ``wh.col_ptr`` (independent of the state)."""
     x_wheel0, speed = motion.x_wheel0, motion.speed
     px, pr, slope, taper = motion.profile_x, motion.profile_r, motion.profile_slope, motion.taper
     r_w, r_at = wh.irregularity, wh.profile_at
     sf = surface
     el_x, el_h, el_gen, el_mk = sf.x_start, sf.length, sf.gen, sf.n_gen
     el_A, el_gmin, el_gmax, el_res = sf.coef, sf.gen_min, sf.gen_max, sf.residual_row
-    ev_lo, ev_len, ev_ptr, ev_val = sf.col_lo, sf.col_len, sf.col_ptr, sf.col_val
+    ev_lo, ev_len, ev_ptr = sf.col_lo, sf.col_len, sf.col_ptr
     on, cur_el, mw, gen, coef = wh.on, wh.element, wh.n_gen, wh.gen, wh.coef
     gmin, gmax, wlo, whi = wh.gen_min, wh.gen_max, wh.col_lo, wh.col_hi
-    res_i, Nw, wbuf = wh.residual_row, wh.shape, wh.column
+    res_i, Nw, w_s, w_ptr = wh.residual_row, wh.shape, wh.s, wh.col_ptr
     nw = x_wheel0.shape[0]
     n_el = el_x.shape[0]
     x_min = el_x[0]
@@ -298,16 +301,8 @@ def _locate_wheels(t1, motion, surface, wh):  # type: ignore[no-untyped-def]
                 coef[i, k] = (
                     el_A[e, k, 0] + el_A[e, k, 1] * s + el_A[e, k, 2] * s2 + (el_A[e, k, 3] * s3)
                 )
-            ln_ = ev_len[e]
-            p0 = ev_ptr[e]
-            lo = ev_lo[e]
-            for j in range(ln_):
-                wbuf[i, lo + j] = (
-                    ev_val[p0 + j]
-                    + s * ev_val[p0 + ln_ + j]
-                    + s2 * ev_val[p0 + 2 * ln_ + j]
-                    + (s3 * ev_val[p0 + 3 * ln_ + j])
-                )
+            w_s[i] = s
+            w_ptr[i] = ev_ptr[e]
         else:
             cur_el[i] = -1
 
@@ -318,7 +313,7 @@ def _structure_predictor(structure, wk):  # type: ignore[no-untyped-def]
     sweep of L, the short rows of L and U with their last results in registers (see
     :class:`SweepRows`)."""
     lu, rows = structure.lu, structure.rows
-    Lp, Li, Lx, Ld = lu.L_ptr, lu.L_start, lu.L_val, lu.L_inv_diag
+    Lp, Li, Lx = lu.L_ptr, lu.L_start, lu.L_val
     Up, Ui, Ux, Ud = lu.U_ptr, lu.U_start, lu.U_val, lu.U_inv_diag
     perm_c = lu.perm_c
     Ei, Em, Ec = rows.ell_col, rows.ell_mass, rows.ell_damping
@@ -347,7 +342,7 @@ def _structure_predictor(structure, wk):  # type: ignore[no-untyped-def]
             c0 = Li[i]
             for k in range(Lp[i + 1] - p0):
                 acc -= Lx[p0 + k] * work[c0 + k]
-        x_ = acc * Ld[i]
+        x_ = acc  # L has a unit diagonal
         work[i] = x_
         w5 = w4
         w4 = w3
@@ -360,16 +355,18 @@ def _structure_predictor(structure, wk):  # type: ignore[no-untyped-def]
     w4 = 0.0
     w5 = 0.0
     for i in range(n - 1, -1, -1):
-        acc = work[i]
         if Ureg[i]:
+            # the band is divided by the diagonal: one multiply-add on the chain
+            acc = work[i] * Ud[i]
             acc -= Ub[i, 4] * w5 + Ub[i, 3] * w4 + Ub[i, 2] * w3 + Ub[i, 1] * w2
-            acc -= Ub[i, 0] * w1
+            x_ = acc - Ub[i, 0] * w1
         else:
+            acc = work[i]
             p0 = Up[i]
             c0 = Ui[i]
             for k in range(Up[i + 1] - p0):
                 acc -= Ux[p0 + k] * work[c0 + k]
-        x_ = acc * Ud[i]
+            x_ = acc * Ud[i]
         work[i] = x_
         w5 = w4
         w4 = w3
@@ -420,13 +417,13 @@ def _vehicle_predictor(a, vehicle, state, wk):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
-def _compliance(R, Gv, wh, wk):  # type: ignore[no-untyped-def]
+def _compliance(R, Gv, col_val, wh, wk):  # type: ignore[no-untyped-def]
     """Compliance matrix ``wk.G = Gv + Gs + R`` of the wheels, lower triangle within its
     envelope: ``wk.first[i]`` is the first wheel j <= i that wheel i is coupled to (through
     the vehicle, an overlapping structure column or the residual flexibility ``R``)."""
     on, mw, gen, coef = wh.on, wh.n_gen, wh.gen, wh.coef
     gmin, gmax, wlo, whi = wh.gen_min, wh.gen_max, wh.col_lo, wh.col_hi
-    res_i, Nw, wbuf = wh.residual_row, wh.shape, wh.column
+    res_i, Nw, w_s, w_ptr = wh.residual_row, wh.shape, wh.s, wh.col_ptr
     G, first, has_res, gv_first = wk.G, wk.first, wk.has_res, wk.gv_first
     nw = on.shape[0]
     for i in range(nw):
@@ -456,10 +453,21 @@ def _compliance(R, Gv, wh, wk):  # type: ignore[no-untyped-def]
             if not overlap and not (has_res[i] and has_res[j]):
                 continue
             s = 0.0
+            sj = w_s[j]
+            sj2 = sj * sj
+            sj3 = sj2 * sj
+            ln_ = whi[j] - wlo[j]
             for k in range(mw[i]):
                 g = gen[i, k]
                 if g >= wlo[j] and g < whi[j]:
-                    s += coef[i, k] * wbuf[j, g]
+                    q = w_ptr[j] + g - wlo[j]  # wheel j's column at DOF g
+                    col = (
+                        col_val[q]
+                        + sj * col_val[q + ln_]
+                        + sj2 * col_val[q + 2 * ln_]
+                        + (sj3 * col_val[q + 3 * ln_])
+                    )
+                    s += coef[i, k] * col
             if has_res[i] and has_res[j]:
                 for d1 in range(4):
                     p = res_i[i, d1]
@@ -536,17 +544,31 @@ def _newmark_vectors(a, state, wk):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
-def _update_structure(a, dt, wh, state, wk):  # type: ignore[no-untyped-def]
+def _update_structure(a, dt, col_val, wh, state, wk):  # type: ignore[no-untyped-def]
     """The structure's new state ``z = y + Σ_j F_j K̂s⁻¹ g_j`` and the next step's predictor
     vectors."""
     a0, a1, a2, a3, a4, a5, gam = a[0], a[1], a[2], a[3], a[4], a[5], a[6]
-    on, wlo, whi, wbuf = wh.on, wh.col_lo, wh.col_hi, wh.column
+    on, wlo, whi, w_s, w_ptr = wh.on, wh.col_lo, wh.col_hi, wh.s, wh.col_ptr
     z, zv, za = state.z, state.z_vel, state.z_acc
     F, y, tmp1, tmp2 = wk.forces, wk.y, wk.tmp1, wk.tmp2
     for i in range(F.shape[0]):
         if on[i] and F[i] != 0.0:
-            for j in range(wlo[i], whi[i]):
-                y[j] += F[i] * wbuf[i, j]
+            # the wheel's column K̂s⁻¹ g(s), a cubic in s, evaluated as it is added
+            f = F[i]
+            s = w_s[i]
+            s2 = s * s
+            s3 = s2 * s
+            lo = wlo[i]
+            ln_ = whi[i] - lo
+            p0 = w_ptr[i]
+            for j in range(ln_):
+                col = (
+                    col_val[p0 + j]
+                    + s * col_val[p0 + ln_ + j]
+                    + s2 * col_val[p0 + 2 * ln_ + j]
+                    + (s3 * col_val[p0 + 3 * ln_ + j])
+                )
+                y[lo + j] += f * col
     for i in range(z.shape[0]):
         acc = a0 * (y[i] - z[i]) - a2 * zv[i] - a3 * za[i]
         zv[i] = zv[i] + dt * ((1.0 - gam) * za[i] + gam * acc)
@@ -634,7 +656,7 @@ def run_kernel(motion, surface, structure, vehicle, contact, state, out):  # typ
     n = state.z.shape[0]
     nv = state.u.shape[0]
     nw = motion.x_wheel0.shape[0]
-    wh = _new_wheels(nw, surface.gen.shape[1], n)
+    wh = _new_wheels(nw, surface.gen.shape[1])
     wk = _new_work(n, nv, nw, vehicle.compliance, state.forces, contact.unilateral)
     _newmark_vectors(a, state, wk)
     for step in range(motion.n_steps):
@@ -646,11 +668,11 @@ def run_kernel(motion, surface, structure, vehicle, contact, state, out):  # typ
         _rail_predictor(wh, wk)
         _vehicle_predictor(a, vehicle, state, wk)
         # ---- the contact system and its forces
-        _compliance(structure.residual, vehicle.compliance, wh, wk)
+        _compliance(structure.residual, vehicle.compliance, surface.col_val, wh, wk)
         _contact_gap(wh.irregularity, wheel_dof, wk)
         out.iterations[step] = _contact_forces(contact, wk)
         # ---- updates and outputs
-        _update_structure(a, dt, wh, state, wk)
+        _update_structure(a, dt, surface.col_val, wh, state, wk)
         _update_vehicle(a, dt, vehicle, state, wk)
         _record(step, state, wk.forces, out)
     return wk.forces

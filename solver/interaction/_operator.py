@@ -383,8 +383,11 @@ def structure_rows(M: sp.csr_matrix, C: sp.csr_matrix, lu: LUFactors) -> SweepRo
         o_m.append(Mx[a + k : b])
         o_c.append(Cx[a + k : b])
         o_ptr[i + 1] = o_ptr[i] + (b - a - k)
+    if not np.all(lu.L_inv_diag == 1.0):
+        raise ValueError("the forward sweep expects the unit lower factor of SuperLU")
     Lb, Lreg = _banded_rows(lu.L_ptr, lu.L_start, lu.L_val, lower=True)
     Ub, Ureg = _banded_rows(lu.U_ptr, lu.U_start, lu.U_val, lower=False)
+    Ub *= lu.U_inv_diag[:, None]  # the banded rows of U divided by the diagonal
     return SweepRows(
         ell_col=Ei,
         ell_mass=Em,
