@@ -94,7 +94,8 @@ def static_train_envelope(
     xs = np.asarray(x, dtype=float)
     G = influence_nodal(mesh, xs) if G is None else G
     n = front_positions_count(train, mesh.bridge.length, dx)
-    w = loaded_fields(mesh, train, dx, n, G)  # (n_points, n_steps)
+    # (n_points, n_steps) in rows of its own: the extremes reduce along contiguous rows
+    w = np.ascontiguousarray(loaded_fields(mesh, train, dx, n, G))
     return StaticEnvelope(xs, np.maximum(w.max(axis=1), 0.0), np.minimum(w.min(axis=1), 0.0))
 
 
@@ -166,10 +167,7 @@ def lm71_extremes(
     def at(values: FloatArray, pos: FloatArray) -> FloatArray:
         # a load on a bridge end up to round-off is on the bridge (a shear line is not zero there)
         pos = np.where((pos > -tol) & (pos < L + tol), np.clip(pos, 0.0, L), pos)
-        out = np.empty((values.shape[0], pos.size))
-        for p in range(values.shape[0]):
-            out[p] = np.interp(pos, xg, values[p], left=0.0, right=0.0)
-        return out
+        return interp_rows(pos, xg, values)
 
     results = []
     for sign in (1.0, -1.0):
@@ -193,6 +191,35 @@ def lm71_extremes(
         udl = lm71.q * (total - gap)
         results.append(sign * np.max(point + udl, axis=1))
     return results[0], results[1]
+
+
+def interp_rows(x: FloatArray, xp: FloatArray, fp: FloatArray) -> FloatArray:
+    """``np.interp(x, xp, fp[r], left=0.0, right=0.0)`` for every row ``r`` of ``fp`` at once.
+
+    The same arithmetic as ``np.interp`` (``slope · (x − xp[j]) + fp[j]`` on the interval
+    ``xp[j] <= x < xp[j + 1]``, ``fp[-1]`` at ``x = xp[-1]``, zero outside), with the intervals
+    found once for all rows.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n_x,)
+        Points to evaluate at.
+    xp : ndarray, shape (n_g,)
+        Increasing sample positions.
+    fp : ndarray, shape (n_rows, n_g)
+        Sampled values, one line per row.
+
+    Returns
+    -------
+    ndarray, shape (n_rows, n_x)
+    """
+    n_g = xp.size
+    j = np.clip(np.searchsorted(xp, x, side="right") - 1, 0, n_g - 2)
+    slope = (fp[:, j + 1] - fp[:, j]) / (xp[j + 1] - xp[j])
+    out = slope * (x - xp[j]) + fp[:, j]
+    out[:, x == xp[-1]] = fp[:, -1:]
+    out[:, (x < xp[0]) | (x > xp[-1])] = 0.0
+    return out
 
 
 def force_sampling(forces: ForceOutputs, L: float, dx: float = 0.05) -> FloatArray:
@@ -244,7 +271,8 @@ def static_train_forces(
     """Static extremes of the bending moments and shears of a train crossing the bridge."""
     n = front_positions_count(train, mesh.bridge.length, dx)
     lines = np.hstack((forces.moment_lines, forces.shear_lines))
-    f = loaded_fields(mesh, train, dx, n, lines, element_wise=True)  # (n_forces, n_steps)
+    # (n_forces, n_steps) in rows of its own: the extremes reduce along contiguous rows
+    f = np.ascontiguousarray(loaded_fields(mesh, train, dx, n, lines, element_wise=True))
     n_m = forces.x_moment.size
     return StaticForces(
         np.maximum(f[:n_m].max(axis=1), 0.0),

@@ -9,7 +9,12 @@ from scipy.integrate import quad
 from solver.eurocode.en1991_2 import LoadModel71
 from solver.model.bridge import Bridge, mesh_bridge
 from solver.model.trains import hslm_a, user_train
-from solver.moving_force.static import influence_nodal, lm71_envelope, static_train_envelope
+from solver.moving_force.static import (
+    influence_nodal,
+    interp_rows,
+    lm71_envelope,
+    static_train_envelope,
+)
 
 EI = 2.4317e10
 L = 20.0
@@ -106,3 +111,15 @@ def test_single_axle_static_envelope() -> None:
     mesh = mesh_bridge(Bridge.uniform([L], EI, 15000.0, 0.0))
     env = static_train_envelope(mesh, [L / 2], user_train("one", [0.0], [1e5]), dx=0.1)
     assert env.max_abs[0] == pytest.approx(1e5 * L**3 / (48 * EI), rel=1e-9)
+
+
+def test_interp_rows_is_numpy_interp_row_by_row() -> None:
+    """Reference: ``np.interp(x, xp, row, left=0, right=0)`` of each row — the same values to
+    the last bit, on a grid with a jump resolved by two samples a hair apart, at the ends
+    and outside them."""
+    rng = np.random.default_rng(1)
+    xp = np.unique(np.concatenate((np.linspace(0.0, 40.0, 801), [10.0 - 1e-7, 20.0 - 1e-7])))
+    fp = rng.standard_normal((43, xp.size))
+    x = np.concatenate((np.arange(-5.0, 45.0, 0.05), xp, [40.0, 0.0, -1e-12, 40.0 + 1e-12]))
+    ref = np.array([np.interp(x, xp, row, left=0.0, right=0.0) for row in fp])
+    assert np.array_equal(interp_rows(x, xp, fp), ref)
