@@ -76,6 +76,68 @@ _bits = cast(Callable[[float], int], _bits_intrinsic)
 _from_bits = cast(Callable[[int], float], _from_bits_intrinsic)
 
 
+@numba.njit(cache=True)
+def hold_coefficients(
+    omega: FloatArray, zeta: FloatArray, h: FloatArray
+) -> tuple[FloatArray, FloatArray]:  # pragma: no cover - compiled
+    """``Phi`` (n_speeds, n_modes, 2, 2) and ``W`` (n_speeds, n_modes, 4, 2) of
+    :func:`solver.moving_force.solver.hold_matrices` (its closed form, one mode and step at a
+    time): ``λ = −ζω + iω_d``, ``z = λh``, the φ-functions ``φ_1 … φ_4`` of ``z`` by their
+    recurrence from ``e^z`` where ``|z| >= 1`` and by 30 terms of their series below."""
+    n_s, n_m = h.shape[0], omega.shape[0]
+    Phi = np.empty((n_s, n_m, 2, 2))
+    W = np.empty((n_s, n_m, 4, 2))
+    inv_fact = np.empty(35)  # 1 / m!
+    inv_fact[0] = 1.0
+    for m in range(1, 35):
+        inv_fact[m] = inv_fact[m - 1] / m
+    phi = np.empty(4, dtype=np.complex128)
+    J = np.empty((4, 2))
+    for k in range(n_s):
+        hb = h[k]
+        for j in range(n_m):
+            w = omega[j]
+            zt = zeta[j]
+            wd = w * np.sqrt(1.0 - zt * zt)
+            lam = complex(-zt * w, wd)
+            z = lam * hb
+            e = np.exp(z)
+            g = e.imag / wd
+            gd = (lam * e).imag / wd
+            Phi[k, j, 0, 0] = gd + 2.0 * zt * w * g
+            Phi[k, j, 0, 1] = g
+            Phi[k, j, 1, 0] = -(w * w) * g
+            Phi[k, j, 1, 1] = gd
+            if abs(z) < 1.0:
+                for o in range(4):  # Horner: Σ z^m / (m + o + 1)!
+                    ser = 0.0j
+                    for m in range(29, -1, -1):
+                        ser = ser * z + inv_fact[m + o + 1]
+                    phi[o] = ser
+            else:
+                rec = e
+                for o in range(4):
+                    rec = (rec - inv_fact[o]) / z
+                    phi[o] = rec
+            hp = hb
+            for o in range(4):
+                c = hp * phi[o]
+                J[o, 0] = c.imag / wd
+                J[o, 1] = (lam * c).imag / wd
+                hp *= hb
+            # F(τ) = c0 + c1 τ + c2 τ² + c3 τ³ from the Hermite data (hold_matrices)
+            for r in range(2):
+                j0 = J[0, r]
+                j1 = J[1, r] / hb
+                j2 = 2.0 * J[2, r] / (hb * hb)
+                j3 = 6.0 * J[3, r] / (hb * hb * hb)
+                W[k, j, 0, r] = j0 - 3.0 * j2 + 2.0 * j3  # F_n
+                W[k, j, 1, r] = j1 - 2.0 * j2 + j3  # h F'_n
+                W[k, j, 2, r] = 3.0 * j2 - 2.0 * j3  # F_{n+1}
+                W[k, j, 3, r] = -j2 + j3  # h F'_{n+1}
+    return Phi, W
+
+
 @numba.njit(cache=True, inline="always")
 def _raise(blk: FloatArray, p: int, v: float) -> None:
     """``blk[p] = max(blk[p], v)`` as a select."""

@@ -34,7 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 from solver.limits import MAX_LOAD_STEPS, MAX_TABLE_ENTRIES, WorkLimitError
 from solver.model.bridge import Bridge
 from solver.model.trains import Train
-from solver.moving_force._kernel import envelope_band
+from solver.moving_force._kernel import envelope_band, hold_coefficients
 from solver.moving_force._train_load import front_positions_count, loaded_fields_by_step
 from solver.moving_force.forces import ForceOutputs, element_fields, force_outputs
 from solver.moving_force.modal import ModalBasis
@@ -229,27 +229,6 @@ class Envelopes(NamedTuple):
     max_shear: FloatArray | None  # max |shear| [N]
 
 
-def _phi_functions(z: NDArray[np.complex128], n: int) -> list[NDArray[np.complex128]]:
-    """``φ_1(z) … φ_n(z)`` of exponential integrators, ``φ_j(z) = Σ_m z^m / (m + j)!``.
-
-    ``φ_0 = e^z`` and ``φ_{j+1}(z) = (φ_j(z) − 1/j!) / z``; the recurrence loses digits for
-    small ``|z|``, so there the series is summed instead (30 terms: below 1e-30 for
-    ``|z| < 1``), for all ``j`` at once (the coefficients of the Horner steps in a table).
-    """
-    small = np.abs(z) < 1.0
-    zs = np.where(small, z, 0.0)
-    zl = np.where(small, 1.0, z)
-    rec = [np.exp(zl)]
-    for j in range(1, n + 1):
-        rec.append((rec[-1] - 1.0 / math.factorial(j - 1)) / zl)
-    inv_fact = np.array([[1.0 / math.factorial(m + j) for m in range(30)] for j in range(1, n + 1)])
-    ser = np.zeros((n, *z.shape), dtype=np.complex128)
-    shape = (n, *((1,) * z.ndim))
-    for m in range(29, -1, -1):  # Horner: Σ z^m / (m + j)!
-        ser = ser * zs + inv_fact[:, m].reshape(shape)
-    return [np.where(small, ser[j - 1], rec[j]) for j in range(1, n + 1)]
-
-
 def hold_matrices(
     omega: FloatArray, zeta: FloatArray, h: FloatArray
 ) -> tuple[FloatArray, FloatArray]:
@@ -264,9 +243,12 @@ def hold_matrices(
     ``λ = −ζω + iω_d``, ``ω_d = ω √(1 − ζ²)``, the impulse response is ``g(t) = Im e^{λt} /
     ω_d``; ``Phi = [[g' + 2ζω g, g], [−ω² g, g']](h)``, and the responses to the polynomial
     inputs ``τ^k / k!`` are ``J_k = ∫_0^h [g, g'](s) (h − s)^k / k! ds = Im([1, λ] h^{k+1}
-    φ_{k+1}(λh)) / ω_d`` with the φ-functions of exponential integrators
-    (:func:`_phi_functions`). tests/test_moving_force.py compares it with Van Loan's matrix
-    exponential of the augmented state matrix.
+    φ_{k+1}(λh)) / ω_d`` with the φ-functions of exponential integrators, ``φ_0 = e^z``,
+    ``φ_{j+1}(z) = (φ_j(z) − 1/j!) / z``, summed as their series ``Σ_m z^m / (m + j)!`` for
+    ``|z| < 1``, where the recurrence loses digits (compiled:
+    :func:`solver.moving_force._kernel.hold_coefficients`).
+    tests/moving_force/test_moving_force.py compares it with the quadrature of the impulse
+    response.
 
     Parameters
     ----------
@@ -280,40 +262,11 @@ def hold_matrices(
     Phi : ndarray, shape (n_speeds, n_modes, 2, 2)
     W : ndarray, shape (n_speeds, n_modes, 4, 2)
     """
-    w = np.asarray(omega, dtype=np.float64)[None, :]
-    zt = np.asarray(zeta, dtype=np.float64)[None, :]
-    hb = np.asarray(h, dtype=np.float64)[:, None]
-    wd = w * np.sqrt(1.0 - zt * zt)
-    lam = -zt * w + 1j * wd
-    z = np.asarray(lam * hb, dtype=np.complex128)
-    e = np.exp(z)
-    g, gd = e.imag / wd, (lam * e).imag / wd
-    n_s, n_m = hb.shape[0], w.shape[1]
-    Phi = np.empty((n_s, n_m, 2, 2))
-    Phi[..., 0, 0] = gd + 2.0 * zt * w * g
-    Phi[..., 0, 1] = g
-    Phi[..., 1, 0] = -(w**2) * g
-    Phi[..., 1, 1] = gd
-    phis = _phi_functions(z, 4)
-    J = []
-    for k in range(4):
-        c = hb ** (k + 1) * phis[k]
-        J.append(np.stack((c.imag / wd, (lam * c).imag / wd), axis=-1))  # (n_s, n_m, 2)
-    hh = hb[..., None]
-    # F(τ) = c0 + c1 τ + c2 τ² + c3 τ³ from the Hermite data; response J0 c0 + J1 c1
-    # + 2 J2 c2 + 6 J3 c3 with c0 = F_n, c1 = F'_n, c2 = (3 (F1 - F0)/h - 2 F'_0 - F'_1)/h
-    # and c3 = (2 (F0 - F1)/h + F'_0 + F'_1)/h²
-    j0, j1, j2, j3 = J[0], J[1] / hh, 2.0 * J[2] / hh**2, 6.0 * J[3] / hh**3
-    W = np.stack(
-        (
-            j0 - 3.0 * j2 + 2.0 * j3,  # F_n
-            j1 - 2.0 * j2 + j3,  # h F'_n
-            3.0 * j2 - 2.0 * j3,  # F_{n+1}
-            -j2 + j3,  # h F'_{n+1}
-        ),
-        axis=-2,
+    return hold_coefficients(
+        np.ascontiguousarray(omega, dtype=np.float64),
+        np.ascontiguousarray(zeta, dtype=np.float64),
+        np.ascontiguousarray(h, dtype=np.float64).reshape(-1),
     )
-    return np.ascontiguousarray(Phi), np.ascontiguousarray(W)
 
 
 def _iir(Phi: FloatArray, w_now: FloatArray, w_next: FloatArray) -> tuple[FloatArray, FloatArray]:
