@@ -22,7 +22,7 @@ from collections.abc import Iterable
 
 from solver.eurocode.checks import COMFORT_HSLM, DECK_ACCELERATION
 from solver.eurocode.en1991_2 import MAXIMUM_SPEED_FACTOR, maximum_design_speed
-from solver.interaction.study import (
+from solver.interaction.settings import (
     APPROACH_LENGTH,
     default_track_length,
     minimum_track_length,

@@ -22,20 +22,29 @@ import math
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from solver.design.rules import critical_hslm_train, maximum_design_speed
 from solver.eurocode.checks import CheckResult, verdict
 from solver.interaction.irregularity import GERMAN_LOW, LOWER_QUALITY, GermanPSD, TrackQuality
-from solver.interaction.passage import InteractionSettings
-from solver.interaction.study import (
-    InteractionStudy,
-    InteractionStudyResult,
-    default_study_speeds,
-    run_interaction_study,
-)
+from solver.interaction.settings import InteractionSettings, default_study_speeds
 from solver.interaction.track import BallastedTrack, SlabTrack
 from solver.model.bridge import Bridge
 from solver.moving_force.check import EurocodeCheckInput, EurocodeCheckResult, run_eurocode_check
+
+if TYPE_CHECKING:  # the study loads the passage's kernel: imported where a study runs
+    from solver.interaction.study import InteractionStudy, InteractionStudyResult
+
+
+def run_interaction_study(
+    study: InteractionStudy, progress: Callable[[int, int], None] | None = None
+) -> InteractionStudyResult:
+    """:func:`solver.interaction.study.run_interaction_study`, its module imported on use (a
+    check without interaction does not load the passage's kernel and the vehicles)."""
+    from solver.interaction import study as _study
+
+    return _study.run_interaction_study(study, progress=progress)
+
 
 __all__ = [
     "DesignCase",
@@ -118,6 +127,8 @@ class InteractionRequest:
 
     def study(self, bridge: Bridge, train: int) -> InteractionStudy:
         """The solver's study of ``bridge`` with the HSLM-A number ``train``."""
+        from solver.interaction.study import InteractionStudy
+
         return InteractionStudy(
             bridge=bridge,
             train=train,

@@ -33,7 +33,7 @@ from __future__ import annotations
 import logging
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -56,10 +56,10 @@ from solver.interaction._operator import (
     VEHICLE_COUPLING_TOLERANCE as VEHICLE_COUPLING_TOLERANCE,
 )
 from solver.interaction._operator import step_operator, vehicle_step_operator
-from solver.interaction.contact import ContactLaw
 from solver.interaction.indices import car_body_acceleration, filter_settling_time
 from solver.interaction.irregularity import Profile
 from solver.interaction.reduction import ReducedStructure, reduce_structure
+from solver.interaction.settings import InteractionSettings
 from solver.interaction.track import Structure
 from solver.interaction.vehicle import VehicleModel
 from solver.limits import MAX_TIME_STEPS, WorkLimitError
@@ -82,54 +82,6 @@ log = logging.getLogger(__name__)
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
-
-
-@dataclass(frozen=True)
-class InteractionSettings:
-    """How a passage is integrated.
-
-    Parameters
-    ----------
-    step_length : float
-        Distance the train travels per time step [m]; ``dt = step_length / v``. The
-        default 0.0375 m is 1/16 of the pad spacing (convergence in docs/interaction.md).
-    f_cut : float
-        Highest fixed-interface mode kept in the bridge component [Hz]; ``inf`` keeps all.
-    residual_flexibility : bool
-        Add the static compliance of the truncated modes at the contact points.
-    contact : ContactLaw
-        Contact law and Hertz data.
-    deck_points : tuple of float
-        Deck output positions measured from the bridge's left end [m]; default: every
-        span's quarter points and mid-span.
-    max_contact_dt_ratio : float
-        Warn when ``dt`` exceeds this fraction of the contact period of a wheelset on its
-        contact spring [-] (0.25: fewer than 4 steps per period; docs/interaction.md).
-    refine_contact_loss : bool
-        In a study (:func:`solver.interaction.study.run_passage`), run a passage that loses contact
-        again with half the step and report that one: where contact is lost the default
-        step underestimates the contact-loss duration (by up to 0.5 ms in the full-train
-        convergence study, docs/interaction.md; the filtered ΔQ/Q0 is converged to 0.001
-        there); half the step is within 0.2 ms. Off by default: it doubles the cost of those
-        passages.
-    """
-
-    step_length: float = 0.0375
-    f_cut: float = 400.0
-    residual_flexibility: bool = True
-    contact: ContactLaw = field(default_factory=ContactLaw)
-    deck_points: tuple[float, ...] = ()
-    max_contact_dt_ratio: float = 0.25
-    profile_taper: float = 20.0
-    refine_contact_loss: bool = False
-
-    def __post_init__(self) -> None:
-        if not (self.step_length > 0 and math.isfinite(self.step_length)):
-            raise ValueError(
-                f"settings.step_length = {self.step_length!r}: expected a positive distance [m]"
-            )
-        if not self.f_cut > 0:
-            raise ValueError(f"settings.f_cut = {self.f_cut!r}: expected > 0 [Hz]")
 
 
 @dataclass(frozen=True, eq=False)

@@ -60,6 +60,13 @@ from solver.interaction.passage import (
     reduce_structure,
     simulate,
 )
+from solver.interaction.settings import (
+    APPROACH_LENGTH,
+    check_track_length,
+    default_study_speeds,
+    default_track_length,
+    minimum_track_length,
+)
 from solver.interaction.track import BallastedTrack, SlabTrack, build_structure
 from solver.interaction.vehicle import VehicleModel, hslm_a_vehicle
 from solver.model.bridge import Bridge
@@ -101,42 +108,6 @@ COMFORT_DAMPING_NOTE = (
 )
 """The sensitivity of the car-body acceleration to the vehicle's damping definition,
 measured on plain track (7–19 %, docs/vehicles.md), stated with every comfort check."""
-
-
-APPROACH_LENGTH = 150.0
-"""Least plain track modelled before and after the bridge (report 3.1.3) [m]."""
-TRACK_SECTION = 400.0
-"""The report's modelled track section [m] (500 m for three or more spans)."""
-TRACK_SECTION_THREE_SPANS = 500.0
-
-
-def minimum_track_length(bridge: Bridge) -> float:
-    """The bridge plus :data:`APPROACH_LENGTH` of plain track on each side [m]."""
-    return float(bridge.length + 2.0 * APPROACH_LENGTH)
-
-
-def default_track_length(bridge: Bridge) -> float:
-    """The modelled track of an interaction study (report 3.1.3) [m]: a 400 m section, 500 m
-    for three or more spans, and at least :func:`minimum_track_length` (rounded up to a
-    metre) where the bridge needs more."""
-    section = TRACK_SECTION_THREE_SPANS if bridge.n_spans >= 3 else TRACK_SECTION
-    return max(section, float(math.ceil(minimum_track_length(bridge) - 1e-9)))
-
-
-def check_track_length(bridge: Bridge, length: float, field: str) -> None:
-    """ValueError naming ``field`` when ``length`` [m] is shorter than
-    :func:`minimum_track_length` of ``bridge``."""
-    need = minimum_track_length(bridge)
-    if length < need - 1e-9:
-        raise ValueError(
-            f"{field} = {length:g} m: expected at least the bridge length + 2 × "
-            f"{APPROACH_LENGTH:g} m of approach track = {need:g} m"
-        )
-
-
-def default_study_speeds() -> tuple[float, ...]:
-    """148–400 km/h in 51 steps (about 5 km/h), the report's range, in m/s."""
-    return tuple(float(v) / 3.6 for v in np.linspace(148.0, 400.0, 51))
 
 
 @dataclass(frozen=True)

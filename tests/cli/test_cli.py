@@ -158,6 +158,32 @@ def test_the_parser_imports_no_solver_or_workbook_code() -> None:
     assert out.stdout.strip() == "[]", out.stdout
 
 
+def test_a_check_without_interaction_loads_no_passage_code(tmp_path: Path) -> None:
+    """``ttbi check`` of a case without ``[interaction]`` imports neither the interaction
+    passage (its compiled kernel, the vehicles) nor the study: they are imported where an
+    interaction study runs. Checked in a fresh interpreter, by module, not by time."""
+    import subprocess
+    import sys
+
+    p = tmp_path / "small.toml"
+    p.write_text(SMALL)
+    heavy = (
+        "solver.interaction.passage",
+        "solver.interaction.study",
+        "solver.interaction._kernel",
+        "solver.interaction.vehicle",
+    )
+    code = (
+        "import sys\n"
+        "from ttbi_excel.cli.main import main\n"
+        f"try:\n    main(['check', {str(p)!r}, '-q', '-o', {str(tmp_path / 'out')!r}])\n"
+        "except SystemExit:\n    pass\n"
+        f"print([n for n in {heavy!r} if n in sys.modules])"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip().splitlines()[-1] == "[]", out.stdout + out.stderr
+
+
 def test_check_reports_design_load_effects(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -42,7 +42,7 @@ from typing import Any
 
 from solver.eurocode.checks import MOVING_FORCE_CHECKS
 from solver.executors import EXECUTORS
-from solver.interaction.study import APPROACH_LENGTH, minimum_track_length
+from solver.interaction.settings import APPROACH_LENGTH, minimum_track_length
 from solver.model.trains import train_names, trains_by_name
 from solver.studies.parametric import (
     BridgeVariant,

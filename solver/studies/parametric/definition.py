@@ -20,7 +20,7 @@ from solver.design import rules
 from solver.design.service import InteractionRequest
 from solver.eurocode.en1990_a2 import b_v
 from solver.eurocode.en1991_2 import zeta_table_6_6
-from solver.interaction.study import (
+from solver.interaction.settings import (
     check_track_length,
     default_track_length,
 )

@@ -28,12 +28,8 @@ from solver.interaction.indices import (
     DELTA_Q_FILTERED,
     DELTA_Q_UNFILTERED,
 )
-from solver.interaction.study import (
-    APPROACH_LENGTH,
-    TRACK_SECTION,
-    InteractionStudy,
-    default_track_length,
-)
+from solver.interaction.settings import APPROACH_LENGTH, TRACK_SECTION, default_track_length
+from solver.interaction.study import InteractionStudy
 from solver.interaction.track import BeamLayer, SlabTrack
 from solver.units import ms_to_kmh
 from ttbi_excel.excel import schema as sc

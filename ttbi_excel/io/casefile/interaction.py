@@ -21,10 +21,10 @@ from solver.interaction.irregularity import (
     TRACK_QUALITIES,
     TrackQuality,
 )
-from solver.interaction.passage import InteractionSettings
-from solver.interaction.study import (
+from solver.interaction.settings import (
     APPROACH_LENGTH,
     TRACK_SECTION,
+    InteractionSettings,
     check_track_length,
     default_track_length,
     minimum_track_length,
