@@ -245,6 +245,16 @@ def _taper_at(x, taper):  # type: ignore[no-untyped-def]
 
 
 @njit(inline="always")
+def _column_at(col_val, q, ln_, s, s2, s3):  # type: ignore[no-untyped-def]
+    """A wheel's structure column ``K̂s⁻¹ g(s) = Σ_p s^p V_p`` at entry ``q`` of its element's
+    coefficients in ``col_val`` (the four vectors ``V_p`` of length ``ln_`` one after the
+    other; ``s2``, ``s3`` the powers of the wheel's local coordinate ``s``)."""
+    return (
+        col_val[q] + s * col_val[q + ln_] + s2 * col_val[q + 2 * ln_] + (s3 * col_val[q + 3 * ln_])
+    )
+
+
+@njit(inline="always")
 def _locate_wheels(t1, motion, surface, wh):  # type: ignore[no-untyped-def]
     """Wheel positions at time ``t1`` [s], the irregularity under them
     (``wh.irregularity``) and their coupling to the structure: weights ``wh.coef``, Hermite
@@ -461,13 +471,7 @@ def _compliance(R, Gv, col_val, wh, wk):  # type: ignore[no-untyped-def]
                 g = gen[i, k]
                 if g >= wlo[j] and g < whi[j]:
                     q = w_ptr[j] + g - wlo[j]  # wheel j's column at DOF g
-                    col = (
-                        col_val[q]
-                        + sj * col_val[q + ln_]
-                        + sj2 * col_val[q + 2 * ln_]
-                        + (sj3 * col_val[q + 3 * ln_])
-                    )
-                    s += coef[i, k] * col
+                    s += coef[i, k] * _column_at(col_val, q, ln_, sj, sj2, sj3)
             if has_res[i] and has_res[j]:
                 for d1 in range(4):
                     p = res_i[i, d1]
@@ -562,13 +566,7 @@ def _update_structure(a, dt, col_val, wh, state, wk):  # type: ignore[no-untyped
             ln_ = whi[i] - lo
             p0 = w_ptr[i]
             for j in range(ln_):
-                col = (
-                    col_val[p0 + j]
-                    + s * col_val[p0 + ln_ + j]
-                    + s2 * col_val[p0 + 2 * ln_ + j]
-                    + (s3 * col_val[p0 + 3 * ln_ + j])
-                )
-                y[lo + j] += f * col
+                y[lo + j] += f * _column_at(col_val, p0 + j, ln_, s, s2, s3)
     for i in range(z.shape[0]):
         acc = a0 * (y[i] - z[i]) - a2 * zv[i] - a3 * za[i]
         zv[i] = zv[i] + dt * ((1.0 - gam) * za[i] + gam * acc)
