@@ -33,12 +33,13 @@ EI = 2.4317e10  # [N m²]
 MASS = 15000.0  # [kg/m]
 
 
-def _input(
+def check_input(
     n_speeds: int = 101,
     n_modes: int | None = None,
     n_spans: int = 2,
     n_trains: int = 10,
 ) -> EurocodeCheckInput:
+    """The base case of this benchmark with one parameter changed (the defaults: the base)."""
     bridge = Bridge.uniform([20.0] * n_spans, EI=EI, mass=MASS, damping=0.01)
     speeds = tuple(np.linspace(150.0, 400.0, n_speeds) / 3.6)
     trains: tuple[Train, ...] = tuple(hslm_a_all())[:n_trains]
@@ -59,12 +60,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--repeat", type=int, default=3, help="runs of each configuration")
     args = parser.parse_args(argv)
     print(f"machine: {machine()}; {_dt.date.today().isoformat()}")
-    run_eurocode_check(_input(n_speeds=26))  # compile or load the kernels
+    run_eurocode_check(check_input(n_speeds=26))  # compile or load the kernels
     series: list[tuple[str, list[int], Callable[[int], EurocodeCheckInput]]] = [
-        ("speeds", [26, 51, 101, 201], lambda n: _input(n_speeds=n)),
-        ("modes", [3, 4, 6, 8], lambda n: _input(n_modes=n)),
-        ("spans", [1, 2, 3, 4], lambda n: _input(n_spans=n)),
-        ("trains", [1, 2, 5, 10], lambda n: _input(n_trains=n)),
+        ("speeds", [26, 51, 101, 201], lambda n: check_input(n_speeds=n)),
+        ("modes", [3, 4, 6, 8], lambda n: check_input(n_modes=n)),
+        ("spans", [1, 2, 3, 4], lambda n: check_input(n_spans=n)),
+        ("trains", [1, 2, 5, 10], lambda n: check_input(n_trains=n)),
     ]
     print("| varied | value | modes | passages | check [s] | ms per passage |")
     print("|---|---|---|---|---|---|")

@@ -36,9 +36,9 @@ from pathlib import Path
 
 import numpy as np
 
+from benchmarks.bench_check_scaling import check_input
 from benchmarks.bench_moving_force import machine
-
-SPEEDS_KMH = np.arange(150.0, 400.0 + 1e-9, 2.5)
+from benchmarks.bench_startup import wall_time
 
 DRIVER = """
 const dir = process.argv[2], reps = Number(process.argv[3]);
@@ -96,12 +96,6 @@ def _peer(beamdyn: Path, driver: Path) -> dict[str, float]:
     return dict(json.loads(out.stdout.strip().splitlines()[-1]))
 
 
-def _wall(cmd: list[str], cwd: Path) -> float:
-    t0 = time.perf_counter()
-    subprocess.run(cmd, cwd=cwd, capture_output=True, check=True)
-    return time.perf_counter() - t0
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--beamdyn", type=Path, required=True, help="a checkout of BeamDyn")
@@ -112,15 +106,12 @@ def main() -> None:
     if not (args.beamdyn / "beamdyn2d.js").is_file():
         sys.exit(f"{args.beamdyn}: no beamdyn2d.js there (expected a checkout of BeamDyn)")
 
-    from solver.model.bridge import Bridge
-    from solver.model.trains import hslm_a_all
-    from solver.moving_force.check import EurocodeCheckInput, run_eurocode_check
+    from solver.moving_force.check import run_eurocode_check
 
-    bridge = Bridge.uniform([20.0, 20.0], EI=2.4317e10, mass=15000.0, damping=0.01)
-    inp = EurocodeCheckInput(bridge, hslm_a_all(), tuple(SPEEDS_KMH / 3.6), line_speed=300 / 3.6)
+    inp = check_input()  # the base case of bench_check_scaling: this case
     res = run_eurocode_check(inp)  # compile (numba cache) and warm up
     n_run = int(res.sweep.computed.sum())
-    n_coarse = len(inp.trains) * SPEEDS_KMH.size
+    n_coarse = len(inp.trains) * len(inp.speeds)
     ttbi = [sys.executable, "-m", "ttbi_excel.cli.main"]
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
@@ -129,7 +120,7 @@ def main() -> None:
         case = work / "case.toml"
         case.write_text(CASE, encoding="utf-8")
         cli = [*ttbi, "check", str(case), "--json", "-q", "-o", str(work / "out")]
-        _wall(cli, work)  # the case's first run
+        wall_time(cli, work)  # the case's first run
         peer: list[dict[str, float]] = []
         inproc: list[float] = []
         end_to_end: list[float] = []
@@ -138,12 +129,12 @@ def main() -> None:
             t0 = time.perf_counter()
             run_eurocode_check(inp)
             inproc.append(time.perf_counter() - t0)
-            end_to_end.append(_wall(cli, work) - _wall([*ttbi, "--version"], work))
+            end_to_end.append(wall_time(cli, work) - wall_time([*ttbi, "--version"], work))
     p_total = [1e-3 * (r["model"] + r["dyn"] + r["stat"]) for r in peer]
     p_dyn = [1e-3 * r["dyn"] for r in peer]
     print(f"machine: {machine()}; {_dt.date.today().isoformat()}")
     print(
-        f"case: 2 x 20 m, {len(inp.trains)} HSLM-A trains x {SPEEDS_KMH.size} speeds = "
+        f"case: 2 x 20 m, {len(inp.trains)} HSLM-A trains x {len(inp.speeds)} speeds = "
         f"{n_coarse} passages (ttbi runs {n_run} with the resonance refinement; "
         f"BeamDyn {int(peer[0]['passages'])}, {int(peer[0]['modes'])} modes)"
     )

@@ -28,9 +28,10 @@ ROOT = Path(__file__).resolve().parents[1]
 EXAMPLE = ROOT / "examples" / "slab_bridge_20m.toml"
 
 
-def _wall(cmd: list[str]) -> float:
+def wall_time(cmd: list[str], cwd: Path | None = None) -> float:
+    """Wall time [s] of running ``cmd`` to its end (in ``cwd``), its output captured."""
     t0 = time.perf_counter()
-    subprocess.run(cmd, check=True, capture_output=True)
+    subprocess.run(cmd, cwd=cwd, check=True, capture_output=True)
     return time.perf_counter() - t0
 
 
@@ -56,11 +57,11 @@ def main(argv: list[str] | None = None) -> None:
                 out,
             ],
         }
-        _wall(cases["ttbi check README example (warm)"])  # fill the numba cache
+        wall_time(cases["ttbi check README example (warm)"])  # fill the numba cache
         times: dict[str, list[float]] = {k: [] for k in cases}
         for _ in range(args.repeat):
             for name, cmd in cases.items():
-                times[name].append(_wall(cmd))
+                times[name].append(wall_time(cmd))
     print(f"# {machine()}, {_dt.date.today().isoformat()}")
     print(f"# python -m benchmarks.bench_startup --repeat {args.repeat}")
     print("| command | median [s] | min [s] |")
