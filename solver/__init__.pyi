@@ -1,5 +1,6 @@
 from .design.service import DesignCase, DesignResult, InteractionRequest, run_design
-from .interaction.passage import InteractionSettings, reduce_structure, simulate
+from .interaction.passage import reduce_structure, simulate
+from .interaction.settings import InteractionSettings
 from .interaction.study import InteractionStudy, run_interaction_study
 from .interaction.track import SlabTrack, build_structure
 from .interaction.vehicle import hslm_a_vehicle

@@ -78,7 +78,6 @@ from .irregularity import (
 )
 from .passage import (
     InteractionResult,
-    InteractionSettings,
     body_points,
     default_front_end,
     newmark_constants,
@@ -94,18 +93,21 @@ from .reduction import (
 from .reference import (
     reference_simulate,
 )
-from .study import (
+from .settings import (
     APPROACH_LENGTH,
+    InteractionSettings,
+    check_track_length,
+    default_study_speeds,
+    default_track_length,
+    minimum_track_length,
+)
+from .study import (
     CASES,
     InteractionStudy,
     InteractionStudyResult,
     PassageIndices,
     PassageWindows,
     bridge_model,
-    check_track_length,
-    default_study_speeds,
-    default_track_length,
-    minimum_track_length,
     passage_indices,
     passage_running_safety,
     passage_windows,
