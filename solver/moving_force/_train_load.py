@@ -23,6 +23,11 @@ from solver.model.trains import Train
 #: threads.
 ROWS = 256
 
+_F = NDArray[np.float64]
+_I = NDArray[np.int64]
+#: The arguments of the compiled accumulation after its output (:func:`_loaded_args`).
+_LoadArgs = tuple[_F, _I, _F, _F, _F, _F, _I, _I, float, float, int]
+
 
 def front_positions_count(train: Train, bridge_length: float, dx: float) -> int:
     """Number of front-axle positions ``0, dx, …`` until the last axle has left the bridge."""
@@ -99,16 +104,18 @@ def loaded_fields(
     return loaded_fields_by_step(mesh, train, dx, n_steps, nodal, derivative, element_wise).T
 
 
-def loaded_fields_by_step(
+def _loaded_args(
     mesh: BridgeMesh,
     train: Train,
     dx: float,
     n_steps: int,
     nodal: NDArray[np.float64],
-    derivative: int = 0,
-    element_wise: bool = False,
-) -> NDArray[np.float64]:
-    """As :func:`loaded_fields`, shape (n_steps, k): one contiguous row per front position."""
+    derivative: int,
+    element_wise: bool,
+) -> _LoadArgs:
+    """The arguments of the compiled accumulation after its output: the fields, their rows
+    per element, the mesh, the axles and the range of front positions each is on the
+    bridge."""
     if derivative not in (0, 1):
         raise ValueError(f"derivative = {derivative!r}: expected 0 or 1")
     L = mesh.bridge.length
@@ -120,9 +127,7 @@ def loaded_fields_by_step(
     else:
         n1, n2 = mesh.elements[:, 0].astype(np.int64), mesh.elements[:, 1].astype(np.int64)
         cols = np.stack((2 * n1, 2 * n1 + 1, 2 * n2, 2 * n2 + 1), axis=-1)
-    out = np.zeros((n_steps, nodal.shape[1]))
-    _accumulate(
-        out,
+    return (
         np.ascontiguousarray(nodal, dtype=np.float64),
         np.ascontiguousarray(cols),
         np.ascontiguousarray(mesh.x_start, dtype=np.float64),
@@ -135,7 +140,104 @@ def loaded_fields_by_step(
         float(L),
         int(derivative),
     )
+
+
+def loaded_fields_by_step(
+    mesh: BridgeMesh,
+    train: Train,
+    dx: float,
+    n_steps: int,
+    nodal: NDArray[np.float64],
+    derivative: int = 0,
+    element_wise: bool = False,
+) -> NDArray[np.float64]:
+    """As :func:`loaded_fields`, shape (n_steps, k): one contiguous row per front position."""
+    args = _loaded_args(mesh, train, dx, n_steps, nodal, derivative, element_wise)
+    out = np.zeros((n_steps, nodal.shape[1]))
+    _accumulate(out, *args)
     return out
+
+
+def loaded_extremes(
+    mesh: BridgeMesh,
+    train: Train,
+    dx: float,
+    n_steps: int,
+    nodal: NDArray[np.float64],
+    element_wise: bool = False,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The largest and the smallest value over the front positions of each loaded field of
+    :func:`loaded_fields`, shape (k,) each, without the (k, n_steps) table: the same sums,
+    block by block of rows, reduced where they are made."""
+    args = _loaded_args(mesh, train, dx, n_steps, nodal, 0, element_wise)
+    top = np.empty(nodal.shape[1])
+    bottom = np.empty(nodal.shape[1])
+    _extremes(top, bottom, n_steps, *args)
+    return top, bottom
+
+
+@numba.njit(cache=True, inline="always")
+def _add_rows(
+    out: NDArray[np.float64],
+    r0: int,
+    r1: int,
+    o0: int,
+    fields: NDArray[np.float64],
+    cols: NDArray[np.int64],
+    x_start: NDArray[np.float64],
+    lengths: NDArray[np.float64],
+    a: NDArray[np.float64],
+    loads: NDArray[np.float64],
+    n_first: NDArray[np.int64],
+    n_last: NDArray[np.int64],
+    dx: float,
+    L: float,
+    derivative: int,
+) -> None:  # pragma: no cover - compiled
+    """The sums of the front positions ``r0 .. r1 - 1`` into the rows ``n - o0`` of ``out``,
+    the axles in their order: ``out[n - o0, j] += P_k Σ_i H_i(x) fields[cols[e, i], j]`` for
+    each axle ``k`` on the bridge, ``x = n dx - a_k`` in element ``e``."""
+    n_el = x_start.size
+    k = fields.shape[1]
+    for ax in range(a.size):
+        P = loads[ax]
+        for n in range(max(n_first[ax], r0), min(n_last[ax] + 1, r1)):
+            x = min(max(n * dx - a[ax], 0.0), L)
+            lo, hi = 0, n_el  # searchsorted(x_start, x, "right") - 1, clipped
+            while lo < hi:
+                mid = (lo + hi) // 2
+                if x_start[mid] <= x:
+                    lo = mid + 1
+                else:
+                    hi = mid
+            e = min(max(lo - 1, 0), n_el - 1)
+            le = lengths[e]
+            s = min(max((x - x_start[e]) / le, 0.0), 1.0)
+            s2 = s * s
+            s3 = s2 * s
+            if derivative == 0:
+                h0 = 1.0 - 3.0 * s2 + 2.0 * s3
+                h1 = le * (s - 2.0 * s2 + s3)
+                h2 = 3.0 * s2 - 2.0 * s3
+                h3 = le * (-s2 + s3)
+            else:
+                h0 = (-6.0 * s + 6.0 * s2) / le
+                h1 = 1.0 - 4.0 * s + 3.0 * s2
+                h2 = (6.0 * s - 6.0 * s2) / le
+                h3 = -2.0 * s + 3.0 * s2
+            c0, c1, c2, c3 = cols[e, 0], cols[e, 1], cols[e, 2], cols[e, 3]
+            h0 *= P
+            h1 *= P
+            h2 *= P
+            h3 *= P
+            r = n - o0
+            for j in range(k):
+                out[r, j] += (
+                    h0 * fields[c0, j]
+                    + h1 * fields[c1, j]
+                    + h2 * fields[c2, j]
+                    + h3 * fields[c3, j]
+                )
 
 
 @numba.njit(cache=True, parallel=True)
@@ -158,47 +260,87 @@ def _accumulate(
 
     The rows are shared out in blocks of :data:`ROWS` among the threads, each block summing
     the axles in their order: the sums are the same whatever the number of threads."""
-    n_el = x_start.size
-    k = fields.shape[1]
     n_rows = out.shape[0]
     for blk in numba.prange((n_rows + ROWS - 1) // ROWS):
         r0 = blk * ROWS
         r1 = min(r0 + ROWS, n_rows)
-        for ax in range(a.size):
-            P = loads[ax]
-            for n in range(max(n_first[ax], r0), min(n_last[ax] + 1, r1)):
-                x = min(max(n * dx - a[ax], 0.0), L)
-                lo, hi = 0, n_el  # searchsorted(x_start, x, "right") - 1, clipped
-                while lo < hi:
-                    mid = (lo + hi) // 2
-                    if x_start[mid] <= x:
-                        lo = mid + 1
-                    else:
-                        hi = mid
-                e = min(max(lo - 1, 0), n_el - 1)
-                le = lengths[e]
-                s = min(max((x - x_start[e]) / le, 0.0), 1.0)
-                s2 = s * s
-                s3 = s2 * s
-                if derivative == 0:
-                    h0 = 1.0 - 3.0 * s2 + 2.0 * s3
-                    h1 = le * (s - 2.0 * s2 + s3)
-                    h2 = 3.0 * s2 - 2.0 * s3
-                    h3 = le * (-s2 + s3)
-                else:
-                    h0 = (-6.0 * s + 6.0 * s2) / le
-                    h1 = 1.0 - 4.0 * s + 3.0 * s2
-                    h2 = (6.0 * s - 6.0 * s2) / le
-                    h3 = -2.0 * s + 3.0 * s2
-                c0, c1, c2, c3 = cols[e, 0], cols[e, 1], cols[e, 2], cols[e, 3]
-                h0 *= P
-                h1 *= P
-                h2 *= P
-                h3 *= P
-                for j in range(k):
-                    out[n, j] += (
-                        h0 * fields[c0, j]
-                        + h1 * fields[c1, j]
-                        + h2 * fields[c2, j]
-                        + h3 * fields[c3, j]
-                    )
+        _add_rows(
+            out,
+            r0,
+            r1,
+            0,
+            fields,
+            cols,
+            x_start,
+            lengths,
+            a,
+            loads,
+            n_first,
+            n_last,
+            dx,
+            L,
+            derivative,
+        )
+
+
+@numba.njit(cache=True, parallel=True)
+def _extremes(
+    top: NDArray[np.float64],
+    bottom: NDArray[np.float64],
+    n_rows: int,
+    fields: NDArray[np.float64],
+    cols: NDArray[np.int64],
+    x_start: NDArray[np.float64],
+    lengths: NDArray[np.float64],
+    a: NDArray[np.float64],
+    loads: NDArray[np.float64],
+    n_first: NDArray[np.int64],
+    n_last: NDArray[np.int64],
+    dx: float,
+    L: float,
+    derivative: int,
+) -> None:  # pragma: no cover - compiled
+    """``top[j]``, ``bottom[j]``: the largest and smallest of the sums of :func:`_accumulate`
+    over its ``n_rows`` rows, each block of :data:`ROWS` rows summed in a buffer of its own
+    (the sums of :func:`_accumulate` to the bit) and reduced there."""
+    k = fields.shape[1]
+    n_blk = (n_rows + ROWS - 1) // ROWS
+    hi = np.empty((n_blk, k))
+    lo = np.empty((n_blk, k))
+    for blk in numba.prange(n_blk):
+        r0 = blk * ROWS
+        r1 = min(r0 + ROWS, n_rows)
+        buf = np.zeros((r1 - r0, k))
+        _add_rows(
+            buf,
+            r0,
+            r1,
+            r0,
+            fields,
+            cols,
+            x_start,
+            lengths,
+            a,
+            loads,
+            n_first,
+            n_last,
+            dx,
+            L,
+            derivative,
+        )
+        for j in range(k):
+            hi[blk, j] = buf[0, j]
+            lo[blk, j] = buf[0, j]
+        for r in range(1, r1 - r0):
+            for j in range(k):
+                v = buf[r, j]
+                hi[blk, j] = v if v > hi[blk, j] else hi[blk, j]
+                lo[blk, j] = v if v < lo[blk, j] else lo[blk, j]
+    for j in range(k):
+        t = hi[0, j]
+        b = lo[0, j]
+        for blk in range(1, n_blk):
+            t = hi[blk, j] if hi[blk, j] > t else t
+            b = lo[blk, j] if lo[blk, j] < b else b
+        top[j] = t
+        bottom[j] = b

@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 from solver.eurocode.en1991_2 import LoadModel71
 from solver.model.bridge import BridgeMesh
 from solver.model.trains import Train
-from solver.moving_force._train_load import front_positions_count, loaded_fields
+from solver.moving_force._train_load import front_positions_count, loaded_extremes
 from solver.moving_force.forces import ForceOutputs, evaluate_element_fields
 
 __all__ = [
@@ -94,9 +94,8 @@ def static_train_envelope(
     xs = np.asarray(x, dtype=float)
     G = influence_nodal(mesh, xs) if G is None else G
     n = front_positions_count(train, mesh.bridge.length, dx)
-    # (n_points, n_steps) in rows of its own: the extremes reduce along contiguous rows
-    w = np.ascontiguousarray(loaded_fields(mesh, train, dx, n, G))
-    return StaticEnvelope(xs, np.maximum(w.max(axis=1), 0.0), np.minimum(w.min(axis=1), 0.0))
+    top, bottom = loaded_extremes(mesh, train, dx, n, G)
+    return StaticEnvelope(xs, np.maximum(top, 0.0), np.minimum(bottom, 0.0))
 
 
 def lm71_envelope(
@@ -271,13 +270,12 @@ def static_train_forces(
     """Static extremes of the bending moments and shears of a train crossing the bridge."""
     n = front_positions_count(train, mesh.bridge.length, dx)
     lines = np.hstack((forces.moment_lines, forces.shear_lines))
-    # (n_forces, n_steps) in rows of its own: the extremes reduce along contiguous rows
-    f = np.ascontiguousarray(loaded_fields(mesh, train, dx, n, lines, element_wise=True))
+    top, bottom = loaded_extremes(mesh, train, dx, n, lines, element_wise=True)
     n_m = forces.x_moment.size
     return StaticForces(
-        np.maximum(f[:n_m].max(axis=1), 0.0),
-        np.minimum(f[:n_m].min(axis=1), 0.0),
-        np.abs(f[n_m:]).max(axis=1),
+        np.maximum(top[:n_m], 0.0),
+        np.minimum(bottom[:n_m], 0.0),
+        np.maximum(top[n_m:], -bottom[n_m:]),
     )
 
 

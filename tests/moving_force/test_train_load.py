@@ -11,6 +11,7 @@ from solver.model.bridge import Bridge, mesh_bridge
 from solver.model.trains import Train, hslm_a
 from solver.moving_force._train_load import (
     front_positions_count,
+    loaded_extremes,
     loaded_fields,
     train_load_operator,
 )
@@ -71,3 +72,25 @@ def test_compiled_sums_do_not_depend_on_the_threads() -> None:
     n, same = run.stdout.split()
     assert int(n) > 512  # more than one block of rows
     assert same == "True"
+
+
+@pytest.mark.parametrize("element_wise", [False, True])
+def test_extremes_are_those_of_the_table(element_wise: bool) -> None:
+    """The largest and smallest sums of each field, reduced block by block where they are
+    made, against the extremes of the whole table of :func:`loaded_fields` (a second path
+    in the project): equal to the bit, with more than one block of rows and with fewer rows
+    than one block."""
+    bridge = Bridge.uniform([13.0, 21.5, 8.25], EI=2.0e10, mass=12000.0, damping=0.01)
+    mesh = mesh_bridge(bridge)
+    rng = np.random.default_rng(11)
+    n_rows = 4 * len(mesh.lengths) if element_wise else mesh.n_dof
+    fields = rng.standard_normal((n_rows, 5))
+    short = Train("short", np.array([0.0, 0.4]), np.array([1.0e5, 2.0e5]))
+    for train, dx in ((hslm_a(3), 0.05), (short, 0.9)):
+        n = front_positions_count(train, bridge.length, dx)
+        table = loaded_fields(mesh, train, dx, n, fields, element_wise=element_wise)
+        top, bottom = loaded_extremes(mesh, train, dx, n, fields, element_wise=element_wise)
+        assert np.array_equal(top, table.max(axis=1))
+        assert np.array_equal(bottom, table.min(axis=1))
+    assert front_positions_count(hslm_a(3), bridge.length, 0.05) > 512
+    assert front_positions_count(short, bridge.length, 0.9) < 256
