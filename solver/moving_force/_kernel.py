@@ -421,8 +421,12 @@ def _block_loop(
     c3 = C[p, 3] if four else 0.0
     top = 0
     low = 0
-    for s in range(a, a + m):
-        rr = R[rp, s] if has_r else 0.0
+    # unsigned indices: the compiler then knows they are not negative and adds no
+    # wrap-around, so the loads stay contiguous vector loads (signed ones became gathers)
+    ua = np.uint64(a)
+    ur = np.uint64(rp if has_r else 0)
+    for s in range(ua, ua + np.uint64(m)):
+        rr = R[ur, s] if has_r else 0.0
         v = (((0.0 if deck or not has_r else rr) + c0 * H[0, s]) + c1 * H[1, s]) + c2 * H[2, s]
         if four:
             v = v + c3 * H[3, s]
@@ -452,31 +456,96 @@ def _block_max(
     acc: FloatArray,
 ) -> tuple[float, float]:
     """The largest value of an output over the steps ``a .. a + m - 1`` (the values of
-    :func:`_series`): its largest absolute value, or with ``signed`` its largest value and
-    the largest of its negation, each at least 0. For three and four modes (fewer are padded
-    with zero rows to three) in one pass without storing the values (:func:`_block_loop`,
-    a loop of its own for each count of modes, with and without the residual; ``deck`` and
-    ``signed`` are constants where this is inlined). ``acc`` is work space for more modes."""
-    n = H.shape[0]
-    if n == 4:
-        if rp >= 0:
-            return _block_loop(H, C, p, a, m, R, rp, deck, signed, True, True)
-        return _block_loop(H, C, p, a, m, R, rp, deck, signed, True, False)
-    if n == 3:
-        if rp >= 0:
-            return _block_loop(H, C, p, a, m, R, rp, deck, signed, False, True)
-        return _block_loop(H, C, p, a, m, R, rp, deck, signed, False, False)
+    :func:`_series`, for any number of modes): its largest absolute value, or with
+    ``signed`` its largest value and the largest of its negation, each at least 0. ``acc``
+    is work space. (Three and four modes take :func:`_block_loop` instead.)"""
     _series(H, C, p, a, m, R, rp, deck, acc)
     return _max_signed(acc, m) if signed else (_max_abs(acc, m), 0.0)
 
 
 @numba.njit(cache=True, inline="always")
-def _keep(best: FloatArray, best_t: IntArray, o: int, v: float, tag: int) -> None:
-    """A block's largest value ``v`` of output ``o`` into its maximum so far (``best_t`` the
-    ``tag`` of the first block that held it)."""
-    if v > best[o]:
-        best[o] = v
-        best_t[o] = tag
+def _deck_blocks(
+    qh: FloatArray,
+    qddh: FloatArray,
+    C: FloatArray,
+    R: FloatArray,
+    a: int,
+    m: int,
+    b: int,
+    bu: FloatArray,
+    tu: IntArray,
+    ba: FloatArray,
+    ta: IntArray,
+    four: bool,
+    has_r: bool,
+    many: bool,
+    acc: FloatArray,
+) -> None:
+    """Block ``b`` (the steps ``a .. a + m - 1``) of the deck displacement (with the residual
+    rows of ``R`` where ``has_r``) and acceleration at every point into their maxima so far
+    (``tu``, ``ta`` the first block that held each): :func:`_block_loop` for three modes,
+    or with ``four`` four, or with ``many`` any number (:func:`_block_max`). The flags are
+    constants where this is inlined, and the maxima are
+    kept in the loop itself: a helper taking an array, inlined per point and block, would
+    cost a reference count on every call."""
+    for p in range(C.shape[0]):
+        if many:
+            top = _block_max(qh, C, p, a, m, R, p if has_r else -1, True, False, acc)[0]
+        else:
+            top = _block_loop(qh, C, p, a, m, R, p, True, False, four, has_r)[0]
+        if top > bu[p]:
+            bu[p] = top
+            tu[p] = b
+        if many:
+            top = _block_max(qddh, C, p, a, m, R, -1, True, False, acc)[0]
+        else:
+            top = _block_loop(qddh, C, p, a, m, R, p, True, False, four, False)[0]
+        if top > ba[p]:
+            ba[p] = top
+            ta[p] = b
+
+
+@numba.njit(cache=True, inline="always")
+def _force_blocks(
+    qh: FloatArray,
+    C: FloatArray,
+    R: FloatArray,
+    a: int,
+    m: int,
+    b: int,
+    n_signed: int,
+    hogging: bool,
+    fb: FloatArray,
+    ft: IntArray,
+    four: bool,
+    has_r: bool,
+    many: bool,
+    acc: FloatArray,
+) -> None:
+    """Block ``b`` of the internal forces into their extremes so far, as
+    :func:`_deck_blocks`: the ``n_signed`` moments by their largest value and, with
+    ``hogging``, the largest of their negation (after the ``n_f`` maxima), the shears by
+    their largest absolute value."""
+    n_f = C.shape[0]
+    for p in range(n_signed):
+        if many:
+            top, low = _block_max(qh, C, p, a, m, R, p if has_r else -1, False, True, acc)
+        else:
+            top, low = _block_loop(qh, C, p, a, m, R, p, False, True, four, has_r)
+        if top > fb[p]:
+            fb[p] = top
+            ft[p] = b
+        if hogging and low > fb[n_f + p]:
+            fb[n_f + p] = low
+            ft[n_f + p] = b
+    for p in range(n_signed, n_f):
+        if many:
+            top = _block_max(qh, C, p, a, m, R, p if has_r else -1, False, False, acc)[0]
+        else:
+            top = _block_loop(qh, C, p, a, m, R, p, False, False, four, has_r)[0]
+        if top > fb[p]:
+            fb[p] = top
+            ft[p] = b
 
 
 @numba.njit(cache=True, inline="always")
@@ -501,31 +570,46 @@ def _forced_maxima(
     """The maxima of every output over the steps ``0 .. t1 - 1`` from the mode-major modal
     history (``qh``, ``qddh``) and the residual tables ``R`` (points × steps, no rows without
     the residual) and ``Rf`` (forces × steps): block by block of :data:`BLOCK` steps, each
-    output's block at once with the time innermost; then each maximum's first step, from its
-    block evaluated again. The values are those of a step-by-step evaluation to the bit."""
+    output's block at once with the time innermost (the count of modes and whether there
+    is a residual decided once per block, not per output); then each maximum's first step,
+    from its block evaluated again. The values are those of a step-by-step evaluation to
+    the bit."""
     n_p = phi_x.shape[0]
     n_f = phi_f.shape[0]
     has_r = R.shape[0] > 0
     has_rf = Rf.shape[1] > 0
+    n = qh.shape[0]
     for b in range((t1 + BLOCK - 1) // BLOCK):
         a = b * BLOCK
         m = min(BLOCK, t1 - a)
-        for p in range(n_p):
-            rp = p if has_r else -1
-            top = _block_max(qh, phi_x, p, a, m, R, rp, True, False, acc)[0]
-            _keep(bu, tu, p, top, b)
-            top = _block_max(qddh, phi_x, p, a, m, R, -1, True, False, acc)[0]
-            _keep(ba, ta, p, top, b)
-        for p in range(n_signed):
-            rp = p if has_rf else -1
-            top, low = _block_max(qh, phi_f, p, a, m, Rf, rp, False, True, acc)
-            _keep(fb, ft, p, top, b)
-            if hogging:
-                _keep(fb, ft, n_f + p, low, b)
-        for p in range(n_signed, n_f):
-            rp = p if has_rf else -1
-            top = _block_max(qh, phi_f, p, a, m, Rf, rp, False, False, acc)[0]
-            _keep(fb, ft, p, top, b)
+        if n == 4 and has_r:
+            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, True, True, False, acc)
+        elif n == 4:
+            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, True, False, False, acc)
+        elif n == 3 and has_r:
+            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, False, True, False, acc)
+        elif n == 3:
+            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, False, False, False, acc)
+        else:
+            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, False, has_r, True, acc)
+        if n == 4 and has_rf:
+            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, True, True, False, acc)
+        elif n == 4:
+            _force_blocks(
+                qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, True, False, False, acc
+            )
+        elif n == 3 and has_rf:
+            _force_blocks(
+                qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, False, True, False, acc
+            )
+        elif n == 3:
+            _force_blocks(
+                qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, False, False, False, acc
+            )
+        else:
+            _force_blocks(
+                qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, False, has_rf, True, acc
+            )
     for p in range(n_p):
         rp = p if has_r else -1
         _first_step(bu, tu, p, phi_x, p, qh, R, rp, 1.0, True, t1, acc)
