@@ -670,10 +670,11 @@ def _mode_step(
     ``q0, v0`` and the loads ``F_n, S_n, F_{n+1}, S_{n+1}``, with the coefficients ``c`` of
     :func:`_step_coefficients` at the passage's speed (indexed, not sliced: a row view per
     mode and step would cost a reference count each)."""
-    q = c[j, 0] * q0 + c[j, 1] * v0 + c[j, 2] * f0 + c[j, 3] * s0 + c[j, 4] * f1 + c[j, 5] * s1
-    qd = c[j, 6] * q0 + c[j, 7] * v0 + c[j, 8] * f0 + c[j, 9] * s0 + c[j, 10] * f1
-    qd = qd + c[j, 11] * s1
-    return q, qd
+    # the loads' terms first and the state's last: a step then waits on the previous one
+    # for one product and one sum, not for a chain of five sums
+    lq = ((c[j, 2] * f0 + c[j, 3] * s0) + c[j, 4] * f1) + c[j, 5] * s1
+    lv = ((c[j, 8] * f0 + c[j, 9] * s0) + c[j, 10] * f1) + c[j, 11] * s1
+    return (c[j, 0] * q0 + c[j, 1] * v0) + lq, (c[j, 6] * q0 + c[j, 7] * v0) + lv
 
 
 @numba.njit(cache=True, inline="always")
@@ -755,14 +756,17 @@ def _forced_history(
     place), each step's ``q`` and ``q̈`` into the mode-major history ``qh``, ``qddh``: the
     operations of :func:`_record` and :func:`_advance`, for steps that have a
     next row of loads (``n`` below the rows of ``F``, ``S``: (n_steps, n_modes) of one train)."""
-    for t in range(n):
-        for j in range(q.shape[0]):
+    for j in range(q.shape[0]):
+        # one mode at a time, its state in registers
+        q0 = q[j]
+        v0 = qd[j]
+        for t in range(n):
             f0, s0, f1, s1 = F[t, j], S[t, j], F[t + 1, j], S[t + 1, j]
-            q0 = q[j]
-            v0 = qd[j]
             qh[j, t] = q0
             qddh[j, t] = _acceleration(coef, j, f0, q0, v0)
-            q[j], qd[j] = _mode_step(coef, j, q0, v0, f0, s0, f1, s1)
+            q0, v0 = _mode_step(coef, j, q0, v0, f0, s0, f1, s1)
+        q[j] = q0
+        qd[j] = v0
 
 
 @numba.njit(cache=True, parallel=True)
