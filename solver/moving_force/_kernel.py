@@ -478,28 +478,19 @@ def _deck_blocks(
     ta: IntArray,
     four: bool,
     has_r: bool,
-    many: bool,
-    acc: FloatArray,
 ) -> None:
     """Block ``b`` (the steps ``a .. a + m - 1``) of the deck displacement (with the residual
     rows of ``R`` where ``has_r``) and acceleration at every point into their maxima so far
-    (``tu``, ``ta`` the first block that held each): :func:`_block_loop` for three modes,
-    or with ``four`` four, or with ``many`` any number (:func:`_block_max`). The flags are
-    constants where this is inlined, and the maxima are
-    kept in the loop itself: a helper taking an array, inlined per point and block, would
-    cost a reference count on every call."""
+    (``tu``, ``ta`` the first block that held each), for three modes or with ``four`` four
+    (:func:`_block_loop`). The flags are constants where this is inlined, and the maxima
+    are kept in the loop itself: a helper taking an array, inlined per point and block,
+    would cost a reference count on every call."""
     for p in range(C.shape[0]):
-        if many:
-            top = _block_max(qh, C, p, a, m, R, p if has_r else -1, True, False, acc)[0]
-        else:
-            top = _block_loop(qh, C, p, a, m, R, p, True, False, four, has_r)[0]
+        top = _block_loop(qh, C, p, a, m, R, p, True, False, four, has_r)[0]
         if top > bu[p]:
             bu[p] = top
             tu[p] = b
-        if many:
-            top = _block_max(qddh, C, p, a, m, R, -1, True, False, acc)[0]
-        else:
-            top = _block_loop(qddh, C, p, a, m, R, p, True, False, four, False)[0]
+        top = _block_loop(qddh, C, p, a, m, R, p, True, False, four, False)[0]
         if top > ba[p]:
             ba[p] = top
             ta[p] = b
@@ -519,8 +510,6 @@ def _force_blocks(
     ft: IntArray,
     four: bool,
     has_r: bool,
-    many: bool,
-    acc: FloatArray,
 ) -> None:
     """Block ``b`` of the internal forces into their extremes so far, as
     :func:`_deck_blocks`: the ``n_signed`` moments by their largest value and, with
@@ -528,10 +517,7 @@ def _force_blocks(
     their largest absolute value."""
     n_f = C.shape[0]
     for p in range(n_signed):
-        if many:
-            top, low = _block_max(qh, C, p, a, m, R, p if has_r else -1, False, True, acc)
-        else:
-            top, low = _block_loop(qh, C, p, a, m, R, p, False, True, four, has_r)
+        top, low = _block_loop(qh, C, p, a, m, R, p, False, True, four, has_r)
         if top > fb[p]:
             fb[p] = top
             ft[p] = b
@@ -539,10 +525,57 @@ def _force_blocks(
             fb[n_f + p] = low
             ft[n_f + p] = b
     for p in range(n_signed, n_f):
-        if many:
-            top = _block_max(qh, C, p, a, m, R, p if has_r else -1, False, False, acc)[0]
-        else:
-            top = _block_loop(qh, C, p, a, m, R, p, False, False, four, has_r)[0]
+        top = _block_loop(qh, C, p, a, m, R, p, False, False, four, has_r)[0]
+        if top > fb[p]:
+            fb[p] = top
+            ft[p] = b
+
+
+@numba.njit(cache=True, inline="always")
+def _blocks_any(
+    qh: FloatArray,
+    qddh: FloatArray,
+    phi_x: FloatArray,
+    R: FloatArray,
+    phi_f: FloatArray,
+    Rf: FloatArray,
+    a: int,
+    m: int,
+    b: int,
+    n_signed: int,
+    hogging: bool,
+    bu: FloatArray,
+    tu: IntArray,
+    ba: FloatArray,
+    ta: IntArray,
+    fb: FloatArray,
+    ft: IntArray,
+    acc: FloatArray,
+) -> None:
+    """Block ``b`` of every output as :func:`_deck_blocks` and :func:`_force_blocks` do, for
+    more than four modes (:func:`_block_max`)."""
+    n_f = phi_f.shape[0]
+    has_r = R.shape[0] > 0
+    has_rf = Rf.shape[1] > 0
+    for p in range(phi_x.shape[0]):
+        top = _block_max(qh, phi_x, p, a, m, R, p if has_r else -1, True, False, acc)[0]
+        if top > bu[p]:
+            bu[p] = top
+            tu[p] = b
+        top = _block_max(qddh, phi_x, p, a, m, R, -1, True, False, acc)[0]
+        if top > ba[p]:
+            ba[p] = top
+            ta[p] = b
+    for p in range(n_signed):
+        top, low = _block_max(qh, phi_f, p, a, m, Rf, p if has_rf else -1, False, True, acc)
+        if top > fb[p]:
+            fb[p] = top
+            ft[p] = b
+        if hogging and low > fb[n_f + p]:
+            fb[n_f + p] = low
+            ft[n_f + p] = b
+    for p in range(n_signed, n_f):
+        top = _block_max(qh, phi_f, p, a, m, Rf, p if has_rf else -1, False, False, acc)[0]
         if top > fb[p]:
             fb[p] = top
             ft[p] = b
@@ -582,34 +615,29 @@ def _forced_maxima(
     for b in range((t1 + BLOCK - 1) // BLOCK):
         a = b * BLOCK
         m = min(BLOCK, t1 - a)
+        if n > 4:
+            _blocks_any(
+                qh, qddh, phi_x, R, phi_f, Rf, a, m, b, n_signed, hogging,
+                bu, tu, ba, ta, fb, ft, acc,
+            )  # fmt: skip
+            continue
+        # the count of modes and the residuals as constants of the loops (one copy each)
         if n == 4 and has_r:
-            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, True, True, False, acc)
+            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, True, True)
         elif n == 4:
-            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, True, False, False, acc)
-        elif n == 3 and has_r:
-            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, False, True, False, acc)
-        elif n == 3:
-            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, False, False, False, acc)
+            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, True, False)
+        elif has_r:
+            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, False, True)
         else:
-            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, False, has_r, True, acc)
+            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, False, False)
         if n == 4 and has_rf:
-            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, True, True, False, acc)
+            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, True, True)
         elif n == 4:
-            _force_blocks(
-                qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, True, False, False, acc
-            )
-        elif n == 3 and has_rf:
-            _force_blocks(
-                qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, False, True, False, acc
-            )
-        elif n == 3:
-            _force_blocks(
-                qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, False, False, False, acc
-            )
+            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, True, False)
+        elif has_rf:
+            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, False, True)
         else:
-            _force_blocks(
-                qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, False, has_rf, True, acc
-            )
+            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, False, False)
     for p in range(n_p):
         rp = p if has_r else -1
         _first_step(bu, tu, p, phi_x, p, qh, R, rp, 1.0, True, t1, acc)

@@ -158,6 +158,36 @@ def loaded_fields_by_step(
     return out
 
 
+def loaded_fields_into(
+    step_major: NDArray[np.float64],
+    point_major: tuple[NDArray[np.float64], ...],
+    mesh: BridgeMesh,
+    train: Train,
+    dx: float,
+    nodal: NDArray[np.float64],
+    element_wise: bool = False,
+    derivative: int = 0,
+) -> None:
+    """The sums of :func:`loaded_fields_by_step` written where the sweep reads them, without
+    the whole table: the first ``m`` fields (``step_major``, shape (n_steps, m)) one row per
+    front position, the next ones in groups (each array of ``point_major``, shape
+    (k_g, n_steps)) one row per field, in the order of the columns of ``nodal``. Each block
+    of :data:`ROWS` front positions is summed in a buffer of its own (the sums of
+    :func:`_accumulate` to the bit) and copied out from there."""
+    n_steps = step_major.shape[0]
+    if len(point_major) > 2:
+        raise ValueError("point_major: expected at most two arrays")
+    empty = np.empty((0, n_steps))
+    first, second = (*point_major, empty, empty)[:2]
+    k = step_major.shape[1] + first.shape[0] + second.shape[0]
+    if nodal.shape[1] != k or first.shape[1] != n_steps or second.shape[1] != n_steps:
+        raise ValueError(
+            f"outputs of {k} fields over {n_steps} steps for nodal fields of shape {nodal.shape}"
+        )
+    args = _loaded_args(mesh, train, dx, n_steps, nodal, derivative, element_wise)
+    _accumulate_split(step_major, first, second, *args)
+
+
 def loaded_extremes(
     mesh: BridgeMesh,
     train: Train,
@@ -281,6 +311,62 @@ def _accumulate(
             L,
             derivative,
         )
+
+
+@numba.njit(cache=True, parallel=True)
+def _accumulate_split(
+    step_major: NDArray[np.float64],
+    first: NDArray[np.float64],
+    second: NDArray[np.float64],
+    fields: NDArray[np.float64],
+    cols: NDArray[np.int64],
+    x_start: NDArray[np.float64],
+    lengths: NDArray[np.float64],
+    a: NDArray[np.float64],
+    loads: NDArray[np.float64],
+    n_first: NDArray[np.int64],
+    n_last: NDArray[np.int64],
+    dx: float,
+    L: float,
+    derivative: int,
+) -> None:  # pragma: no cover - compiled
+    """The sums of :func:`_accumulate`, block by block of :data:`ROWS` rows in a buffer of its
+    own, the first fields copied into ``step_major`` (rows × fields), the next into
+    ``first`` and then ``second`` (fields × rows)."""
+    n_rows = step_major.shape[0]
+    m = step_major.shape[1]
+    m1 = m + first.shape[0]
+    k = fields.shape[1]
+    for blk in numba.prange((n_rows + ROWS - 1) // ROWS):
+        r0 = blk * ROWS
+        r1 = min(r0 + ROWS, n_rows)
+        buf = np.zeros((r1 - r0, k))
+        _add_rows(
+            buf,
+            r0,
+            r1,
+            r0,
+            fields,
+            cols,
+            x_start,
+            lengths,
+            a,
+            loads,
+            n_first,
+            n_last,
+            dx,
+            L,
+            derivative,
+        )
+        for r in range(r1 - r0):
+            for j in range(m):
+                step_major[r0 + r, j] = buf[r, j]
+        for j in range(m, m1):
+            for r in range(r1 - r0):
+                first[j - m, r0 + r] = buf[r, j]
+        for j in range(m1, k):
+            for r in range(r1 - r0):
+                second[j - m1, r0 + r] = buf[r, j]
 
 
 @numba.njit(cache=True, parallel=True)

@@ -35,7 +35,10 @@ from solver.limits import MAX_LOAD_STEPS, MAX_TABLE_ENTRIES, WorkLimitError
 from solver.model.bridge import Bridge
 from solver.model.trains import Train
 from solver.moving_force._kernel import envelope_band, hold_coefficients
-from solver.moving_force._train_load import front_positions_count, loaded_fields_by_step
+from solver.moving_force._train_load import (
+    front_positions_count,
+    loaded_fields_into,
+)
 from solver.moving_force.forces import ForceOutputs, element_fields, force_outputs
 from solver.moving_force.modal import ModalBasis
 
@@ -407,18 +410,18 @@ class MovingForceSolver:
             if self._elem_fields is None:
                 self._elem_fields = np.hstack((element_fields(mesh, nodal), self._force_residual))
             Rf = np.empty((n_tr, self._force_residual.shape[1], n_on))
+        no_rows = np.empty((0, n_on))
         for i, t in enumerate(trains):
+            # each table written in the layout the sweep reads, without a whole table first
+            Ri = R[i] if R is not None else no_rows
             if Rf is not None and self._elem_fields is not None:
-                both = loaded_fields_by_step(
-                    mesh, t, dx, n_on, self._elem_fields, element_wise=True
+                loaded_fields_into(
+                    F[i], (Ri, Rf[i]), mesh, t, dx, self._elem_fields, element_wise=True
                 )
-                Rf[i] = both[:, n_nodal:].T
             else:
-                both = loaded_fields_by_step(mesh, t, dx, n_on, nodal)
-            F[i] = both[:, :n_modes]
-            if R is not None:
-                R[i] = both[:, n_modes:n_nodal].T
-            S[i] = dx * loaded_fields_by_step(mesh, t, dx, n_on, shapes, derivative=1)
+                loaded_fields_into(F[i], (Ri,), mesh, t, dx, nodal)
+            loaded_fields_into(S[i], (), mesh, t, dx, shapes, derivative=1)
+            S[i] *= dx
         return _Tables(F, S, R, n_on, Rf)
 
     def _cap_steps(self, v: float, dx: float) -> int:

@@ -13,6 +13,8 @@ from solver.moving_force._train_load import (
     front_positions_count,
     loaded_extremes,
     loaded_fields,
+    loaded_fields_by_step,
+    loaded_fields_into,
     train_load_operator,
 )
 
@@ -94,3 +96,36 @@ def test_extremes_are_those_of_the_table(element_wise: bool) -> None:
         assert np.array_equal(bottom, table.min(axis=1))
     assert front_positions_count(hslm_a(3), bridge.length, 0.05) > 512
     assert front_positions_count(short, bridge.length, 0.9) < 256
+
+
+@pytest.mark.parametrize("element_wise", [False, True])
+@pytest.mark.parametrize("derivative", [0, 1])
+def test_tables_written_in_place_are_those_of_the_table(
+    derivative: int, element_wise: bool
+) -> None:
+    """The sums written where the sweep reads them (the first fields a row per step, the
+    others in one or two groups a row per field) against the whole step-major table of
+    :func:`loaded_fields_by_step` (a second path in the project): equal to the bit, with
+    more than one block of rows, fewer rows than one block, and empty groups."""
+    bridge = Bridge.uniform([13.0, 21.5, 8.25], EI=2.0e10, mass=12000.0, damping=0.01)
+    mesh = mesh_bridge(bridge)
+    rng = np.random.default_rng(13)
+    n_rows = 4 * len(mesh.lengths) if element_wise else mesh.n_dof
+    fields = rng.standard_normal((n_rows, 9))
+    short = Train("short", np.array([0.0, 0.4]), np.array([1.0e5, 2.0e5]))
+    for train, dx in ((hslm_a(3), 0.05), (short, 0.9)):
+        n = front_positions_count(train, bridge.length, dx)
+        table = loaded_fields_by_step(
+            mesh, train, dx, n, fields, derivative=derivative, element_wise=element_wise
+        )
+        for m, m1 in ((4, 6), (4, 4), (9, 9), (0, 3)):
+            first = np.full((n, m), np.nan)
+            groups = (np.full((m1 - m, n), np.nan), np.full((9 - m1, n), np.nan))
+            loaded_fields_into(
+                first, groups, mesh, train, dx, fields, element_wise, derivative=derivative
+            )
+            assert np.array_equal(first, table[:, :m])
+            assert np.array_equal(groups[0], table[:, m:m1].T)
+            assert np.array_equal(groups[1], table[:, m1:].T)
+        with pytest.raises(ValueError, match="fields"):
+            loaded_fields_into(np.empty((n, 4)), (np.empty((2, n)),), mesh, train, dx, fields)
