@@ -152,9 +152,8 @@ def loaded_fields_by_step(
     element_wise: bool = False,
 ) -> NDArray[np.float64]:
     """As :func:`loaded_fields`, shape (n_steps, k): one contiguous row per front position."""
-    args = _loaded_args(mesh, train, dx, n_steps, nodal, derivative, element_wise)
-    out = np.zeros((n_steps, nodal.shape[1]))
-    _accumulate(out, *args)
+    out = np.empty((n_steps, nodal.shape[1]))
+    loaded_fields_into(out, (), mesh, train, dx, nodal, element_wise, derivative)
     return out
 
 
@@ -168,12 +167,12 @@ def loaded_fields_into(
     element_wise: bool = False,
     derivative: int = 0,
 ) -> None:
-    """The sums of :func:`loaded_fields_by_step` written where the sweep reads them, without
-    the whole table: the first ``m`` fields (``step_major``, shape (n_steps, m)) one row per
+    """The sums of :func:`loaded_fields` written where the sweep reads them, without the
+    whole table: the first ``m`` fields (``step_major``, shape (n_steps, m)) one row per
     front position, the next ones in groups (each array of ``point_major``, shape
     (k_g, n_steps)) one row per field, in the order of the columns of ``nodal``. Each block
-    of :data:`ROWS` front positions is summed in a buffer of its own (the sums of
-    :func:`_accumulate` to the bit) and copied out from there."""
+    of :data:`ROWS` front positions is summed in a buffer of its own and copied out from
+    there (:func:`_accumulate`)."""
     n_steps = step_major.shape[0]
     if len(point_major) > 2:
         raise ValueError("point_major: expected at most two arrays")
@@ -185,7 +184,7 @@ def loaded_fields_into(
             f"outputs of {k} fields over {n_steps} steps for nodal fields of shape {nodal.shape}"
         )
     args = _loaded_args(mesh, train, dx, n_steps, nodal, derivative, element_wise)
-    _accumulate_split(step_major, first, second, *args)
+    _accumulate(step_major, first, second, *args)
 
 
 def loaded_extremes(
@@ -211,7 +210,6 @@ def _add_rows(
     out: NDArray[np.float64],
     r0: int,
     r1: int,
-    o0: int,
     fields: NDArray[np.float64],
     cols: NDArray[np.int64],
     x_start: NDArray[np.float64],
@@ -224,8 +222,8 @@ def _add_rows(
     L: float,
     derivative: int,
 ) -> None:  # pragma: no cover - compiled
-    """The sums of the front positions ``r0 .. r1 - 1`` into the rows ``n - o0`` of ``out``,
-    the axles in their order: ``out[n - o0, j] += P_k Σ_i H_i(x) fields[cols[e, i], j]`` for
+    """The sums of the front positions ``r0 .. r1 - 1`` into the rows ``n - r0`` of ``out``,
+    the axles in their order: ``out[n - r0, j] += P_k Σ_i H_i(x) fields[cols[e, i], j]`` for
     each axle ``k`` on the bridge, ``x = n dx - a_k`` in element ``e``."""
     n_el = x_start.size
     k = fields.shape[1]
@@ -260,7 +258,7 @@ def _add_rows(
             h1 *= P
             h2 *= P
             h3 *= P
-            r = n - o0
+            r = n - r0
             for j in range(k):
                 out[r, j] += (
                     h0 * fields[c0, j]
@@ -270,9 +268,10 @@ def _add_rows(
                 )
 
 
-@numba.njit(cache=True, parallel=True)
-def _accumulate(
-    out: NDArray[np.float64],
+@numba.njit(cache=True, inline="always")
+def _block_sums(
+    blk: int,
+    n_rows: int,
     fields: NDArray[np.float64],
     cols: NDArray[np.int64],
     x_start: NDArray[np.float64],
@@ -284,37 +283,22 @@ def _accumulate(
     dx: float,
     L: float,
     derivative: int,
-) -> None:  # pragma: no cover - compiled
-    """``out[n, j] += P_k Σ_i H_i(x) fields[cols[e, i], j]`` for every axle ``k`` and front
-    position ``n`` with the axle on the bridge, ``x = n dx - a_k`` in element ``e``.
-
-    The rows are shared out in blocks of :data:`ROWS` among the threads, each block summing
-    the axles in their order: the sums are the same whatever the number of threads."""
-    n_rows = out.shape[0]
-    for blk in numba.prange((n_rows + ROWS - 1) // ROWS):
-        r0 = blk * ROWS
-        r1 = min(r0 + ROWS, n_rows)
-        _add_rows(
-            out,
-            r0,
-            r1,
-            0,
-            fields,
-            cols,
-            x_start,
-            lengths,
-            a,
-            loads,
-            n_first,
-            n_last,
-            dx,
-            L,
-            derivative,
-        )
+) -> NDArray[np.float64]:  # pragma: no cover - compiled
+    """The sums of the front positions of block ``blk`` (:data:`ROWS` rows, fewer in the
+    last of ``n_rows``) in a buffer of their own, (rows, fields), the axles in their order:
+    the sums are the same whatever the blocks are shared out among the threads."""
+    r0 = blk * ROWS
+    r1 = min(r0 + ROWS, n_rows)
+    buf = np.zeros((r1 - r0, fields.shape[1]))
+    _add_rows(
+        buf, r0, r1, fields, cols, x_start, lengths, a, loads, n_first, n_last, dx, L,
+        derivative,
+    )  # fmt: skip
+    return buf
 
 
 @numba.njit(cache=True, parallel=True)
-def _accumulate_split(
+def _accumulate(
     step_major: NDArray[np.float64],
     first: NDArray[np.float64],
     second: NDArray[np.float64],
@@ -330,42 +314,29 @@ def _accumulate_split(
     L: float,
     derivative: int,
 ) -> None:  # pragma: no cover - compiled
-    """The sums of :func:`_accumulate`, block by block of :data:`ROWS` rows in a buffer of its
-    own, the first fields copied into ``step_major`` (rows × fields), the next into
-    ``first`` and then ``second`` (fields × rows)."""
+    """``P_k Σ_i H_i(x) fields[cols[e, i], j]`` summed over the axles ``k`` on the bridge at
+    every front position ``n`` (``x = n dx - a_k`` in element ``e``), block by block of
+    :data:`ROWS` rows shared out among the threads (:func:`_block_sums`); the first fields
+    copied into ``step_major`` (rows × fields), the next into ``first`` and then ``second``
+    (fields × rows)."""
     n_rows = step_major.shape[0]
     m = step_major.shape[1]
     m1 = m + first.shape[0]
     k = fields.shape[1]
     for blk in numba.prange((n_rows + ROWS - 1) // ROWS):
-        r0 = blk * ROWS
-        r1 = min(r0 + ROWS, n_rows)
-        buf = np.zeros((r1 - r0, k))
-        _add_rows(
-            buf,
-            r0,
-            r1,
-            r0,
-            fields,
-            cols,
-            x_start,
-            lengths,
-            a,
-            loads,
-            n_first,
-            n_last,
-            dx,
-            L,
+        buf = _block_sums(
+            blk, n_rows, fields, cols, x_start, lengths, a, loads, n_first, n_last, dx, L,
             derivative,
-        )
-        for r in range(r1 - r0):
+        )  # fmt: skip
+        r0 = blk * ROWS
+        for r in range(buf.shape[0]):
             for j in range(m):
                 step_major[r0 + r, j] = buf[r, j]
         for j in range(m, m1):
-            for r in range(r1 - r0):
+            for r in range(buf.shape[0]):
                 first[j - m, r0 + r] = buf[r, j]
         for j in range(m1, k):
-            for r in range(r1 - r0):
+            for r in range(buf.shape[0]):
                 second[j - m1, r0 + r] = buf[r, j]
 
 
@@ -387,37 +358,21 @@ def _extremes(
     derivative: int,
 ) -> None:  # pragma: no cover - compiled
     """``top[j]``, ``bottom[j]``: the largest and smallest of the sums of :func:`_accumulate`
-    over its ``n_rows`` rows, each block of :data:`ROWS` rows summed in a buffer of its own
-    (the sums of :func:`_accumulate` to the bit) and reduced there."""
+    over its ``n_rows`` rows, each block of rows (:func:`_block_sums`, the same sums to the
+    bit) reduced where it is summed."""
     k = fields.shape[1]
     n_blk = (n_rows + ROWS - 1) // ROWS
     hi = np.empty((n_blk, k))
     lo = np.empty((n_blk, k))
     for blk in numba.prange(n_blk):
-        r0 = blk * ROWS
-        r1 = min(r0 + ROWS, n_rows)
-        buf = np.zeros((r1 - r0, k))
-        _add_rows(
-            buf,
-            r0,
-            r1,
-            r0,
-            fields,
-            cols,
-            x_start,
-            lengths,
-            a,
-            loads,
-            n_first,
-            n_last,
-            dx,
-            L,
+        buf = _block_sums(
+            blk, n_rows, fields, cols, x_start, lengths, a, loads, n_first, n_last, dx, L,
             derivative,
-        )
+        )  # fmt: skip
         for j in range(k):
             hi[blk, j] = buf[0, j]
             lo[blk, j] = buf[0, j]
-        for r in range(1, r1 - r0):
+        for r in range(1, buf.shape[0]):
             for j in range(k):
                 v = buf[r, j]
                 hi[blk, j] = v if v > hi[blk, j] else hi[blk, j]

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from solver.model.bridge import Bridge, mesh_bridge
+from solver.model.bridge import Bridge, BridgeMesh, mesh_bridge
 from solver.model.trains import Train, hslm_a
 from solver.moving_force._train_load import (
     front_positions_count,
@@ -19,17 +19,26 @@ from solver.moving_force._train_load import (
 )
 
 
+def _case(
+    element_wise: bool, seed: int, n_fields: int
+) -> tuple[Bridge, BridgeMesh, np.ndarray, Train]:
+    """Three spans of unequal elements, random nodal (or, ``element_wise``, element) fields
+    and a two-axle train shorter than an element."""
+    bridge = Bridge.uniform([13.0, 21.5, 8.25], EI=2.0e10, mass=12000.0, damping=0.01)
+    mesh = mesh_bridge(bridge)
+    rng = np.random.default_rng(seed)
+    n_rows = 4 * len(mesh.lengths) if element_wise else mesh.n_dof
+    fields = rng.standard_normal((n_rows, n_fields))
+    short = Train("short", np.array([0.0, 0.4]), np.array([1.0e5, 2.0e5]))
+    return bridge, mesh, fields, short
+
+
 @pytest.mark.parametrize("element_wise", [False, True])
 @pytest.mark.parametrize("derivative", [0, 1])
 def test_compiled_sums_equal_the_sparse_operator(derivative: int, element_wise: bool) -> None:
     """Three spans of unequal elements, a train longer than the bridge and one shorter than an
     element, steps that do and do not divide the spans: the same sums to round-off."""
-    bridge = Bridge.uniform([13.0, 21.5, 8.25], EI=2.0e10, mass=12000.0, damping=0.01)
-    mesh = mesh_bridge(bridge)
-    rng = np.random.default_rng(7)
-    n_rows = 4 * len(mesh.lengths) if element_wise else mesh.n_dof
-    fields = rng.standard_normal((n_rows, 9))
-    short = Train("short", np.array([0.0, 0.4]), np.array([1.0e5, 2.0e5]))
+    bridge, mesh, fields, short = _case(element_wise, seed=7, n_fields=9)
     for train in (hslm_a(3), short):
         for dx in (0.25, 0.0731):
             n = front_positions_count(train, bridge.length, dx)
@@ -82,12 +91,7 @@ def test_extremes_are_those_of_the_table(element_wise: bool) -> None:
     made, against the extremes of the whole table of :func:`loaded_fields` (a second path
     in the project): equal to the bit, with more than one block of rows and with fewer rows
     than one block."""
-    bridge = Bridge.uniform([13.0, 21.5, 8.25], EI=2.0e10, mass=12000.0, damping=0.01)
-    mesh = mesh_bridge(bridge)
-    rng = np.random.default_rng(11)
-    n_rows = 4 * len(mesh.lengths) if element_wise else mesh.n_dof
-    fields = rng.standard_normal((n_rows, 5))
-    short = Train("short", np.array([0.0, 0.4]), np.array([1.0e5, 2.0e5]))
+    bridge, mesh, fields, short = _case(element_wise, seed=11, n_fields=5)
     for train, dx in ((hslm_a(3), 0.05), (short, 0.9)):
         n = front_positions_count(train, bridge.length, dx)
         table = loaded_fields(mesh, train, dx, n, fields, element_wise=element_wise)
@@ -105,14 +109,10 @@ def test_tables_written_in_place_are_those_of_the_table(
 ) -> None:
     """The sums written where the sweep reads them (the first fields a row per step, the
     others in one or two groups a row per field) against the whole step-major table of
-    :func:`loaded_fields_by_step` (a second path in the project): equal to the bit, with
-    more than one block of rows, fewer rows than one block, and empty groups."""
-    bridge = Bridge.uniform([13.0, 21.5, 8.25], EI=2.0e10, mass=12000.0, damping=0.01)
-    mesh = mesh_bridge(bridge)
-    rng = np.random.default_rng(13)
-    n_rows = 4 * len(mesh.lengths) if element_wise else mesh.n_dof
-    fields = rng.standard_normal((n_rows, 9))
-    short = Train("short", np.array([0.0, 0.4]), np.array([1.0e5, 2.0e5]))
+    :func:`loaded_fields_by_step` (the same sums written whole): equal to the bit, with more
+    than one block of rows, fewer rows than one block, and empty groups. (The sums themselves
+    are checked against the sparse operator above.)"""
+    bridge, mesh, fields, short = _case(element_wise, seed=13, n_fields=9)
     for train, dx in ((hslm_a(3), 0.05), (short, 0.9)):
         n = front_positions_count(train, bridge.length, dx)
         table = loaded_fields_by_step(
