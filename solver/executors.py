@@ -218,8 +218,7 @@ class LocalExecutor:
                 hit = [item for f, item in pending.items() if _broke(f)]
                 finished = [(item, f.result()) for f, item in pending.items() if not _broke(f)]
                 pending.clear()
-                death = self._death()
-                self._discard_pool()
+                death = self._discard_broken_pool()
                 yield from finished
                 if len(hit) > 1:
                     alone.extend(hit)
@@ -231,13 +230,18 @@ class LocalExecutor:
             for f in pending:
                 f.cancel()
 
-    def _death(self) -> str:
-        """How the worker that broke the pool ended ("exit code 7", "killed by SIGSEGV …")."""
+    def _discard_broken_pool(self) -> str:
+        """Shut the broken pool down and say how the worker that broke it ended ("exit code 7",
+        "killed by SIGSEGV …"). The exit codes are read only after the shutdown: until then the
+        pool's manager thread is joining the same processes, and two threads reading one fork
+        server's status pipe race for its single message (the loser reads the pipe's end and
+        multiprocessing reports exit code 255)."""
         # the pool's processes are not public; without them the message says less
-        procs = getattr(self._pool, "_processes", None) or {}
+        procs = list((getattr(self._pool, "_processes", None) or {}).values())
+        self._discard_pool()
         codes = [
             p.exitcode
-            for p in list(procs.values())
+            for p in procs
             if p.exitcode is not None and p.exitcode not in (0, -signal.SIGTERM)
         ]
         return _describe_exit(codes[0]) if codes else "it ended without a result"

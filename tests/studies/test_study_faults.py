@@ -262,33 +262,19 @@ def test_a_case_that_kills_its_worker_is_a_failed_case_and_the_study_goes_on(tmp
     assert again.ran == 2 and set(again.cases["status"]) == {"done"}
 
 
-_DEATH_WITHOUT_RECORDER = f"""
-import os
-from solver.executors import ExecutorError, LocalExecutor
-try:
-    with LocalExecutor(1) as ex:
-        list(ex.map_unordered(os._exit, [{CRASH_CODE}]))
-except ExecutorError as exc:
-    print(exc)
-"""
-
-
 def test_a_worker_death_without_a_recorder_is_an_executor_error():
     """Without a recorder of crashed cases, a worker's death stops the run with an
-    ExecutorError naming how the worker ended. Run in a fresh interpreter, as a study runs:
-    inside the long-lived process of a parallel test run that had run hundreds of tests
-    before, multiprocessing twice reported this worker's status as 255 (the fork server's
-    status pipe unreadable); it does not happen in a fresh process, and its cause in that
-    process's history is not yet found."""
-    out = subprocess.run(
-        [sys.executable, "-c", _DEATH_WITHOUT_RECORDER],
-        capture_output=True,
-        text=True,
-        timeout=120,
-        env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)},
-    )
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == f"a local worker process died: exit code {CRASH_CODE}"
+    ExecutorError naming how the worker ended, every time. Thirty deaths in a row: while the
+    exit code was read as the pool's manager thread joined the same process, the two threads
+    raced for the fork server's one status message and about one death in seven was reported
+    as "exit code 255" (9 of 60 measured); the code is now read after the pool's shutdown."""
+    messages = set()
+    with LocalExecutor(1) as ex:
+        for _ in range(30):
+            with pytest.raises(ExecutorError) as err:
+                list(ex.map_unordered(os._exit, [CRASH_CODE]))
+            messages.add(str(err.value))
+    assert messages == {f"a local worker process died: exit code {CRASH_CODE}"}
 
 
 # ------------------------------------------------------------------ Dask faults
