@@ -13,8 +13,14 @@ train is on the bridge, the passage first runs the recurrence alone, then evalua
 output over blocks of :data:`BLOCK` steps with the time innermost, each block's largest
 value an integer maximum of the IEEE bit patterns (:func:`_bits`) that the loops run in
 vector registers, and finally finds the first step of each maximum by evaluating its block
-again. In the free vibration the outputs are evaluated step by step, since the end of the
-passage is decided per step. Every value is formed with the additions of a step in their
+again. The free vibration goes in chunks of :data:`TAIL` steps, each output's chunk at once
+in the same loops, as long as the passage cannot end within the chunk: the stop (the first
+step at which no mode's decaying amplitude can raise a maximum) is tested at the chunk's
+last step with the maxima the whole chunk gives, and since the amplitudes only decay and
+the maxima only grow, a stop that does not hold there held at no earlier step of the chunk
+(for a damping above zero; the decay of a step is far above round-off). The chunk where
+the stop may hold is taken again step by step, from its first state, as the passage
+decides its end per step. Every value is formed with the additions of a step in their
 order (modes in order from 0.0, the residual last for the deck, first for the forces), so
 the maxima, the steps they were met and the two samples beside each maximum (for the
 parabolic peak refinement, evaluated again at the end) are those of a plain step-by-step
@@ -672,13 +678,7 @@ def _first_step(
     if b < 0:
         return
     a = b * BLOCK
-    m = min(BLOCK, t1 - a)
-    _series(H, C, p, a, m, R, rp, deck, acc)
-    for t in range(m):
-        v = abs(acc[t]) if deck or sign == 0.0 else sign * acc[t]
-        if v == best[o]:
-            best_t[o] = a + t
-            return
+    best_t[o] = _first_in(C, p, H, R, rp, sign, deck, a, min(BLOCK, t1 - a), best[o], acc)
 
 
 @numba.njit(cache=True, inline="always")
@@ -912,6 +912,90 @@ def envelope_band(
         )
 
 
+#: Steps of a chunk of the free vibration (module docstring; 8, 32 and 64 measured slower).
+TAIL = 16
+
+
+@numba.njit(cache=True, inline="always")
+def _chunk_value(
+    H: FloatArray,
+    C: FloatArray,
+    p: int,
+    a: int,
+    m: int,
+    no_rows: FloatArray,
+    deck: bool,
+    signed: bool,
+    acc: FloatArray,
+    many: bool,
+    four: bool,
+) -> tuple[float, float]:
+    """:func:`_block_loop` of an output without a residual (three modes, or with ``four``
+    four), or with ``many`` (more than four modes) :func:`_block_max`."""
+    if many:
+        return _block_max(H, C, p, a, m, no_rows, -1, deck, signed, acc)
+    return _block_loop(H, C, p, a, m, no_rows, 0, deck, signed, four, False)
+
+
+@numba.njit(cache=True, inline="always")
+def _chunk_maxima(
+    qh: FloatArray,
+    qddh: FloatArray,
+    cx: FloatArray,
+    cf: FloatArray,
+    a: int,
+    m: int,
+    n_signed: int,
+    hogging: bool,
+    no_rows: FloatArray,
+    cu: FloatArray,
+    ca: FloatArray,
+    cfb: FloatArray,
+    acc: FloatArray,
+    many: bool,
+    four: bool,
+) -> None:
+    """The largest values of every output over the steps ``a .. a + m - 1`` of the free
+    vibration (no loads, no residual) into ``cu``, ``ca``, ``cfb`` (laid out as the maxima of
+    :func:`_passage`), by :func:`_chunk_value`."""
+    n_f = cf.shape[0]
+    for p in range(cx.shape[0]):
+        cu[p] = _chunk_value(qh, cx, p, a, m, no_rows, True, False, acc, many, four)[0]
+        ca[p] = _chunk_value(qddh, cx, p, a, m, no_rows, True, False, acc, many, four)[0]
+    for p in range(n_signed):
+        top, low = _chunk_value(qh, cf, p, a, m, no_rows, False, True, acc, many, four)
+        cfb[p] = top
+        if hogging:
+            cfb[n_f + p] = low
+    for p in range(n_signed, n_f):
+        cfb[p] = _chunk_value(qh, cf, p, a, m, no_rows, False, False, acc, many, four)[0]
+
+
+@numba.njit(cache=True, inline="always")
+def _first_in(
+    C: FloatArray,
+    p: int,
+    H: FloatArray,
+    R: FloatArray,
+    rp: int,
+    sign: float,
+    deck: bool,
+    a: int,
+    m: int,
+    target: float,
+    acc: FloatArray,
+) -> int:
+    """The first of the steps ``a .. a + m - 1`` at which the output with coefficients
+    ``C[p]`` (residual row ``rp`` of ``R``) has the value ``target``: absolute for the deck
+    and a shear (``sign`` 0), else times ``sign`` (-1 where none has)."""
+    _series(H, C, p, a, m, R, rp, deck, acc)
+    for t in range(m):
+        v = abs(acc[t]) if deck or sign == 0.0 else sign * acc[t]
+        if v == target:
+            return a + t
+    return -1
+
+
 @numba.njit(cache=True)
 def _passage(
     i: int,
@@ -1009,8 +1093,8 @@ def _passage(
         ft,
         acc,
     )
-    # then step by step, since the end of the free vibration is decided per step: each
-    # step's values (``*_blk``) into the maxima
+    # the free vibration: in chunks while it cannot end within one (below), then step by
+    # step, since its end is decided per step: each step's values (``*_blk``) into the maxima
     bu_blk = np.zeros(n_p)
     ba_blk = np.zeros(n_p)
     fb_blk = np.zeros(n_f + n_signed)
@@ -1020,6 +1104,70 @@ def _passage(
     aa = np.empty(n_p)
     ff = np.empty(n_f)
     t = t1
+    # the free vibration in chunks of TAIL steps while it cannot end in the chunk: each
+    # output's chunk at once, as the forced part's blocks; the chunk where it may end is
+    # taken step by step below
+    if t1 >= n_steps and t1 >= n_r and t1 >= n_rf and t1 >= n_on:
+        cu = np.empty(n_p)
+        ca = np.empty(n_p)
+        cfb = np.zeros(n_f + n_signed)
+        q_start = np.empty(n4)
+        qd_start = np.empty(n4)
+        n_h4 = n_h == 4
+        while t + TAIL <= n_cap[k]:
+            e = t + TAIL - 1
+            q_start[:] = q
+            qd_start[:] = qd
+            for s in range(t, e + 1):
+                _record(q, qd, qdd, Fi, ck, s, qh, qddh)
+                if s < e:
+                    _advance(qm, qdm, Fi, Si, ck, s)
+            if n_h > 4:
+                _chunk_maxima(
+                    qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
+                    True, False,
+                )  # fmt: skip
+            elif n_h4:
+                _chunk_maxima(
+                    qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
+                    False, True,
+                )  # fmt: skip
+            else:
+                _chunk_maxima(
+                    qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
+                    False, False,
+                )  # fmt: skip
+            for p in range(n_p):
+                bu_blk[p] = max(bu[p], cu[p])
+                ba_blk[p] = max(ba[p], ca[p])
+            for o in range(n_f + n_hog):
+                fb_blk[o] = max(fb[o], cfb[o])
+            # the maxima with the whole chunk's: where the bounds at its last step are below
+            # them, the passage may end within the chunk, which is then taken step by step
+            if _free_vibration_done(
+                qm, qdm, sigma, omega, omega_d, amp, phi_x, bu_blk, ba_blk, tu, ta, -1
+            ) and _forces_done(amp, phi_f, n_signed, hogging, fb_blk, ft, -1):
+                q[:] = q_start
+                qd[:] = qd_start
+                break
+            for p in range(n_p):
+                if cu[p] > bu[p]:
+                    bu[p] = cu[p]
+                    tu[p] = _first_in(cx, p, qh, no_rows, -1, 1.0, True, t, TAIL, cu[p], acc)
+                if ca[p] > ba[p]:
+                    ba[p] = ca[p]
+                    ta[p] = _first_in(cx, p, qddh, no_rows, -1, 1.0, True, t, TAIL, ca[p], acc)
+            for o in range(n_f + n_hog):
+                if cfb[o] > fb[o]:
+                    pf = o if o < n_f else o - n_f
+                    sign = 1.0 if o < n_signed else (0.0 if o < n_f else -1.0)
+                    fb[o] = cfb[o]
+                    ft[o] = _first_in(cf, pf, qh, no_rows, -1, sign, False, t, TAIL, cfb[o], acc)
+            _advance(qm, qdm, Fi, Si, ck, e)
+            t = e + 1
+        bu_blk[:] = 0.0
+        ba_blk[:] = 0.0
+        fb_blk[:] = 0.0
     while True:
         _record(q, qd, qdd, Fi, ck, t, qh, qddh)
         for p in range(Ri.shape[0]):

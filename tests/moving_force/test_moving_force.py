@@ -457,6 +457,44 @@ def test_refined_envelopes_equal_the_parabola_through_the_history_samples(n_mode
         )
 
 
+@pytest.mark.parametrize("n_modes", [3, 4, 5])
+def test_maxima_in_the_free_vibration_equal_the_history_samples(n_modes: int) -> None:
+    """Two axles at 150 m/s, whose deck maxima lie in the free vibration: the compiled sweep
+    (peak refinement, internal forces, hogging moments) against the lfilter histories of the
+    same recurrence (a second implementation in the project). The kernel takes the free
+    vibration in chunks of TAIL steps, each output's chunk at once, while the passage cannot
+    end in the chunk, and a maximum raised in a chunk takes its first step from the chunk
+    evaluated again; three, four and more than four modes have loops of their own. The deck
+    maxima and their parabolas agree to round-off; the force extremes to the 0.1 % that the
+    free vibration's stop allows them (module docstring of the kernel, ``_forces_done``)."""
+    basis = compute_modes(mesh((L, 25.0), 0.015), n_modes=n_modes)
+    settings = SweepSettings(internal_forces=True, max_tail_periods=4.0)
+    sol = MovingForceSolver(basis, settings=settings)
+    bound = 1 / math.cos(math.pi / settings.samples_per_period) - 1
+    train, v = user_train("two axles", [0.0, 3.0], [2e5, 2e5]), 150.0
+    env = sol.envelopes_all([train], [v])
+    h = sol.history(train, v, tail_periods=4.0)
+    t_off = (train.length + basis.bridge.length) / v
+    in_tail = h.t[np.argmax(np.abs(h.acceleration), axis=1)] > t_off
+    assert (
+        np.sum(in_tail) >= 3 and np.sum(h.t[np.argmax(np.abs(h.displacement), axis=1)] > t_off) >= 3
+    )
+    for got, series in (
+        (env.displacement, np.abs(h.displacement)),
+        (env.acceleration, np.abs(h.acceleration)),
+    ):
+        ref = np.array([_parabola_peak(y, bound) for y in series])
+        np.testing.assert_allclose(got[0, 0], ref, rtol=1e-9, atol=1e-9 * ref.max())
+    assert env.max_moment is not None and env.min_moment is not None and h.moment is not None
+    assert env.max_shear is not None and h.shear is not None
+    for got, series in ((env.max_moment, h.moment), (env.min_moment, -h.moment)):
+        ref = np.array([_parabola_peak(y, bound) for y in series])
+        sign = -1.0 if got is env.min_moment else 1.0
+        np.testing.assert_allclose(sign * got[0, 0], ref, rtol=0, atol=1e-3 * np.abs(ref).max())
+    top = np.abs(h.shear).max(axis=1)
+    np.testing.assert_allclose(env.max_shear[0, 0], top, rtol=0, atol=1e-3 * top.max())
+
+
 # ============================================================================ convergence
 
 
