@@ -649,8 +649,13 @@ def _forced_maxima(
         _first_step(bu, tu, p, phi_x, p, qh, R, rp, 1.0, True, t1, acc)
         _first_step(ba, ta, p, phi_x, p, qddh, R, -1, 1.0, True, t1, acc)
     for o in range(n_f + (n_signed if hogging else 0)):
+        if n_signed <= o < n_f:
+            # a shear's maximum is not refined: the first step of its block will do (the
+            # free vibration's stop only asks whether a maximum was met at its own step)
+            ft[o] = ft[o] * BLOCK if ft[o] >= 0 else ft[o]
+            continue
         pf = o if o < n_f else o - n_f
-        sign = 1.0 if o < n_signed else (0.0 if o < n_f else -1.0)
+        sign = 1.0 if o < n_signed else -1.0
         rp = pf if has_rf else -1
         _first_step(fb, ft, o, phi_f, pf, qh, Rf, rp, sign, False, t1, acc)
 

@@ -325,8 +325,8 @@ def cmd_check(args: argparse.Namespace) -> int:
             "run_time_s": design.elapsed,
             "tables": [str(p) for p in written],
         }
-        json.dump(payload, sys.stdout, indent=2)
-        print()
+        # one string, one write (json.dump to the stream writes each piece: slower by half)
+        sys.stdout.write(json.dumps(payload, indent=2) + "\n")
     else:
         _print_check(case, result, design.elapsed)
         if study is not None:
