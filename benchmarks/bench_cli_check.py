@@ -1,23 +1,24 @@
 """Benchmark: ``ttbi check`` of the issue-13 case through the command line, and its start-up.
 
 The case of ``benchmarks/bench_peer.py`` (2 × 20 m, ten HSLM-A trains at 101 speeds, 1010
-passages, 1630 with the resonance refinement) as a case file, run as an engineer runs it:
-``ttbi check CASE --json -q -o DIR``, a fresh process each time, the numba cache warm. Taking
-turns ``--reps`` times, so that the load of a shared machine falls on all alike:
+passages, 1630 with the resonance refinement) as a case file, the numba cache warm, each run
+a fresh process. Taking turns ``--reps`` times, so that the load of a shared machine falls on
+all alike:
 
 1. ``ttbi --version`` (the interpreter and the command's parser);
 2. ``python -c "import ttbi_excel.cli.check"`` (the imports of the check command: numpy,
    scipy, pandas, numba, the solver);
-3. ``ttbi check`` of the same bridge with one passage (HSLM-A1 at 300 km/h): everything the
-   command does whatever the case — the interpreter, the imports, numba's start-up (its
-   registries, loaded on the first call of any compiled function) and the loading of the
-   cached kernels, the case file, the modal analysis, LM71 and the tables written;
-4. ``ttbi check`` of the case.
+3. ``ttbi check CASE --json -q -o DIR``, the whole process;
+4. a fresh process that imports the command, runs ``ttbi check`` (its ``main``, the same
+   arguments) of the same bridge with one passage (HSLM-A1 at 300 km/h) and then of the
+   case, timing each: the one-passage run takes what any case costs first — numba's
+   start-up (its registries, loaded on the first call of a compiled function) and the
+   loading of the cached kernels —, so the case after it is the command with its start-up
+   excluded (case file, modal analysis, the sweep, LM71, the tables and the JSON written).
 
-It prints the best and the median of each and, per passage of the 1630, the case minus each
-of the first three: minus ``ttbi --version`` (the measure of issue 13's first table, made
-when ``--version`` imported everything), minus the imports, and minus the one-passage run —
-the command with its start-up excluded.
+It prints the best and the median of each, and per passage of the 1630: the whole process
+minus ``ttbi --version`` (the measure of issue 13's first table, made when ``--version``
+imported everything), minus the imports, and the case after its start-up.
 
 Run:  python -m benchmarks.bench_cli_check [--reps 9]
 """
@@ -28,6 +29,7 @@ import argparse
 import datetime as _dt
 import json
 import statistics
+import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -43,12 +45,30 @@ ONE_PASSAGE = CASE.replace('trains = ["HSLM-A"]', 'trains = ["HSLM-A1"]').replac
 )
 
 
-def _passages(cmd: list[str], cwd: Path) -> int:
-    """The passages a ``ttbi check --json`` run reports (its envelope's rows)."""
-    import subprocess
+#: A fresh process: the imports, the one-passage run, then the case, each timed.
+PHASES = """
+import contextlib, io, json, sys, time
+t0 = time.perf_counter()
+from ttbi_excel.cli.main import main
+import ttbi_excel.cli.check
+t1 = time.perf_counter()
+def run(case, out):
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        main(["check", case, "--json", "-q", "-o", out])
+    return len(json.loads(buf.getvalue())["envelope"])
+n_one = run("one.toml", "p1")
+t2 = time.perf_counter()
+n_case = run("case.toml", "p2")
+t3 = time.perf_counter()
+print(json.dumps([t1 - t0, t2 - t1, t3 - t2, n_one, n_case]))
+"""
 
-    out = subprocess.run(cmd, cwd=cwd, check=True, capture_output=True, text=True)
-    return len(json.loads(out.stdout)["envelope"])
+
+def _phases(py: str, cwd: Path) -> list[float]:
+    """Imports, the one-passage run, the case after it [s], and the two runs' passages."""
+    out = subprocess.run([py, "-c", PHASES], cwd=cwd, check=True, capture_output=True, text=True)
+    return [float(v) for v in json.loads(out.stdout.strip().splitlines()[-1])]
 
 
 def main() -> None:
@@ -65,27 +85,37 @@ def main() -> None:
         cases = {
             "ttbi --version": [*ttbi, "--version"],
             "import ttbi_excel.cli.check": [py, "-c", "import ttbi_excel.cli.check"],
-            "ttbi check, one passage": [*ttbi, "check", "one.toml", "--json", "-q", "-o", "o1"],
-            "ttbi check, the case": [*ttbi, "check", "case.toml", "--json", "-q", "-o", "o2"],
+            "ttbi check CASE --json": [*ttbi, "check", "case.toml", "--json", "-q", "-o", "o"],
         }
-        n_one = _passages(cases["ttbi check, one passage"], work)  # also fills the cache
-        n_case = _passages(cases["ttbi check, the case"], work)
+        _phases(py, work)  # fills the numba cache
         times: dict[str, list[float]] = {name: [] for name in cases}
+        phases: list[list[float]] = []
         for _ in range(args.reps):
             for name, cmd in cases.items():
                 times[name].append(wall_time(cmd, work))
+            phases.append(_phases(py, work))
+    n_one, n_case = int(phases[0][3]), int(phases[0][4])
+    times["  in it: the imports"] = [p[0] for p in phases]
+    times["  the one-passage run first"] = [p[1] for p in phases]
+    times["  the case after it"] = [p[2] for p in phases]
     print(f"machine: {machine()}; {_dt.date.today().isoformat()}; {args.reps} turns")
     print(f"passages: the case {n_case}, the one-passage run {n_one}")
     for name, t in times.items():
+        if name.startswith("  in it"):
+            print("a fresh process: the imports, one passage, then the case")
         print(f"  {name:30s} best {min(t):6.3f} s  median {statistics.median(t):6.3f} s")
-    case = times["ttbi check, the case"]
-    for name in ("ttbi --version", "import ttbi_excel.cli.check", "ttbi check, one passage"):
-        n = n_case - (n_one if name == "ttbi check, one passage" else 0)
-        d = [c - o for c, o in zip(case, times[name], strict=True)]
+    whole = times["ttbi check CASE --json"]
+    for name in ("ttbi --version", "import ttbi_excel.cli.check"):
+        d = [c - o for c, o in zip(whole, times[name], strict=True)]
         print(
-            f"  the case minus {name:28s} best {min(d) / n * 1e3:6.3f} ms  "
-            f"median {statistics.median(d) / n * 1e3:6.3f} ms per passage (of {n})"
+            f"  the process minus {name:28s} best {min(d) / n_case * 1e3:6.3f} ms  "
+            f"median {statistics.median(d) / n_case * 1e3:6.3f} ms per passage"
         )
+    after = times["  the case after it"]
+    print(
+        f"  the case after its start-up                   best {min(after) / n_case * 1e3:6.3f} ms"
+        f"  median {statistics.median(after) / n_case * 1e3:6.3f} ms per passage"
+    )
 
 
 if __name__ == "__main__":

@@ -270,3 +270,46 @@ def test_check_with_deck_ends(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     rows = csv[csv["key"] == "deck_end_horizontal"]
     assert list(rows["unit"]) == ["mm", "mm"] and list(rows["limit"]) == [8.0, 8.0]
     assert rows["value"].iloc[0] == pytest.approx(h["value"] * 1e3, rel=1e-5)
+
+
+def test_csv_tables_are_those_pandas_writes(tmp_path: Path) -> None:
+    """``export_csv`` writes its tables with the csv module a column at a time; pandas'
+    ``DataFrame.to_csv(index=False, float_format="%.6g")`` (a second writer, the one it
+    replaced) gives the same bytes: for every table of a check with design load effects and
+    for a table of every kind of cell (floats with NaN, integers, booleans, nullable integers,
+    strings that need quoting, missing strings, objects mixing floats and text, and a table
+    whose columns repeat a name, as the report's tables may)."""
+    from solver.moving_force.check import run_eurocode_check
+    from ttbi_excel.io import tables as rt
+    from ttbi_excel.io.casefile import load_case
+
+    p = tmp_path / "small.toml"
+    p.write_text(SMALL)
+    result = run_eurocode_check(load_case(p).check)
+    tables = {
+        "checks": rt.checks_table(result),
+        "envelope": rt.envelope_table(result),
+        "deck_envelope": rt.deck_envelope_table(result),
+        "dynamic_factors": rt.dynamic_factors_table(result),
+        "design_load_effects": rt.design_load_effects_table(result),
+        "span_peaks": rt.span_peaks_table(result),
+        "modes": rt.modes_table(result.basis),
+        "mode_shapes": rt.mode_shapes_table(result.basis),
+        "kinds": pd.DataFrame(
+            {
+                "float": [1.23456789, float("nan"), -1e-7, 3.0],
+                "int": [1, -2, 3, 4],
+                "bool": [True, False, True, False],
+                "nullable": pd.array([1, None, 3, 4], dtype="Int64"),
+                "text": ["a,b", 'q"x', None, "line\nbreak"],
+                "mixed": [1.23456789, None, "x", float("nan")],
+            }
+        ),
+        "repeated_names": pd.DataFrame([[1.5, "a"], [2.5, "b"]], columns=["x", "x"]),
+    }
+    written = rt.export_csv(tables, tmp_path / "csv")
+    assert [f.name for f in written] == [f"{name}.csv" for name in tables]
+    for (name, df), f in zip(tables.items(), written, strict=True):
+        expected = tmp_path / f"{name}.pandas.csv"
+        df.to_csv(expected, index=False, float_format="%.6g")
+        assert f.read_bytes() == expected.read_bytes(), name

@@ -5,10 +5,12 @@ excel build-addin / install — outputs and exit codes (0 done, 1 a check fails 
 
 from __future__ import annotations
 
+import csv
 import errno
 import os
 import stat
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 import pandas as pd
@@ -221,7 +223,8 @@ def test_report_full_disk(
     )
     monkeypatch.undo()
     assert md.read_text(encoding="utf-8") == "earlier report"
-    monkeypatch.setattr(pd.DataFrame, "to_csv", full)
+    # the CSV tables are written row by row by the csv module's writer
+    monkeypatch.setattr(csv, "writer", lambda *a, **k: SimpleNamespace(writerow=full))
     assert main(["report", str(results), "--csv", str(tmp_path / "c")]) == 2
     assert f"--csv {tmp_path / 'c'}: (could not write: No space left" in capsys.readouterr().err
 

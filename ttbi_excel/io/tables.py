@@ -6,7 +6,9 @@ accelerations in m/s², frequencies in Hz, damping in %, moments in kN m, forces
 
 from __future__ import annotations
 
+import csv
 import math
+import os
 from pathlib import Path
 from typing import Any
 
@@ -260,6 +262,29 @@ def annex_f_json(verdict: AnnexFVerdict | None) -> dict[str, Any] | None:
     }
 
 
+def _envelope_records(frame: pd.DataFrame) -> list[dict[str, Any]]:
+    """The sweep's rows (:meth:`SweepResult.to_frame`) as the JSON's ``envelope`` records: SI
+    values, speeds in km/h (the columns read once as Python values, not row by row)."""
+    c = {name: frame[name].tolist() for name in frame.columns}
+    forces = "max_moment_Nm" in c
+    rows = []
+    for n in range(len(frame)):
+        row: dict[str, Any] = {
+            "train": str(c["train"][n]),
+            "speed_kmh": round(c["speed_ms"][n] * 3.6, 6),
+            "max_deck_acceleration": c["max_deck_acceleration_ms2"][n],
+            "max_deck_displacement": c["max_deck_displacement_m"][n],
+            "x_acceleration_m": c["x_acceleration_m"][n],
+            "x_displacement_m": c["x_displacement_m"][n],
+            "refined": bool(c["refined"][n]),
+        }
+        if forces:
+            row["max_moment_Nm"] = c["max_moment_Nm"][n]
+            row["max_shear_N"] = c["max_shear_N"][n]
+        rows.append(row)
+    return rows
+
+
 def result_json(result: EurocodeCheckResult) -> dict[str, Any]:
     """Machine-readable results (documented in ``docs/cli.md``); values in SI, speeds in km/h."""
     sw = result.sweep
@@ -292,26 +317,7 @@ def result_json(result: EurocodeCheckResult) -> dict[str, Any]:
             }
             for c in result.checks
         ],
-        "envelope": [
-            {
-                "train": str(r["train"]),
-                "speed_kmh": round(float(r["speed_ms"]) * 3.6, 6),
-                "max_deck_acceleration": float(r["max_deck_acceleration_ms2"]),
-                "max_deck_displacement": float(r["max_deck_displacement_m"]),
-                "x_acceleration_m": float(r["x_acceleration_m"]),
-                "x_displacement_m": float(r["x_displacement_m"]),
-                "refined": bool(r["refined"]),
-                **(
-                    {
-                        "max_moment_Nm": float(r["max_moment_Nm"]),
-                        "max_shear_N": float(r["max_shear_N"]),
-                    }
-                    if "max_moment_Nm" in r
-                    else {}
-                ),
-            }
-            for r in frame.to_dict("records")
-        ],
+        "envelope": _envelope_records(frame),
         "design_load_effects": [e.to_dict() for e in result.design_load_effects],
         "variants": [o.to_dict() for o in result.variants],
         "span_peaks": [{**p.to_dict(), "speed_kmh": _speed(p.speed)} for p in result.span_peaks],
@@ -354,13 +360,34 @@ def result_json(result: EurocodeCheckResult) -> dict[str, Any]:
     }
 
 
+def _csv_column(column: pd.Series) -> list[str]:
+    """A column's cells as ``DataFrame.to_csv(float_format="%.6g")`` writes them: floats to 6
+    significant digits, a missing value empty, anything else as ``str``."""
+    values = column.tolist()
+    if isinstance(column.dtype, np.dtype) and column.dtype.kind == "f":
+        return ["" if v != v else format(v, ".6g") for v in values]
+    if isinstance(column.dtype, np.dtype) and column.dtype.kind in "iub":
+        return [str(v) for v in values]
+    missing = pd.isna(column).tolist()
+    return ["" if m else str(v) for v, m in zip(values, missing, strict=True)]
+
+
 def export_csv(tables: dict[str, pd.DataFrame], directory: str | Path) -> list[Path]:
-    """Write each table to ``DIR/<name>.csv`` (6 significant digits); return the paths."""
+    """Write each table to ``DIR/<name>.csv`` (6 significant digits); return the paths.
+
+    The cells are those of ``DataFrame.to_csv(index=False, float_format="%.6g")`` (tested
+    byte for byte), written by the csv module a column at a time: pandas formats each float
+    through Python calls of its own, two to three times as long for the 1630 rows of the
+    benchmark case of docs/performance.md."""
     d = Path(directory)
     d.mkdir(parents=True, exist_ok=True)
     out = []
     for name, df in tables.items():
         p = d / f"{name}.csv"
-        df.to_csv(p, index=False, float_format="%.6g")
+        with p.open("w", encoding="utf-8", newline="") as fh:
+            writer = csv.writer(fh, lineterminator=os.linesep)
+            writer.writerow([str(c) for c in df.columns])
+            columns = (_csv_column(df.iloc[:, j]) for j in range(df.shape[1]))  # names may repeat
+            writer.writerows(zip(*columns, strict=True))
         out.append(p)
     return out
