@@ -287,13 +287,7 @@ def test_csv_tables_are_those_pandas_writes(tmp_path: Path) -> None:
     p.write_text(SMALL)
     result = run_eurocode_check(load_case(p).check)
     tables = {
-        "checks": rt.checks_table(result),
-        "envelope": rt.envelope_table(result),
-        "deck_envelope": rt.deck_envelope_table(result),
-        "dynamic_factors": rt.dynamic_factors_table(result),
-        "design_load_effects": rt.design_load_effects_table(result),
-        "span_peaks": rt.span_peaks_table(result),
-        "modes": rt.modes_table(result.basis),
+        **rt.check_tables(result),
         "mode_shapes": rt.mode_shapes_table(result.basis),
         "kinds": pd.DataFrame(
             {

@@ -299,17 +299,7 @@ def cmd_check(args: argparse.Namespace) -> int:
         for bar in bars:
             bar.close()
     result, study = design.check, design.interaction
-    tables = {
-        "checks": rt.checks_table(result),
-        "envelope": rt.envelope_table(result),
-        "deck_envelope": rt.deck_envelope_table(result),
-        "dynamic_factors": rt.dynamic_factors_table(result),
-        "design_load_effects": rt.design_load_effects_table(result),
-        "span_peaks": rt.span_peaks_table(result),
-        "modes": rt.modes_table(result.basis),
-    }
-    if result.variants:
-        tables["variants"] = rt.variants_table(result)
+    tables = rt.check_tables(result)
     if study is not None:
         tables["interaction_passages"] = study.passages
         tables["interaction_envelope"] = study.envelope()

@@ -217,6 +217,24 @@ def dynamic_factors_table(result: EurocodeCheckResult) -> pd.DataFrame:
     )
 
 
+def check_tables(result: EurocodeCheckResult) -> dict[str, pd.DataFrame]:
+    """The tables of a check by their CSV names (docs/cli.md): checks, envelope, deck
+    envelope, dynamic factors, design load effects, span peaks, modes, and the variants where
+    the case has them."""
+    tables = {
+        "checks": checks_table(result),
+        "envelope": envelope_table(result),
+        "deck_envelope": deck_envelope_table(result),
+        "dynamic_factors": dynamic_factors_table(result),
+        "design_load_effects": design_load_effects_table(result),
+        "span_peaks": span_peaks_table(result),
+        "modes": modes_table(result.basis),
+    }
+    if result.variants:
+        tables["variants"] = variants_table(result)
+    return tables
+
+
 def decision_word(decision: DynamicAnalysisDecision) -> str:
     """The Figure 6.9 outcome as the reports show it: "yes", "no" or "undecided"."""
     return {"required": "yes", "not required": "no"}.get(decision.outcome, decision.outcome)
