@@ -609,8 +609,8 @@ def _forced_maxima(
     """The maxima of every output over the steps ``0 .. t1 - 1`` from the mode-major modal
     history (``qh``, ``qddh``) and the residual tables ``R`` (points × steps, no rows without
     the residual) and ``Rf`` (forces × steps): block by block of :data:`BLOCK` steps, each
-    output's block at once with the time innermost (the count of modes and whether there
-    is a residual decided once per block, not per output); then each maximum's first step,
+    output's block at once with the time innermost (the count of modes decided once per
+    block, not per output); then each maximum's first step,
     from its block evaluated again. The values are those of a step-by-step evaluation to
     the bit."""
     n_p = phi_x.shape[0]
@@ -618,6 +618,10 @@ def _forced_maxima(
     has_r = R.shape[0] > 0
     has_rf = Rf.shape[1] > 0
     n = qh.shape[0]
+    # a residual always, of zeros where there is none (adding +0.0 changes no |value|): the
+    # block loops need one copy per count of modes, not two
+    Rd = R if has_r or n > 4 else np.zeros((n_p, t1))
+    Rfd = Rf if has_rf or n > 4 else np.zeros((n_f, t1))
     for b in range((t1 + BLOCK - 1) // BLOCK):
         a = b * BLOCK
         m = min(BLOCK, t1 - a)
@@ -627,23 +631,13 @@ def _forced_maxima(
                 bu, tu, ba, ta, fb, ft, acc,
             )  # fmt: skip
             continue
-        # the count of modes and the residuals as constants of the loops (one copy each)
-        if n == 4 and has_r:
-            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, True, True)
-        elif n == 4:
-            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, True, False)
-        elif has_r:
-            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, False, True)
+        # the count of modes as a constant of the loops (one copy each)
+        if n == 4:
+            _deck_blocks(qh, qddh, phi_x, Rd, a, m, b, bu, tu, ba, ta, True, True)
+            _force_blocks(qh, phi_f, Rfd, a, m, b, n_signed, hogging, fb, ft, True, True)
         else:
-            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, False, False)
-        if n == 4 and has_rf:
-            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, True, True)
-        elif n == 4:
-            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, True, False)
-        elif has_rf:
-            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, False, True)
-        else:
-            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, False, False)
+            _deck_blocks(qh, qddh, phi_x, Rd, a, m, b, bu, tu, ba, ta, False, True)
+            _force_blocks(qh, phi_f, Rfd, a, m, b, n_signed, hogging, fb, ft, False, True)
     for p in range(n_p):
         rp = p if has_r else -1
         _first_step(bu, tu, p, phi_x, p, qh, R, rp, 1.0, True, t1, acc)
@@ -1002,6 +996,117 @@ def _first_in(
 
 
 @numba.njit(cache=True)
+def _free_chunks(
+    t: int,
+    cap: int,
+    q: FloatArray,
+    qd: FloatArray,
+    qdd: FloatArray,
+    n_modes: int,
+    Fi: FloatArray,
+    Si: FloatArray,
+    ck: FloatArray,
+    qh: FloatArray,
+    qddh: FloatArray,
+    cx: FloatArray,
+    cf: FloatArray,
+    n_signed: int,
+    hogging: bool,
+    sigma: FloatArray,
+    omega: FloatArray,
+    omega_d: FloatArray,
+    amp: FloatArray,
+    phi_x: FloatArray,
+    phi_f: FloatArray,
+    bu: FloatArray,
+    tu: IntArray,
+    ba: FloatArray,
+    ta: IntArray,
+    fb: FloatArray,
+    ft: IntArray,
+    bu_blk: FloatArray,
+    ba_blk: FloatArray,
+    fb_blk: FloatArray,
+    acc: FloatArray,
+) -> int:
+    """The free vibration of :func:`_passage` from step ``t`` (no loads, no residual left) in
+    chunks of :data:`TAIL` steps while the passage cannot end within one and the chunk stays
+    below the step ``cap``: each output's chunk at once, the maxima raised with their first
+    steps, the state advanced past the chunk (module docstring). Returns the step at which the
+    passage goes on step by step, its state ``q``, ``qd`` there. A function of its own, so that
+    the passage's large function stays quicker to compile."""
+    n_p = phi_x.shape[0]
+    n_f = phi_f.shape[0]
+    n_hog = n_signed if hogging else 0
+    n_h = cx.shape[1]
+    n4 = q.shape[0]
+    no_rows = np.zeros((0, 1))
+    qm = q[:n_modes]
+    qdm = qd[:n_modes]
+    cu = np.empty(n_p)
+    ca = np.empty(n_p)
+    cfb = np.zeros(n_f + n_signed)
+    q_start = np.empty(n4)
+    qd_start = np.empty(n4)
+    n_h4 = n_h == 4
+    while t + TAIL <= cap:
+        e = t + TAIL - 1
+        q_start[:] = q
+        qd_start[:] = qd
+        for s in range(t, e + 1):
+            _record(q, qd, qdd, Fi, ck, s, qh, qddh)
+            if s < e:
+                _advance(qm, qdm, Fi, Si, ck, s)
+        if n_h > 4:
+            _chunk_maxima(
+                qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
+                True, False,
+            )  # fmt: skip
+        elif n_h4:
+            _chunk_maxima(
+                qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
+                False, True,
+            )  # fmt: skip
+        else:
+            _chunk_maxima(
+                qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
+                False, False,
+            )  # fmt: skip
+        for p in range(n_p):
+            bu_blk[p] = max(bu[p], cu[p])
+            ba_blk[p] = max(ba[p], ca[p])
+        for o in range(n_f + n_hog):
+            fb_blk[o] = max(fb[o], cfb[o])
+        # the maxima with the whole chunk's: where the bounds at its last step are below
+        # them, the passage may end within the chunk, which is then taken step by step
+        if _free_vibration_done(
+            qm, qdm, sigma, omega, omega_d, amp, phi_x, bu_blk, ba_blk, tu, ta, -1
+        ) and _forces_done(amp, phi_f, n_signed, hogging, fb_blk, ft, -1):
+            q[:] = q_start
+            qd[:] = qd_start
+            break
+        for p in range(n_p):
+            if cu[p] > bu[p]:
+                bu[p] = cu[p]
+                tu[p] = _first_in(cx, p, qh, no_rows, -1, 1.0, True, t, TAIL, cu[p], acc)
+            if ca[p] > ba[p]:
+                ba[p] = ca[p]
+                ta[p] = _first_in(cx, p, qddh, no_rows, -1, 1.0, True, t, TAIL, ca[p], acc)
+        for o in range(n_f + n_hog):
+            if cfb[o] > fb[o]:
+                pf = o if o < n_f else o - n_f
+                sign = 1.0 if o < n_signed else (0.0 if o < n_f else -1.0)
+                fb[o] = cfb[o]
+                ft[o] = _first_in(cf, pf, qh, no_rows, -1, sign, False, t, TAIL, cfb[o], acc)
+        _advance(qm, qdm, Fi, Si, ck, e)
+        t = e + 1
+    bu_blk[:] = 0.0
+    ba_blk[:] = 0.0
+    fb_blk[:] = 0.0
+    return t
+
+
+@numba.njit(cache=True)
 def _passage(
     i: int,
     k: int,
@@ -1113,66 +1218,11 @@ def _passage(
     # output's chunk at once, as the forced part's blocks; the chunk where it may end is
     # taken step by step below
     if t1 >= n_steps and t1 >= n_r and t1 >= n_rf and t1 >= n_on:
-        cu = np.empty(n_p)
-        ca = np.empty(n_p)
-        cfb = np.zeros(n_f + n_signed)
-        q_start = np.empty(n4)
-        qd_start = np.empty(n4)
-        n_h4 = n_h == 4
-        while t + TAIL <= n_cap[k]:
-            e = t + TAIL - 1
-            q_start[:] = q
-            qd_start[:] = qd
-            for s in range(t, e + 1):
-                _record(q, qd, qdd, Fi, ck, s, qh, qddh)
-                if s < e:
-                    _advance(qm, qdm, Fi, Si, ck, s)
-            if n_h > 4:
-                _chunk_maxima(
-                    qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
-                    True, False,
-                )  # fmt: skip
-            elif n_h4:
-                _chunk_maxima(
-                    qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
-                    False, True,
-                )  # fmt: skip
-            else:
-                _chunk_maxima(
-                    qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
-                    False, False,
-                )  # fmt: skip
-            for p in range(n_p):
-                bu_blk[p] = max(bu[p], cu[p])
-                ba_blk[p] = max(ba[p], ca[p])
-            for o in range(n_f + n_hog):
-                fb_blk[o] = max(fb[o], cfb[o])
-            # the maxima with the whole chunk's: where the bounds at its last step are below
-            # them, the passage may end within the chunk, which is then taken step by step
-            if _free_vibration_done(
-                qm, qdm, sigma, omega, omega_d, amp, phi_x, bu_blk, ba_blk, tu, ta, -1
-            ) and _forces_done(amp, phi_f, n_signed, hogging, fb_blk, ft, -1):
-                q[:] = q_start
-                qd[:] = qd_start
-                break
-            for p in range(n_p):
-                if cu[p] > bu[p]:
-                    bu[p] = cu[p]
-                    tu[p] = _first_in(cx, p, qh, no_rows, -1, 1.0, True, t, TAIL, cu[p], acc)
-                if ca[p] > ba[p]:
-                    ba[p] = ca[p]
-                    ta[p] = _first_in(cx, p, qddh, no_rows, -1, 1.0, True, t, TAIL, ca[p], acc)
-            for o in range(n_f + n_hog):
-                if cfb[o] > fb[o]:
-                    pf = o if o < n_f else o - n_f
-                    sign = 1.0 if o < n_signed else (0.0 if o < n_f else -1.0)
-                    fb[o] = cfb[o]
-                    ft[o] = _first_in(cf, pf, qh, no_rows, -1, sign, False, t, TAIL, cfb[o], acc)
-            _advance(qm, qdm, Fi, Si, ck, e)
-            t = e + 1
-        bu_blk[:] = 0.0
-        ba_blk[:] = 0.0
-        fb_blk[:] = 0.0
+        t = _free_chunks(
+            t, n_cap[k], q, qd, qdd, n_modes, Fi, Si, ck, qh, qddh, cx, cf, n_signed, hogging,
+            sigma, omega, omega_d, amp, phi_x, phi_f, bu, tu, ba, ta, fb, ft, bu_blk, ba_blk,
+            fb_blk, acc,
+        )  # fmt: skip
     while True:
         _record(q, qd, qdd, Fi, ck, t, qh, qddh)
         for p in range(Ri.shape[0]):
