@@ -618,8 +618,8 @@ def _forced_maxima(
     has_r = R.shape[0] > 0
     has_rf = Rf.shape[1] > 0
     n = qh.shape[0]
-    # a residual always, of zeros where there is none (adding +0.0 changes no |value|): the
-    # block loops need one copy per count of modes, not two
+    # a residual always (of zeros without one, from envelope_band): one copy of the block
+    # loops per count of modes; a force table without steps (none) gets zeros here
     Rd = R if has_r or n > 4 else np.zeros((n_p, t1))
     Rfd = Rf if has_rf or n > 4 else np.zeros((n_f, t1))
     for b in range((t1 + BLOCK - 1) // BLOCK):
@@ -877,6 +877,9 @@ def envelope_band(
     cf[:, :n_modes] = phi_f
     n_r = R.shape[2] if use_residual else 0
     n_rf = Rf.shape[2]
+    # without the residual, a table of zeros in its place (adding +0.0 changes no |value|):
+    # the block loops then need one copy per count of modes, not two
+    Rz = np.zeros((0 if use_residual else n_p, F.shape[1]))
     coef = _step_coefficients(Phi, W, sigma, omega)
     for job in numba.prange(n_tr * n_sp):
         _passage(
@@ -886,6 +889,7 @@ def envelope_band(
             S,
             R,
             Rf,
+            Rz,
             n_on,
             n_cap,
             coef,
@@ -1114,6 +1118,7 @@ def _passage(
     S: FloatArray,
     R: FloatArray,
     Rf: FloatArray,
+    Rz: FloatArray,
     n_on: int,
     n_cap: IntArray,
     coef: FloatArray,
@@ -1140,15 +1145,14 @@ def _passage(
     """The passage of train ``i`` at speed ``k`` of :func:`envelope_band` (its arguments, and
     the per-band arrays it prepares: ``coef`` of :func:`_step_coefficients`, the decay
     ``sigma``, the damped ``omega_d``, the padded mode shapes ``xT4``, ``fT4`` (a row per
-    mode) and ``cx``, ``cf`` (a row per output, at least three columns)), its maxima into
-    ``out_*[i, k]``. A function of its own, so that the parallel loop that calls it stays
-    small to compile."""
+    mode) and ``cx``, ``cf`` (a row per output, at least three columns), ``Rz`` the zeros
+    that stand for the residual without one), its maxima into ``out_*[i, k]``. A function
+    of its own, so that the parallel loop that calls it stays small to compile."""
     n_steps, n_modes = F.shape[1], F.shape[2]
     n4 = xT4.shape[0]
     n_p = phi_x.shape[0]
     n_f = phi_f.shape[0]
     n_hog = n_signed if hogging else 0
-    no_rows = np.zeros((0, 1))
     # the modal coordinates of every step and their accelerations, with zero rows up to
     # three modes (the coefficients ``cx``, ``cf`` padded alike)
     n_h = cx.shape[1]
@@ -1167,7 +1171,7 @@ def _passage(
     # force extremes: 0..n_f-1 the maxima, n_f.. the negated minima of the moments
     fb = np.zeros(n_f + n_signed)
     ft = np.full(n_f + n_signed, -2, dtype=np.int64)
-    Ri = R[i] if n_r > 0 else no_rows  # points × steps, no rows without the residual
+    Ri = R[i] if n_r > 0 else Rz  # points × steps (zeros without the residual)
     Rfi = Rf[min(i, Rf.shape[0] - 1)]  # forces × steps
     qm = q[:n_modes]
     qdm = qd[:n_modes]
