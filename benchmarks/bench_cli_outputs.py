@@ -71,8 +71,9 @@ def main() -> None:
     keep = rt.check_tables
 
     def kept(result: Any) -> Any:
-        tables.update(keep(result))
-        return keep(result)
+        made = keep(result)
+        tables.update(made)
+        return made
 
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)

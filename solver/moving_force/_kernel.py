@@ -607,7 +607,7 @@ def _forced_maxima(
     acc: FloatArray,
 ) -> None:
     """The maxima of every output over the steps ``0 .. t1 - 1`` from the mode-major modal
-    history (``qh``, ``qddh``) and the residual tables ``R`` (points × steps, no rows without
+    history (``qh``, ``qddh``) and the residual tables ``R`` (points × steps, zeros without
     the residual) and ``Rf`` (forces × steps): block by block of :data:`BLOCK` steps, each
     output's block at once with the time innermost (the count of modes decided once per
     block, not per output); then each maximum's first step,
@@ -618,10 +618,6 @@ def _forced_maxima(
     has_r = R.shape[0] > 0
     has_rf = Rf.shape[1] > 0
     n = qh.shape[0]
-    # a residual always (of zeros without one, from envelope_band): one copy of the block
-    # loops per count of modes; a force table without steps (none) gets zeros here
-    Rd = R if has_r or n > 4 else np.zeros((n_p, t1))
-    Rfd = Rf if has_rf or n > 4 else np.zeros((n_f, t1))
     for b in range((t1 + BLOCK - 1) // BLOCK):
         a = b * BLOCK
         m = min(BLOCK, t1 - a)
@@ -631,13 +627,14 @@ def _forced_maxima(
                 bu, tu, ba, ta, fb, ft, acc,
             )  # fmt: skip
             continue
-        # the count of modes as a constant of the loops (one copy each)
+        # the count of modes as a constant of the loops (one copy each); the residual tables
+        # always have their rows and steps (zeros without the residual, from envelope_band)
         if n == 4:
-            _deck_blocks(qh, qddh, phi_x, Rd, a, m, b, bu, tu, ba, ta, True, True)
-            _force_blocks(qh, phi_f, Rfd, a, m, b, n_signed, hogging, fb, ft, True, True)
+            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, True, True)
+            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, True, True)
         else:
-            _deck_blocks(qh, qddh, phi_x, Rd, a, m, b, bu, tu, ba, ta, False, True)
-            _force_blocks(qh, phi_f, Rfd, a, m, b, n_signed, hogging, fb, ft, False, True)
+            _deck_blocks(qh, qddh, phi_x, R, a, m, b, bu, tu, ba, ta, False, True)
+            _force_blocks(qh, phi_f, Rf, a, m, b, n_signed, hogging, fb, ft, False, True)
     for p in range(n_p):
         rp = p if has_r else -1
         _first_step(bu, tu, p, phi_x, p, qh, R, rp, 1.0, True, t1, acc)

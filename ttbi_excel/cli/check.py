@@ -315,7 +315,7 @@ def cmd_check(args: argparse.Namespace) -> int:
             "run_time_s": design.elapsed,
             "tables": [str(p) for p in written],
         }
-        # one string, one write (json.dump to the stream writes each piece: slower by half)
+        # one string, one write (json.dump to the stream writes each piece: a quarter slower)
         sys.stdout.write(json.dumps(payload, indent=2) + "\n")
     else:
         _print_check(case, result, design.elapsed)

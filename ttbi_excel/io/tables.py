@@ -395,8 +395,8 @@ def export_csv(tables: dict[str, pd.DataFrame], directory: str | Path) -> list[P
 
     The cells are those of ``DataFrame.to_csv(index=False, float_format="%.6g")`` (tested
     byte for byte), written by the csv module a column at a time: pandas formats each float
-    through Python calls of its own, two to three times as long for the 1630 rows of the
-    benchmark case of docs/performance.md."""
+    through Python calls of its own, about 1.7 times as long for the tables of the benchmark
+    case of docs/performance.md (``benchmarks/bench_cli_outputs.py``)."""
     d = Path(directory)
     d.mkdir(parents=True, exist_ok=True)
     out = []
