@@ -420,9 +420,9 @@ def _block_loop(
     four: bool,
     has_r: bool,
 ) -> tuple[float, float]:
-    """The loop of :func:`_block_max` for three modes, or with ``four`` four, with the
-    residual row ``rp`` where ``has_r``. Every flag is a constant where it is inlined: the
-    loop has no condition left and runs in vector registers."""
+    """The loop of :func:`_block_abs` and :func:`_block_signed` for three modes, or with
+    ``four`` four, with the residual row ``rp`` where ``has_r``. Every flag is a constant
+    where it is inlined: the loop has no condition left and runs in vector registers."""
     c0, c1, c2 = C[p, 0], C[p, 1], C[p, 2]
     c3 = C[p, 3] if four else 0.0
     top = 0
@@ -449,7 +449,7 @@ def _block_loop(
 
 
 @numba.njit(cache=True, inline="always")
-def _block_max(
+def _block_abs(
     H: FloatArray,
     C: FloatArray,
     p: int,
@@ -458,15 +458,24 @@ def _block_max(
     R: FloatArray,
     rp: int,
     deck: bool,
-    signed: bool,
     acc: FloatArray,
-) -> tuple[float, float]:
-    """The largest value of an output over the steps ``a .. a + m - 1`` (the values of
-    :func:`_series`, for any number of modes): its largest absolute value, or with
-    ``signed`` its largest value and the largest of its negation, each at least 0. ``acc``
-    is work space. (Three and four modes take :func:`_block_loop` instead.)"""
+) -> float:
+    """The largest absolute value of an output over the steps ``a .. a + m - 1`` (the values
+    of :func:`_series`, for any number of modes; ``acc`` is work space). Three and four
+    modes take :func:`_block_loop` instead."""
     _series(H, C, p, a, m, R, rp, deck, acc)
-    return _max_signed(acc, m) if signed else (_max_abs(acc, m), 0.0)
+    return _max_abs(acc, m)
+
+
+@numba.njit(cache=True, inline="always")
+def _block_signed(
+    H: FloatArray, C: FloatArray, p: int, a: int, m: int, R: FloatArray, rp: int, acc: FloatArray
+) -> tuple[float, float]:
+    """:func:`_block_abs` of a moment: its largest value and the largest of its negation,
+    each at least 0. (Not a flag of one helper: numba inlines both sides of a branch on a
+    constant flag, and the kernel's first compilation grows with every inlined loop.)"""
+    _series(H, C, p, a, m, R, rp, False, acc)
+    return _max_signed(acc, m)
 
 
 @numba.njit(cache=True, inline="always")
@@ -559,21 +568,21 @@ def _blocks_any(
     acc: FloatArray,
 ) -> None:
     """Block ``b`` of every output as :func:`_deck_blocks` and :func:`_force_blocks` do, for
-    more than four modes (:func:`_block_max`)."""
+    more than four modes (:func:`_block_abs` and :func:`_block_signed`)."""
     n_f = phi_f.shape[0]
     has_r = R.shape[0] > 0
     has_rf = Rf.shape[1] > 0
     for p in range(phi_x.shape[0]):
-        top = _block_max(qh, phi_x, p, a, m, R, p if has_r else -1, True, False, acc)[0]
+        top = _block_abs(qh, phi_x, p, a, m, R, p if has_r else -1, True, acc)
         if top > bu[p]:
             bu[p] = top
             tu[p] = b
-        top = _block_max(qddh, phi_x, p, a, m, R, -1, True, False, acc)[0]
+        top = _block_abs(qddh, phi_x, p, a, m, R, -1, True, acc)
         if top > ba[p]:
             ba[p] = top
             ta[p] = b
     for p in range(n_signed):
-        top, low = _block_max(qh, phi_f, p, a, m, Rf, p if has_rf else -1, False, True, acc)
+        top, low = _block_signed(qh, phi_f, p, a, m, Rf, p if has_rf else -1, acc)
         if top > fb[p]:
             fb[p] = top
             ft[p] = b
@@ -581,13 +590,13 @@ def _blocks_any(
             fb[n_f + p] = low
             ft[n_f + p] = b
     for p in range(n_signed, n_f):
-        top = _block_max(qh, phi_f, p, a, m, Rf, p if has_rf else -1, False, False, acc)[0]
+        top = _block_abs(qh, phi_f, p, a, m, Rf, p if has_rf else -1, False, acc)
         if top > fb[p]:
             fb[p] = top
             ft[p] = b
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _forced_maxima(
     qh: FloatArray,
     qddh: FloatArray,
@@ -610,9 +619,11 @@ def _forced_maxima(
     history (``qh``, ``qddh``) and the residual tables ``R`` (points × steps, zeros without
     the residual) and ``Rf`` (forces × steps): block by block of :data:`BLOCK` steps, each
     output's block at once with the time innermost (the count of modes decided once per
-    block, not per output); then each maximum's first step,
-    from its block evaluated again. The values are those of a step-by-step evaluation to
-    the bit."""
+    block, not per output); then each maximum's first step, from its block evaluated again.
+    The values are those of a step-by-step evaluation to the bit. Called once per passage, a
+    function of its own (not inlined): numba's compilation of one large function grows
+    faster than its size: the passage with this inlined took 29 s to compile, apart 16 s for
+    both (benchmarks/bench_kernel_compile.py --by-function)."""
     n_p = phi_x.shape[0]
     n_f = phi_f.shape[0]
     has_r = R.shape[0] > 0
@@ -765,7 +776,7 @@ def _step_coefficients(
     return c
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True)
 def _forced_history(
     q: FloatArray,
     qd: FloatArray,
@@ -779,7 +790,8 @@ def _forced_history(
     """Steps ``0 .. n - 1`` of every mode from the state ``q``, ``qd`` (unpadded, advanced in
     place), each step's ``q`` and ``q̈`` into the mode-major history ``qh``, ``qddh``: the
     operations of :func:`_record` and :func:`_advance`, for steps that have a
-    next row of loads (``n`` below the rows of ``F``, ``S``: (n_steps, n_modes) of one train)."""
+    next row of loads (``n`` below the rows of ``F``, ``S``: (n_steps, n_modes) of one train).
+    Called once per passage, not inlined (as :func:`_forced_maxima`)."""
     for j in range(q.shape[0]):
         # one mode at a time, its state in registers
         q0 = q[j]
@@ -791,6 +803,62 @@ def _forced_history(
             q0, v0 = _mode_step(coef, j, q0, v0, f0, s0, f1, s1)
         q[j] = q0
         qd[j] = v0
+
+
+@numba.njit(cache=True)
+def _band_tables(
+    F: FloatArray,
+    R: FloatArray,
+    Phi: FloatArray,
+    W: FloatArray,
+    omega: FloatArray,
+    zeta: FloatArray,
+    phi_x: FloatArray,
+    use_residual: bool,
+    phi_f: FloatArray,
+    Rf: FloatArray,
+) -> tuple[
+    FloatArray, FloatArray, FloatArray, FloatArray, FloatArray, FloatArray, int, int,
+    FloatArray, FloatArray,
+]:  # fmt: skip
+    """The per-band arrays :func:`envelope_band` hands every passage (:func:`_passage`):
+    the decay ``sigma``, the damped ``omega_d``, the padded mode shapes, the residual's
+    steps, the zeros in its place and the step coefficients. A serial function of its own:
+    in the parallel function each array expression would become a parallel loop of its own
+    to compile."""
+    n_modes = F.shape[2]
+    n_p = phi_x.shape[0]
+    n_f = phi_f.shape[0]
+    # element by element, not as array expressions: their shape checks took about 4 s to
+    # compile
+    sigma = np.empty(n_modes)
+    omega_d = np.empty(n_modes)
+    for j in range(n_modes):
+        sigma[j] = zeta[j] * omega[j]
+        omega_d[j] = omega[j] * math.sqrt(1.0 - zeta[j] * zeta[j])
+    # mode shapes at the outputs, one row per mode, padded with zero rows to a multiple of 4;
+    # the same, one row per output, padded with zero columns to three modes where fewer
+    n4 = (n_modes + 3) // 4 * 4
+    n_h = max(n_modes, 3)
+    xT4 = np.zeros((n4, n_p))
+    cx = np.zeros((n_p, n_h))
+    for p in range(n_p):
+        for j in range(n_modes):
+            xT4[j, p] = phi_x[p, j]
+            cx[p, j] = phi_x[p, j]
+    fT4 = np.zeros((n4, n_f))
+    cf = np.zeros((n_f, n_h))
+    for p in range(n_f):
+        for j in range(n_modes):
+            fT4[j, p] = phi_f[p, j]
+            cf[p, j] = phi_f[p, j]
+    n_r = R.shape[2] if use_residual else 0
+    n_rf = Rf.shape[2]
+    # without the residual, a table of zeros in its place (adding +0.0 changes no |value|):
+    # the block loops then need one copy per count of modes, not two
+    Rz = np.zeros((0 if use_residual else n_p, F.shape[1]))
+    coef = _step_coefficients(Phi, W, sigma, omega)
+    return sigma, omega_d, xT4, fT4, cx, cf, n_r, n_rf, Rz, coef
 
 
 @numba.njit(cache=True, parallel=True)
@@ -854,30 +922,10 @@ def envelope_band(
         Filled with the largest value of each moment (its largest sagging value, >= 0) and
         the largest |shear|, and with the most negative moment (hogging, <= 0).
     """
-    n_tr, n_modes = F.shape[0], F.shape[2]
-    n_sp = n_cap.shape[0]
-    n_p = phi_x.shape[0]
-    n_f = phi_f.shape[0]
-    sigma = zeta * omega
-    omega_d = omega * np.sqrt(1.0 - zeta * zeta)
-    # mode shapes at the outputs, one row per mode, padded with zero rows to a multiple of 4
-    n4 = (n_modes + 3) // 4 * 4
-    xT4 = np.zeros((n4, n_p))
-    xT4[:n_modes] = phi_x.T
-    fT4 = np.zeros((n4, n_f))
-    fT4[:n_modes] = phi_f.T
-    # the same, one row per output, padded with zero columns to three modes where fewer
-    n_h = max(n_modes, 3)
-    cx = np.zeros((n_p, n_h))
-    cx[:, :n_modes] = phi_x
-    cf = np.zeros((n_f, n_h))
-    cf[:, :n_modes] = phi_f
-    n_r = R.shape[2] if use_residual else 0
-    n_rf = Rf.shape[2]
-    # without the residual, a table of zeros in its place (adding +0.0 changes no |value|):
-    # the block loops then need one copy per count of modes, not two
-    Rz = np.zeros((0 if use_residual else n_p, F.shape[1]))
-    coef = _step_coefficients(Phi, W, sigma, omega)
+    n_tr, n_sp = F.shape[0], n_cap.shape[0]
+    sigma, omega_d, xT4, fT4, cx, cf, n_r, n_rf, Rz, coef = _band_tables(
+        F, R, Phi, W, omega, zeta, phi_x, use_residual, phi_f, Rf
+    )
     for job in numba.prange(n_tr * n_sp):
         _passage(
             job // n_sp,
@@ -917,27 +965,6 @@ TAIL = 16
 
 
 @numba.njit(cache=True, inline="always")
-def _chunk_value(
-    H: FloatArray,
-    C: FloatArray,
-    p: int,
-    a: int,
-    m: int,
-    no_rows: FloatArray,
-    deck: bool,
-    signed: bool,
-    acc: FloatArray,
-    many: bool,
-    four: bool,
-) -> tuple[float, float]:
-    """:func:`_block_loop` of an output without a residual (three modes, or with ``four``
-    four), or with ``many`` (more than four modes) :func:`_block_max`."""
-    if many:
-        return _block_max(H, C, p, a, m, no_rows, -1, deck, signed, acc)
-    return _block_loop(H, C, p, a, m, no_rows, 0, deck, signed, four, False)
-
-
-@numba.njit(cache=True, inline="always")
 def _chunk_maxima(
     qh: FloatArray,
     qddh: FloatArray,
@@ -951,24 +978,54 @@ def _chunk_maxima(
     cu: FloatArray,
     ca: FloatArray,
     cfb: FloatArray,
-    acc: FloatArray,
-    many: bool,
     four: bool,
 ) -> None:
     """The largest values of every output over the steps ``a .. a + m - 1`` of the free
     vibration (no loads, no residual) into ``cu``, ``ca``, ``cfb`` (laid out as the maxima of
-    :func:`_passage`), by :func:`_chunk_value`."""
+    :func:`_passage`), by :func:`_block_loop`: three modes, or with ``four`` four."""
     n_f = cf.shape[0]
     for p in range(cx.shape[0]):
-        cu[p] = _chunk_value(qh, cx, p, a, m, no_rows, True, False, acc, many, four)[0]
-        ca[p] = _chunk_value(qddh, cx, p, a, m, no_rows, True, False, acc, many, four)[0]
+        cu[p] = _block_loop(qh, cx, p, a, m, no_rows, 0, True, False, four, False)[0]
+        ca[p] = _block_loop(qddh, cx, p, a, m, no_rows, 0, True, False, four, False)[0]
     for p in range(n_signed):
-        top, low = _chunk_value(qh, cf, p, a, m, no_rows, False, True, acc, many, four)
+        top, low = _block_loop(qh, cf, p, a, m, no_rows, 0, False, True, four, False)
         cfb[p] = top
         if hogging:
             cfb[n_f + p] = low
     for p in range(n_signed, n_f):
-        cfb[p] = _chunk_value(qh, cf, p, a, m, no_rows, False, False, acc, many, four)[0]
+        cfb[p] = _block_loop(qh, cf, p, a, m, no_rows, 0, False, False, four, False)[0]
+
+
+@numba.njit(cache=True, inline="always")
+def _chunk_maxima_any(
+    qh: FloatArray,
+    qddh: FloatArray,
+    cx: FloatArray,
+    cf: FloatArray,
+    a: int,
+    m: int,
+    n_signed: int,
+    hogging: bool,
+    no_rows: FloatArray,
+    cu: FloatArray,
+    ca: FloatArray,
+    cfb: FloatArray,
+    acc: FloatArray,
+) -> None:
+    """:func:`_chunk_maxima` for more than four modes, by :func:`_block_abs` and
+    :func:`_block_signed`. (Not a flag of one helper: numba inlines both sides of a branch on
+    a constant flag, so every call would carry both kinds of loop.)"""
+    n_f = cf.shape[0]
+    for p in range(cx.shape[0]):
+        cu[p] = _block_abs(qh, cx, p, a, m, no_rows, -1, True, acc)
+        ca[p] = _block_abs(qddh, cx, p, a, m, no_rows, -1, True, acc)
+    for p in range(n_signed):
+        top, low = _block_signed(qh, cf, p, a, m, no_rows, -1, acc)
+        cfb[p] = top
+        if hogging:
+            cfb[n_f + p] = low
+    for p in range(n_signed, n_f):
+        cfb[p] = _block_abs(qh, cf, p, a, m, no_rows, -1, False, acc)
 
 
 @numba.njit(cache=True, inline="always")
@@ -1052,27 +1109,21 @@ def _free_chunks(
     n_h4 = n_h == 4
     while t + TAIL <= cap:
         e = t + TAIL - 1
-        q_start[:] = q
-        qd_start[:] = qd
+        for j in range(n4):  # a loop, not an array copy with its shape check to compile
+            q_start[j] = q[j]
+            qd_start[j] = qd[j]
         for s in range(t, e + 1):
             _record(q, qd, qdd, Fi, ck, s, qh, qddh)
             if s < e:
                 _advance(qm, qdm, Fi, Si, ck, s)
         if n_h > 4:
-            _chunk_maxima(
-                qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
-                True, False,
-            )  # fmt: skip
+            _chunk_maxima_any(
+                qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc
+            )
         elif n_h4:
-            _chunk_maxima(
-                qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
-                False, True,
-            )  # fmt: skip
+            _chunk_maxima(qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, True)
         else:
-            _chunk_maxima(
-                qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, acc,
-                False, False,
-            )  # fmt: skip
+            _chunk_maxima(qh, qddh, cx, cf, t, TAIL, n_signed, hogging, no_rows, cu, ca, cfb, False)
         for p in range(n_p):
             bu_blk[p] = max(bu[p], cu[p])
             ba_blk[p] = max(ba[p], ca[p])
@@ -1083,8 +1134,9 @@ def _free_chunks(
         if _free_vibration_done(
             qm, qdm, sigma, omega, omega_d, amp, phi_x, bu_blk, ba_blk, tu, ta, -1
         ) and _forces_done(amp, phi_f, n_signed, hogging, fb_blk, ft, -1):
-            q[:] = q_start
-            qd[:] = qd_start
+            for j in range(n4):
+                q[j] = q_start[j]
+                qd[j] = qd_start[j]
             break
         for p in range(n_p):
             if cu[p] > bu[p]:
