@@ -14,18 +14,48 @@ parallel kernels on one thread: the workers already fill the cores, and two proc
 OpenMP threads wait by spinning take the cores from each other. Two sizing trend tests side
 by side took 120 s each with two threads per process and 40 s each with one
 (docs/performance.md). The kernels' results do not depend on their thread count.
+
+Before the workers start, the controller compiles the numba kernels into numba's cache
+(tests/helpers/warm_kernels.py, one process per kernel family side by side): with a cold
+cache every worker and every process a test starts would otherwise compile them itself.
 """
 
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
+
+WARM = Path(__file__).resolve().parent / "helpers" / "warm_kernels.py"
+
+
+def _warm_kernels() -> None:
+    """Run tests/helpers/warm_kernels.py for each kernel family at once and wait for both. A
+    failure is left to the tests that use the kernel to report."""
+    procs = [
+        subprocess.Popen(
+            [sys.executable, str(WARM), family],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
+        for family in ("moving_force", "interaction")
+    ]
+    for proc in procs:
+        proc.wait()
 
 
 def pytest_configure(config: pytest.Config) -> None:
     workerinput = getattr(config, "workerinput", None)
-    if workerinput is None or int(workerinput["workercount"]) < 2:
+    if workerinput is None:
+        # the controller of a parallel run, before its workers start
+        n = getattr(config.option, "numprocesses", None)
+        if isinstance(n, int) and n >= 2:
+            _warm_kernels()
+        return
+    if int(workerinput["workercount"]) < 2:
         return
     os.environ["NUMBA_NUM_THREADS"] = "1"  # for the processes the tests start
     import numba

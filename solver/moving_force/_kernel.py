@@ -1332,3 +1332,16 @@ def _passage(
             out_fmax[i, k, o] = val
         else:
             out_fmin[i, k, o - n_f] = -val
+
+
+def compiled_code_cached() -> bool | None:
+    """Whether numba's cache holds compiled code of the sweep's kernel for its present source:
+    ``False`` when the next check compiles it first (after installing or updating; about a
+    minute on the 2-core machine of docs/performance.md), ``None`` when numba's cache cannot
+    be read (the answer is then unknown). Reads numba's cache index, not a public interface:
+    any error there answers ``None``."""
+    try:
+        index = envelope_band._cache._cache_file._load_index()  # type: ignore[attr-defined]
+    except Exception:  # numba's internals may change: then we do not know
+        return None
+    return bool(index)

@@ -307,3 +307,38 @@ def test_csv_tables_are_those_pandas_writes(tmp_path: Path) -> None:
         expected = tmp_path / f"{name}.pandas.csv"
         df.to_csv(expected, index=False, float_format="%.6g")
         assert f.read_bytes() == expected.read_bytes(), name
+
+
+def test_the_first_run_says_it_compiles(
+    small_case: Path,
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Before the first check after installing (numba's cache without the kernel: an empty
+    ``NUMBA_CACHE_DIR``, read in a fresh interpreter) the kernel answers that it is not
+    cached; after a check in this process it is. ``ttbi check`` says on stderr that it
+    compiles first exactly when the answer is no, and with ``-q`` never."""
+    import os
+    import subprocess
+    import sys
+
+    from solver.moving_force import _kernel
+
+    code = "from solver.moving_force._kernel import compiled_code_cached as c; print(c())"
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "empty-cache"))
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env
+    )
+    assert out.stdout.strip() == "False", out.stdout + out.stderr
+
+    notice = "compiling the solver's loops"
+    assert main(["check", str(small_case), "-q", "-o", str(tmp_path / "r")]) == 0
+    assert _kernel.compiled_code_cached() is True
+    assert main(["check", str(small_case), "-o", str(tmp_path / "r")]) == 0
+    assert notice not in capsys.readouterr().err
+    monkeypatch.setattr(_kernel, "compiled_code_cached", lambda: False)
+    assert main(["check", str(small_case), "-o", str(tmp_path / "r")]) == 0
+    assert notice in capsys.readouterr().err
+    assert main(["check", str(small_case), "-q", "-o", str(tmp_path / "r")]) == 0
+    assert notice not in capsys.readouterr().err

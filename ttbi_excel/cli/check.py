@@ -112,6 +112,21 @@ def cmd_modes(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def first_run_notice(enabled: bool) -> None:
+    """Tell the engineer on stderr, before a check, when it will first compile the solver's
+    loops (the first run after installing or updating): the progress bar stays at 0 for
+    that minute."""
+    from solver.moving_force._kernel import compiled_code_cached
+
+    if enabled and compiled_code_cached() is False:
+        print(
+            "ttbi: first run after installing or updating: compiling the solver's loops "
+            "(about a minute, once; later runs load them from numba's cache)",
+            file=sys.stderr,
+            flush=True,
+        )
+
+
 class _Progress:
     def __init__(self, enabled: bool, desc: str = "HSLM passages") -> None:
         self.bar: tqdm[Any] | None = None
@@ -283,6 +298,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     out = check_output_dir(_out_dir(Path(args.case), args.out), "-o")
     progress = _Progress(enabled=not args.quiet)
     bars: list[_Progress] = []
+    first_run_notice(enabled=not args.quiet)
 
     def interaction_bar(train: int) -> _Progress:
         progress.close()

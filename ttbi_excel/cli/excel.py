@@ -78,7 +78,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     src = Path(args.workbook)
     if args.in_place and args.out:
         raise InputError(str(src), [InputProblem("-o/--in-place", "(both given)", "one of them")])
+    from ttbi_excel.cli.check import first_run_notice
+
     bar = _Bar(enabled=not args.quiet)
+    first_run_notice(enabled=not args.quiet)
     try:
         outcome, saved = run_file(src, args.out, in_place=args.in_place, progress=bar)
     finally:
