@@ -456,7 +456,7 @@ class MovingForceSolver:
         speeds : array_like, shape (n_speeds,)
             Train speeds [m/s], all > 0.
         progress : callable, optional
-            ``progress(done, total)`` in passages, after each speed band.
+            ``progress(done, total)`` in passages, at the start and after each speed band.
 
         Returns
         -------
@@ -476,6 +476,10 @@ class MovingForceSolver:
         Fmax = np.zeros((n_tr, v.size, n_f))
         Fmin = np.zeros((n_tr, v.size, n_m))
         done = 0
+        if progress is not None:
+            # at the start as well: a progress bar then counts from here (the first band
+            # also compiles the kernel on the first run after installing)
+            progress(0, n_tr * v.size)
         for band in _speed_bands(v, self._h_max, self.settings.speed_band_ratio):
             tab = self._tables(trains, band.dx)
             Phi, W = hold_matrices(self._omega, self._zeta, band.dx / band.speeds)

@@ -23,6 +23,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cache
+from itertools import pairwise
 
 import numpy as np
 import pytest
@@ -785,3 +786,21 @@ def test_direct_free_vibration_damping_matches_the_modal_ratio() -> None:
     np.testing.assert_allclose(
         phi.T @ C @ phi, np.diag(0.06 * np.sqrt(w2)), atol=1e-9 * 0.06 * np.sqrt(w2).max()
     )
+
+
+def test_progress_starts_at_zero_and_counts_every_passage() -> None:
+    """The sweep's progress callback: first ``(0, total)`` before any passage (a progress bar
+    then times the first band too, which compiles the kernel on a first run), then the
+    passages done, never fewer than before, up to the final total: every computed passage,
+    the refinement's included."""
+    basis = modes((20.0,), 0.01)
+    calls: list[tuple[int, int]] = []
+    res = sweep(
+        basis,
+        [hslm_a(1), hslm_a(4)],
+        np.arange(250.0, 330.0, 10.0) / 3.6,
+        progress=lambda d, n: calls.append((d, n)),
+    )
+    assert calls[0] == (0, 2 * 8)
+    assert all(b[0] >= a[0] for a, b in pairwise(calls))
+    assert calls[-1][0] == calls[-1][1] == int(res.computed.sum())
