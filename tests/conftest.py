@@ -33,8 +33,9 @@ WARM = Path(__file__).resolve().parent / "helpers" / "warm_kernels.py"
 
 
 def _warm_kernels() -> None:
-    """Run tests/helpers/warm_kernels.py for each kernel family at once and wait for both. A
-    failure is left to the tests that use the kernel to report."""
+    """Run tests/helpers/warm_kernels.py for each kernel family at once and wait for both
+    (at most ten minutes: a warm-up that hangs is stopped, and the tests compile what they
+    need). A failure is left to the tests that use the kernel to report."""
     procs = [
         subprocess.Popen(
             [sys.executable, str(WARM), family],
@@ -44,7 +45,11 @@ def _warm_kernels() -> None:
         for family in ("moving_force", "interaction")
     ]
     for proc in procs:
-        proc.wait()
+        try:
+            proc.wait(timeout=600)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
 
 
 def pytest_configure(config: pytest.Config) -> None:
