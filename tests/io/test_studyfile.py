@@ -154,6 +154,22 @@ def test_ttbi_study_runs_writes_tables_and_resumes(tmp_path, capsys) -> None:
     assert main(["study", str(f), "-q", "--strict"]) == 1
 
 
+def test_ttbi_study_says_when_its_first_run_compiles(tmp_path, capsys, monkeypatch) -> None:
+    """A study run on this machine says on stderr that it compiles the solver's loops first
+    when numba's cache has no kernel (here: as the kernel answers, patched), and says
+    nothing of it with ``--json`` or ``-q``."""
+    from solver.moving_force import _kernel
+
+    f = tmp_path / "tiny_study.toml"
+    f.write_text(TINY, encoding="utf-8")
+    monkeypatch.setattr(_kernel, "compiled_code_cached", lambda: False)
+    notice = "compiling the solver's loops"
+    assert main(["study", str(f), "--json"]) == 0
+    assert notice not in capsys.readouterr().err
+    assert main(["study", str(f)]) == 0
+    assert notice in capsys.readouterr().err
+
+
 def test_ttbi_study_bad_file_is_an_input_problem(tmp_path, capsys) -> None:
     f = tmp_path / "bad_study.toml"
     f.write_text('[bridges]\nspans = ["long"]\n', encoding="utf-8")

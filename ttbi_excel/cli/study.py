@@ -264,6 +264,11 @@ def cmd_study(args: argparse.Namespace) -> int:
         executor = make_executor(executor_name, workers, scheduler)
     except (RuntimeError, ValueError) as exc:
         raise InputError(sf.source, [InputProblem("executor", executor_name, str(exc))]) from None
+    if executor_name != "dask":
+        # the cases run on this machine (numba's cache here): the first run compiles
+        from ttbi_excel.cli.check import first_run_notice
+
+        first_run_notice(not quiet)
     bar = StudyProgressBar(not quiet)
     # a terminated run (SIGTERM, e.g. a batch system's time limit) stops like Ctrl+C
     previous = signal.signal(signal.SIGTERM, _terminate)
