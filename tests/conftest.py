@@ -25,6 +25,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -33,9 +34,11 @@ WARM = Path(__file__).resolve().parent / "helpers" / "warm_kernels.py"
 
 
 def _warm_kernels() -> None:
-    """Run tests/helpers/warm_kernels.py for each kernel family at once and wait for both
-    (at most ten minutes: a warm-up that hangs is stopped, and the tests compile what they
-    need). A failure is left to the tests that use the kernel to report."""
+    """Run tests/helpers/warm_kernels.py for each kernel family at once and wait for both,
+    ten minutes at most in all: a warm-up that hangs is stopped (and so is any left when the
+    controller is interrupted), and the tests then compile what they need. A failure is left
+    to the tests that use the kernel to report."""
+    deadline = time.monotonic() + 600.0
     procs = [
         subprocess.Popen(
             [sys.executable, str(WARM), family],
@@ -44,12 +47,16 @@ def _warm_kernels() -> None:
         )
         for family in ("moving_force", "interaction")
     ]
-    for proc in procs:
-        try:
-            proc.wait(timeout=600)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+    try:
+        for proc in procs:
+            proc.wait(timeout=max(0.0, deadline - time.monotonic()))
+    except subprocess.TimeoutExpired:
+        pass
+    finally:
+        for proc in procs:
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
 
 
 def pytest_configure(config: pytest.Config) -> None:

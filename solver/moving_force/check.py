@@ -763,14 +763,23 @@ def _run_variants(
     runs = (NOMINAL, *inp.variants)
     names = [v.name for v in runs]
     results: list[EurocodeCheckResult] = []
+    # the passages of the runs before this one, and this run's total so far: a run's total
+    # grows with its refinement, so the runs left are counted at this run's total, and the
+    # count of passages done never goes back when the next run starts
+    offset = 0
     for k, v in enumerate(runs):
+        seen = [0]
 
-        def part(done: int, total: int, k: int = k) -> None:
+        def part(
+            done: int, total: int, k: int = k, offset: int = offset, seen: list[int] = seen
+        ) -> None:
+            seen[0] = total
             if progress is not None:
-                progress(k * total + done, len(runs) * total)
+                progress(offset + done, offset + (len(runs) - k) * total)
 
         sub = dataclasses.replace(inp, bridge=v.apply(inp.bridge), variants=())
         results.append(run_eurocode_check(sub, progress=part))
+        offset += seen[0]
     base = results[0]
     outcomes = []
     for v, r in zip(runs, results, strict=True):

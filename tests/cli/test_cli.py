@@ -335,6 +335,8 @@ def test_the_first_run_says_it_compiles(
     notice = "compiling the solver's loops"
     assert main(["check", str(small_case), "-q", "-o", str(tmp_path / "r")]) == 0
     assert _kernel.compiled_code_cached() is True
+    warm = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert warm.stdout.strip() == "True", warm.stdout + warm.stderr  # a fresh interpreter
     assert main(["check", str(small_case), "-o", str(tmp_path / "r")]) == 0
     assert notice not in capsys.readouterr().err
     monkeypatch.setattr(_kernel, "compiled_code_cached", lambda: False)

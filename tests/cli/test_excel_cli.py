@@ -69,6 +69,25 @@ def test_run_prints_the_checks(
     assert wb[sc.SHEET_MESSAGES][sc.STATUS.local].value.startswith("OK — PASS")
 
 
+def test_run_says_when_its_first_run_compiles(
+    small: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """``ttbi run`` says on stderr that it compiles the solver's loops first when numba's
+    cache has no kernel (as the kernel answers, patched), nothing of it with ``-q``, and
+    nothing when the answer is unknown (``None``)."""
+    from solver.moving_force import _kernel
+
+    notice = "compiling the solver's loops"
+    monkeypatch.setattr(_kernel, "compiled_code_cached", lambda: False)
+    assert main(["run", str(small), "-o", str(tmp_path / "a.xlsx")]) == 0
+    assert notice in capsys.readouterr().err
+    assert main(["run", str(small), "-q", "-o", str(tmp_path / "b.xlsx")]) == 0
+    assert notice not in capsys.readouterr().err
+    monkeypatch.setattr(_kernel, "compiled_code_cached", lambda: None)
+    assert main(["run", str(small), "-o", str(tmp_path / "c.xlsx")]) == 0
+    assert notice not in capsys.readouterr().err
+
+
 def test_run_strict_fails_a_failing_bridge(tmp_path: Path) -> None:
     """--strict: exit 1 when a check fails (a light direct section); 0 is in ``results``."""
     port = build_example(EXAMPLES[0])

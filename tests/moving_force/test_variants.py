@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from itertools import pairwise
 
 import numpy as np
 import pytest
@@ -93,3 +94,29 @@ def test_too_light_a_variant_is_refused() -> None:
     bridge = Bridge.uniform([20.0], 2.4317e10, 15000.0, 0.01)
     with pytest.raises(ValueError, match="expected at least half the nominal mass"):
         BridgeVariant("light", added_mass=-9000.0).apply(bridge)
+
+
+def test_progress_of_a_check_with_variants_never_goes_back() -> None:
+    """The nominal bridge and each variant run one after the other: the passages done count
+    on from run to run (never less than before, although each run's total grows with its
+    refinement), and the last call is every passage of every run, done."""
+    bridge = Bridge.uniform([20.0], 2.4317e10, 15000.0, 0.01)
+    speeds = tuple(kmh_to_ms(v) for v in np.arange(250.0, 340.1, 10.0))
+    base = EurocodeCheckInput(
+        bridge, (hslm_a(1), hslm_a(4)), speeds, line_speed=kmh_to_ms(280), variants=VARIANTS[:2]
+    )
+    calls: list[tuple[int, int]] = []
+    res = run_eurocode_check(base, progress=lambda d, n: calls.append((d, n)))
+    assert all(b[0] >= a[0] for a, b in pairwise(calls)), calls
+    assert all(d <= n for d, n in calls)
+    separate = [bridge] + [v.apply(bridge) for v in VARIANTS[:2]]
+    n_all = sum(
+        int(
+            run_eurocode_check(
+                dataclasses.replace(base, bridge=b, variants=())
+            ).sweep.computed.sum()
+        )
+        for b in separate
+    )
+    assert len(res.variants) == 3
+    assert calls[-1] == (n_all, n_all)

@@ -113,9 +113,9 @@ def cmd_modes(args: argparse.Namespace) -> int:
 
 
 def first_run_notice(enabled: bool) -> None:
-    """Tell the engineer on stderr, before a check, when it will first compile the solver's
-    loops (the first run after installing or updating): the progress bar stays at 0 for
-    that minute."""
+    """Tell the engineer on stderr, before ``ttbi check``, ``ttbi run`` or ``ttbi study``
+    runs the moving-force passages, when they will first compile the solver's loops (the
+    first run after installing or updating): the progress bar stays at 0 for that minute."""
     from solver.moving_force._kernel import compiled_code_cached
 
     if enabled and compiled_code_cached() is False:
