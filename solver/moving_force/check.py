@@ -763,23 +763,19 @@ def _run_variants(
     runs = (NOMINAL, *inp.variants)
     names = [v.name for v in runs]
     results: list[EurocodeCheckResult] = []
-    # the passages of the runs before this one, and this run's total so far: a run's total
-    # grows with its refinement, so the runs left are counted at this run's total, and the
-    # count of passages done never goes back when the next run starts
+    # the passages of the runs before this one (``offset``) count on: a run's total grows
+    # with its refinement, so the runs left are counted at this run's total, and the count
+    # of passages done never goes back when the next run starts
     offset = 0
     for k, v in enumerate(runs):
-        seen = [0]
 
-        def part(
-            done: int, total: int, k: int = k, offset: int = offset, seen: list[int] = seen
-        ) -> None:
-            seen[0] = total
+        def part(done: int, total: int, k: int = k, offset: int = offset) -> None:
             if progress is not None:
                 progress(offset + done, offset + (len(runs) - k) * total)
 
         sub = dataclasses.replace(inp, bridge=v.apply(inp.bridge), variants=())
         results.append(run_eurocode_check(sub, progress=part))
-        offset += seen[0]
+        offset += int(results[-1].sweep.computed.sum())  # the passages it ran
     base = results[0]
     outcomes = []
     for v, r in zip(runs, results, strict=True):
