@@ -13,6 +13,7 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
+from typing import Any
 
 
 def run_side_by_side(
@@ -54,3 +55,17 @@ def run_side_by_side(
         p.stdin.flush()
         p.wait()
     return answers, files, tmp
+
+
+def print_comparison(per: list[list[float]], old: Any, new: Any, digits: int = 2) -> None:
+    """The best and median ratios of the times per passage ``per`` (old, new) and the largest
+    relative difference of the envelopes ``u`` and ``a`` of the two output files."""
+    import numpy as np
+
+    print(
+        f"ratio new/old: best {min(per[1]) / min(per[0]):.{digits}f}, "
+        f"median {np.median(per[1]) / np.median(per[0]):.{digits}f}"
+    )
+    for key in ("u", "a"):
+        dev = np.nanmax(np.abs(old[key] - new[key])) / np.nanmax(np.abs(old[key]))
+        print(f"  {key}: max |new - old| / max |old| = {dev:.1e}")

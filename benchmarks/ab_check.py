@@ -63,7 +63,7 @@ def main() -> None:
     # the harness is imported here, in the parent only: a worker's path starts with the tree
     # under test, whose own benchmarks package may lack it
     sys.path.append(str(Path(__file__).resolve().parents[1]))
-    from benchmarks._ab import run_side_by_side
+    from benchmarks._ab import print_comparison, run_side_by_side
 
     answers, files, tmp = run_side_by_side(
         __file__, args.dirs, args.reps, ("--spans", str(args.spans))
@@ -75,13 +75,7 @@ def main() -> None:
         for name, t, n in zip(("old", "new"), per, counts, strict=True):
             runs = " ".join(f"{x * 1e3:.3f}" for x in t)
             print(f"{name} ({n} passages): {runs} ms/passage")
-        print(
-            f"ratio new/old: best {min(per[1]) / min(per[0]):.2f}, "
-            f"median {np.median(per[1]) / np.median(per[0]):.2f}"
-        )
-        for key in ("u", "a"):
-            dev = np.nanmax(np.abs(a[key] - b[key])) / np.nanmax(np.abs(a[key]))
-            print(f"  {key}: max |new - old| / max |old| = {dev:.1e}")
+        print_comparison(per, a, b)
 
 
 if __name__ == "__main__":

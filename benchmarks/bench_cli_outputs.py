@@ -6,7 +6,8 @@ start-up, the kernels' loading), each phase timed by a wrapper: the case file, t
 check (``run_design``), the result tables, the CSV files, the JSON's records and the JSON's
 text. Then the writers side by side on the case's tables and JSON, taking turns: the CSV
 tables by ``export_csv`` (the csv module) and by pandas' ``to_csv`` with the same format, the
-JSON by ``json.dumps`` (one string) and by ``json.dump`` to a stream.
+JSON by the command's ``json_text`` (indented two levels deep, json's compiled encoder
+below), by ``json.dumps`` indented throughout (one string) and by ``json.dump`` to a stream.
 
 Run:  python -m benchmarks.bench_cli_outputs [--reps 7]
 """
@@ -66,7 +67,7 @@ def main() -> None:
     _timed(rt, "check_tables", "result tables", spent)
     _timed(cc, "_export", "CSV files", spent)
     _timed(rt, "result_json", "JSON records (result_json)", spent)
-    _timed(cc.json, "dumps", "JSON text", spent)
+    _timed(cc, "json_text", "JSON text (json_text)", spent)
     tables: dict[str, Any] = {}
     keep = rt.check_tables
 
@@ -105,7 +106,8 @@ def main() -> None:
         writers = {
             "CSV: export_csv (csv module)": lambda: rt.export_csv(tables, out),
             "CSV: pandas to_csv": pandas_csv,
-            "JSON: json.dumps, one string": lambda: json.dumps(payload, indent=2),
+            "JSON: json_text (the command's)": lambda: cc.json_text(payload),
+            "JSON: json.dumps, indented": lambda: json.dumps(payload, indent=2),
             "JSON: json.dump to a stream": lambda: json.dump(payload, io.StringIO(), indent=2),
         }
         best = {name: min(_best(fn, 1) for _ in range(args.reps)) for name, fn in writers.items()}

@@ -82,6 +82,12 @@ def main() -> None:
     i_pk, k_pk = np.unravel_index(int(np.argmax(A.max(axis=2))), A.shape[:2])
     picks[0] = (int(i_pk), int(k_pk))
 
+    # the first history and reference passages of a process load their code (scipy.signal,
+    # the cached table loops, the sparse solvers): once, outside the timing
+    solver.history(trains[0], float(speeds[0]))
+    direct_moving_force(
+        basis.mesh, trains[0], float(speeds[-1]), 4 * args.ref_dt, solver.x, mode_counts=(3,)
+    )
     t_hist, t_ref = [], []
     dev_u, dev_a3, dev_a = [], [], []
     for i, k in picks:

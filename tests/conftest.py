@@ -16,8 +16,9 @@ by side took 120 s each with two threads per process and 40 s each with one
 (docs/performance.md). The kernels' results do not depend on their thread count.
 
 Before the workers start, the controller compiles the numba kernels into numba's cache
-(tests/helpers/warm_kernels.py, one process per kernel family side by side): with a cold
-cache every worker and every process a test starts would otherwise compile them itself.
+(tests/helpers/warm_kernels.py, two processes side by side: the README's check, and a share
+of its kernels followed by the interaction kernel): with a cold cache every worker and every
+process a test starts would otherwise compile them itself.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -34,29 +36,33 @@ WARM = Path(__file__).resolve().parent / "helpers" / "warm_kernels.py"
 
 
 def _warm_kernels() -> None:
-    """Run tests/helpers/warm_kernels.py for each kernel family at once and wait for both,
-    ten minutes at most in all: a warm-up that hangs is stopped (and so is any left when the
-    controller is interrupted), and the tests then compile what they need. A failure is left
-    to the tests that use the kernel to report."""
+    """Run tests/helpers/warm_kernels.py in two processes at once (the README's check; the
+    free vibration's chunks, then the interaction kernel; the first waits for the second's
+    chunks through a marker file) and wait for both, ten minutes at most in all: a warm-up
+    that hangs is stopped (and so is any left when the controller is interrupted), and the
+    tests then compile what they need. A failure is left to the tests that use the kernel to
+    report."""
     deadline = time.monotonic() + 600.0
-    procs = [
-        subprocess.Popen(
-            [sys.executable, str(WARM), family],
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL,
-        )
-        for family in ("moving_force", "interaction")
-    ]
-    try:
-        for proc in procs:
-            proc.wait(timeout=max(0.0, deadline - time.monotonic()))
-    except subprocess.TimeoutExpired:
-        pass
-    finally:
-        for proc in procs:
-            if proc.poll() is None:
-                proc.kill()
-                proc.wait()
+    with tempfile.TemporaryDirectory() as tmp:
+        marker = str(Path(tmp) / "chunks-compiled")
+        procs = [
+            subprocess.Popen(
+                [sys.executable, str(WARM), part, marker],
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )
+            for part in ("moving_force", "chunks")
+        ]
+        try:
+            for proc in procs:
+                proc.wait(timeout=max(0.0, deadline - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            pass
+        finally:
+            for proc in procs:
+                if proc.poll() is None:
+                    proc.kill()
+                    proc.wait()
 
 
 def pytest_configure(config: pytest.Config) -> None:

@@ -62,6 +62,31 @@ def test_check_json_contract(
     assert {"speed_kmh", "max_deck_acceleration_ms2", "max_deck_displacement_mm"} <= set(env)
 
 
+def test_json_text_is_the_indented_json(
+    small_case: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The ``--json`` text reads back as ``json.dumps(payload, indent=2)`` does (NaN, nested
+    and empty containers, non-ASCII text included), one envelope record per line."""
+    from ttbi_excel.cli.check import json_text
+
+    payload = {
+        "a": [1.5, float("nan"), None],
+        "b": {"c": [], "d": {}, "e": [{"f": "m/s²", "g": [1, {"h": 2}]}]},
+        "": "x",
+        "i": [[1, 2], [3]],
+    }
+    text = json_text(payload)
+    assert text == json_text(json.loads(text))
+    assert json.dumps(json.loads(text), indent=2) == json.dumps(payload, indent=2)
+    assert main(["check", str(small_case), "--json", "-q", "-o", str(tmp_path / "r")]) == 0
+    out = capsys.readouterr().out
+    data = json.loads(out)
+    lines = out.splitlines()
+    records = [ln for ln in lines if '"max_deck_acceleration": ' in ln]
+    assert len(records) == len(data["envelope"]) > 0
+    assert json.loads(records[0].rstrip(",")) == data["envelope"][0]
+
+
 def test_check_with_a_real_train(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """``ttbi check`` runs a real train named next to an HSLM train (docs/real-trains.md): it
     has its own envelope rows and the run notes its status."""

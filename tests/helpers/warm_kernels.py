@@ -3,11 +3,20 @@
 With a cold cache (a fresh clone, or a kernel's source changed), every process that first
 runs a kernel compiles it: both xdist workers at once, and the processes the tests start
 (command-line runs, study workers) until one of them has written the cache. The session's
-controller (tests/conftest.py) therefore runs this script first, one process per kernel
-family side by side, so that the workers and their subprocesses load the compiled code. With
-a warm cache each process only loads it (a few seconds, mostly imports).
+controller (tests/conftest.py) therefore runs this script first, two processes side by side,
+so that the workers and their subprocesses load the compiled code. With a warm cache each
+process only loads it (a few seconds, mostly imports).
 
-Run: ``python tests/helpers/warm_kernels.py moving_force|interaction``
+The moving-force kernels take longest (about 55 s with a cold cache, the interaction kernel
+about 18 s), so the second process compiles a share of them first: the free vibration's
+chunks (:func:`solver.moving_force._kernel._free_chunks`, about 14 s of its own), for the
+signature :data:`FREE_CHUNKS` with which the passage calls it, then the interaction kernel.
+The first process, which runs the README's check, waits for those chunks before it would
+compile them itself (numba then loads them from its cache) and goes on with the rest.
+
+Run: ``python tests/helpers/warm_kernels.py moving_force|interaction|chunks [MARKER]`` (with
+a marker file's path, ``chunks`` creates it when the chunks are in the cache and then
+compiles the interaction kernel; ``moving_force`` waits for it).
 """
 
 from __future__ import annotations
@@ -15,18 +24,68 @@ from __future__ import annotations
 import math
 import sys
 import tempfile
+import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+from numba import types
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "slab_bridge_20m.toml"
 
+#: The longest the moving-force process waits for the chunks of the other [s].
+WAIT = 180.0
 
-def moving_force() -> None:
+_i, _b = types.int64, types.boolean
+_f1, _f2, _i1 = types.float64[::1], types.float64[:, ::1], types.int64[::1]
+#: The argument types with which ``_passage`` calls ``_free_chunks`` (checked by
+#: tests/moving_force/test_kernel_cache.py against numba's cache index).
+FREE_CHUNKS = (
+    (_i, _i, _f1, _f1, _f1, _i)
+    + (_f2,) * 7
+    + (_i, _b, _f1, _f1, _f1, _f1, _f2, _f2)
+    + (_f1, _i1) * 3
+    + (_f1,) * 4
+)
+
+
+def chunks() -> None:
+    """Compile the free vibration's chunks into numba's cache, for :data:`FREE_CHUNKS`."""
+    from solver.moving_force import _kernel
+
+    _kernel._free_chunks.compile(FREE_CHUNKS)
+
+
+def _wait_for(marker: Path) -> None:
+    """Make the chunks' first cache look-up in this process wait until ``marker`` exists
+    (at most :data:`WAIT` seconds): numba looks in its cache before compiling a function a
+    kernel calls. Reaches into numba's dispatcher (not a public interface): if that fails,
+    nothing waits and this process compiles the chunks itself, as without the helper."""
+    from solver.moving_force import _kernel
+
+    try:
+        cache: Any = _kernel._free_chunks._cache  # type: ignore[attr-defined]
+        load = cache.load_overload
+    except AttributeError:
+        return
+
+    def waiting(*args: Any, **kwargs: Any) -> Any:
+        deadline = time.monotonic() + WAIT
+        while not marker.exists() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        return load(*args, **kwargs)
+
+    cache.load_overload = waiting
+
+
+def moving_force(marker: Path | None = None) -> None:
     """The README's check of the shipped example through ``ttbi check`` (its tables into a
-    temporary folder): the sweep's kernel, the load tables and the step coefficients."""
+    temporary folder): the sweep's kernel, the load tables and the step coefficients; with a
+    ``marker``, the chunks loaded from the cache once the other process has compiled them."""
     from ttbi_excel.cli.main import main
 
+    if marker is not None:
+        _wait_for(marker)
     with tempfile.TemporaryDirectory() as tmp:
         main(["check", str(EXAMPLE), "-q", "-o", tmp])
 
@@ -56,5 +115,22 @@ def interaction() -> None:
     )
 
 
+def chunks_then_interaction(marker: Path | None = None) -> None:
+    """:func:`chunks`, then ``marker`` created (also when they failed: the other process
+    then compiles them itself), then :func:`interaction`."""
+    try:
+        chunks()
+    finally:
+        if marker is not None:
+            marker.touch()
+    interaction()
+
+
 if __name__ == "__main__":
-    {"moving_force": moving_force, "interaction": interaction}[sys.argv[1]]()
+    mark = Path(sys.argv[2]) if len(sys.argv) > 2 else None
+    if sys.argv[1] == "moving_force":
+        moving_force(mark)
+    elif sys.argv[1] == "chunks":
+        chunks_then_interaction(mark)
+    else:
+        {"interaction": interaction}[sys.argv[1]]()

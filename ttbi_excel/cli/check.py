@@ -291,6 +291,28 @@ def _print_load_effects(result: EurocodeCheckResult) -> None:
         )
 
 
+def json_text(obj: Any, depth: int = 2) -> str:
+    """``obj`` as JSON indented by two spaces down to ``depth`` levels, anything deeper and
+    a list of plain values on one line (a record of the envelope, a check, the
+    frequencies): the same JSON as ``json.dumps(obj, indent=2)``, written by json's compiled
+    encoder, which ``indent`` turns off (for the benchmark case's 1630 envelope records 0.6
+    of the time, docs/performance.md)."""
+
+    def text(value: Any, level: int) -> str:
+        flat = isinstance(value, list) and not any(isinstance(v, dict | list) for v in value)
+        if level >= depth or flat or not isinstance(value, dict | list) or not value:
+            return json.dumps(value)
+        pad = "  " * (level + 1)
+        if isinstance(value, dict):
+            items = [f"{pad}{json.dumps(str(k))}: {text(v, level + 1)}" for k, v in value.items()]
+        else:
+            items = [pad + text(v, level + 1) for v in value]
+        opening, closing = ("{", "}") if isinstance(value, dict) else ("[", "]")
+        return opening + "\n" + ",\n".join(items) + "\n" + "  " * level + closing
+
+    return text(obj, 0)
+
+
 def cmd_check(args: argparse.Namespace) -> int:
     """``ttbi check``: the moving-force HSLM design check of a case (and its interaction
     study when the case asks for one), through the design service."""
@@ -332,7 +354,7 @@ def cmd_check(args: argparse.Namespace) -> int:
             "tables": [str(p) for p in written],
         }
         # one string, one write (json.dump to the stream writes each piece: a quarter slower)
-        sys.stdout.write(json.dumps(payload, indent=2) + "\n")
+        sys.stdout.write(json_text(payload) + "\n")
     else:
         _print_check(case, result, design.elapsed)
         if study is not None:
