@@ -20,7 +20,12 @@ It prints the best and the median of each, and per passage of the 1630: the whol
 minus ``ttbi --version`` (the measure of issue 13's first table, made when ``--version``
 imported everything), minus the imports, and the case after its start-up.
 
-Run:  python -m benchmarks.bench_cli_check [--reps 9]
+With ``--against DIR`` (a folder holding other versions of ``solver`` and ``ttbi_excel``,
+e.g. ``git archive REV solver ttbi_excel | tar -x -C DIR``) the fresh process of 4. also runs
+with that code (``PYTHONPATH=DIR``), taking turns with this one, and the case after its
+start-up is compared.
+
+Run:  python -m benchmarks.bench_cli_check [--reps 9] [--against DIR]
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ from __future__ import annotations
 import argparse
 import datetime as _dt
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -65,15 +71,20 @@ print(json.dumps([t1 - t0, t2 - t1, t3 - t2, n_one, n_case]))
 """
 
 
-def _phases(py: str, cwd: Path) -> list[float]:
-    """Imports, the one-passage run, the case after it [s], and the two runs' passages."""
-    out = subprocess.run([py, "-c", PHASES], cwd=cwd, check=True, capture_output=True, text=True)
+def _phases(py: str, cwd: Path, code: str | None = None) -> list[float]:
+    """Imports, the one-passage run, the case after it [s], and the two runs' passages;
+    with the packages of the folder ``code`` instead of the installed ones where given."""
+    env = None if code is None else dict(os.environ, PYTHONPATH=str(Path(code).resolve()))
+    out = subprocess.run(
+        [py, "-c", PHASES], cwd=cwd, check=True, capture_output=True, text=True, env=env
+    )
     return [float(v) for v in json.loads(out.stdout.strip().splitlines()[-1])]
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--reps", type=int, default=9)
+    ap.add_argument("--against", help="folder with other versions of solver and ttbi_excel")
     args = ap.parse_args()
     assert ONE_PASSAGE != CASE
     py = sys.executable
@@ -88,12 +99,17 @@ def main() -> None:
             "ttbi check CASE --json": [*ttbi, "check", "case.toml", "--json", "-q", "-o", "o"],
         }
         _phases(py, work)  # fills the numba cache
+        if args.against:
+            _phases(py, work, args.against)
         times: dict[str, list[float]] = {name: [] for name in cases}
         phases: list[list[float]] = []
+        other: list[list[float]] = []
         for _ in range(args.reps):
             for name, cmd in cases.items():
                 times[name].append(wall_time(cmd, work))
             phases.append(_phases(py, work))
+            if args.against:
+                other.append(_phases(py, work, args.against))
     n_one, n_case = int(phases[0][3]), int(phases[0][4])
     times["  in it: the imports"] = [p[0] for p in phases]
     times["  the one-passage run first"] = [p[1] for p in phases]
@@ -116,6 +132,14 @@ def main() -> None:
         f"  the case after its start-up                   best {min(after) / n_case * 1e3:6.3f} ms"
         f"  median {statistics.median(after) / n_case * 1e3:6.3f} ms per passage"
     )
+    if other:
+        them = [p[2] for p in other]
+        print(
+            f"  the same with {args.against}: best {min(them) / n_case * 1e3:6.3f} ms  median "
+            f"{statistics.median(them) / n_case * 1e3:6.3f} ms per passage; this code / that: "
+            f"best {min(after) / min(them):.2f}, median "
+            f"{statistics.median(after) / statistics.median(them):.2f}"
+        )
 
 
 if __name__ == "__main__":
