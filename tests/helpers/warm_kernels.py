@@ -117,9 +117,11 @@ def interaction() -> None:
 
 def chunks_then_interaction(marker: Path | None = None) -> None:
     """:func:`chunks`, then ``marker`` created (also when they failed: the other process
-    then compiles them itself), then :func:`interaction`."""
+    then compiles them itself), then :func:`interaction` in any case."""
     try:
         chunks()
+    except Exception as exc:  # reported; the kernel's own tests say what is wrong
+        print(f"warm-up: the chunks did not compile: {exc!r}", file=sys.stderr)
     finally:
         if marker is not None:
             marker.touch()
