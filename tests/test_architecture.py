@@ -18,7 +18,16 @@ FORBIDDEN = ("ttbi_excel", "openpyxl", "xlwings")
 #: The solver's wings, lowest first: each may import only the wings before it.
 WINGS = ("model", "eurocode", "moving_force", "interaction", "design", "studies")
 #: Shared leaves of the solver: modules every wing may import; they import no wing.
-LEAVES = ("units", "provenance", "_validate", "_threads", "newmark", "executors", "limits")
+LEAVES = (
+    "units",
+    "provenance",
+    "_validate",
+    "_threads",
+    "_numba_cache",
+    "newmark",
+    "executors",
+    "limits",
+)
 
 
 def _imports(path: Path) -> Iterator[str]:

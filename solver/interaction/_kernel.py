@@ -26,6 +26,7 @@ import numpy as np
 import numpy.typing as npt
 from numba import njit
 
+from solver._numba_cache import compiled_for_this_processor
 from solver.interaction._kernel_inputs import ELL_WIDTH
 
 __all__ = ["run_kernel"]
@@ -674,3 +675,11 @@ def run_kernel(motion, surface, structure, vehicle, contact, state, out):  # typ
         _update_vehicle(a, dt, vehicle, state, wk)
         _record(step, state, wk.forces, out)
     return wk.forces
+
+
+def compiled_code_cached() -> bool | None:
+    """Whether numba's cache holds compiled code of the passage's kernel for its present
+    source: ``False`` when the next passage compiles it first (after installing or updating;
+    about 20 s on the 2-core machine of docs/performance.md), ``None`` when numba's cache
+    cannot be read (:func:`solver._numba_cache.compiled_for_this_processor`)."""
+    return compiled_for_this_processor(run_kernel)

@@ -574,6 +574,10 @@ def run_interaction_study(
     workers = study.workers or usable_cores()
     rows: list[dict[str, object]] = []
     done = 0
+    if progress:
+        # at the start as well: a progress bar then counts from here (the first passages
+        # also compile the kernel on the first run after installing)
+        progress(0, total)
     if workers == 1:
         for v in study.speeds:
             rows += _run_speed(study, v, jobs)

@@ -1338,13 +1338,9 @@ def compiled_code_cached() -> bool | None:
     """Whether numba's cache holds compiled code of the sweep's kernel for its present source:
     ``False`` when the next check compiles it first (after installing or updating; about a
     minute on the 2-core machine of docs/performance.md), ``None`` when numba's cache cannot
-    be read (the answer is then unknown). Reads numba's cache index, not a public interface:
-    any error there answers ``None``. Code compiled for another processor (a cache copied
-    from another machine) does not count."""
-    try:
-        index = envelope_band._cache._cache_file._load_index()  # type: ignore[attr-defined]
-        here = envelope_band.targetctx.codegen().magic_tuple()  # type: ignore[attr-defined]
-        # numba's index keys: (signature, the processor's magic tuple, the code's hashes)
-        return any(key[1] == here for key in index)
-    except Exception:  # numba's internals may change: then we do not know
-        return None
+    be read (:func:`solver._numba_cache.compiled_for_this_processor`)."""
+    # imported here: the kernel's module itself needs only numpy, numba and llvmlite
+    # (benchmarks/ab_kernel.py loads versions of this file side by side)
+    from solver._numba_cache import compiled_for_this_processor
+
+    return compiled_for_this_processor(envelope_band)

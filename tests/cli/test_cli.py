@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pandas as pd
@@ -334,6 +337,15 @@ def test_csv_tables_are_those_pandas_writes(tmp_path: Path) -> None:
         assert f.read_bytes() == expected.read_bytes(), name
 
 
+def _fresh_answer(code: str, cache: Path | None = None) -> str:
+    """What ``code`` prints in a fresh interpreter (with numba's cache in ``cache``)."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(cache)) if cache is not None else None
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env
+    )
+    return out.stdout.strip()
+
+
 def test_the_first_run_says_it_compiles(
     small_case: Path,
     tmp_path: Path,
@@ -344,24 +356,15 @@ def test_the_first_run_says_it_compiles(
     ``NUMBA_CACHE_DIR``, read in a fresh interpreter) the kernel answers that it is not
     cached; after a check in this process it is. ``ttbi check`` says on stderr that it
     compiles first exactly when the answer is no, and with ``-q`` never."""
-    import os
-    import subprocess
-    import sys
-
     from solver.moving_force import _kernel
 
     code = "from solver.moving_force._kernel import compiled_code_cached as c; print(c())"
-    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "empty-cache"))
-    out = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env
-    )
-    assert out.stdout.strip() == "False", out.stdout + out.stderr
+    assert _fresh_answer(code, tmp_path / "empty-cache") == "False"
 
     notice = "compiling the solver's loops"
     assert main(["check", str(small_case), "-q", "-o", str(tmp_path / "r")]) == 0
     assert _kernel.compiled_code_cached() is True
-    warm = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert warm.stdout.strip() == "True", warm.stdout + warm.stderr  # a fresh interpreter
+    assert _fresh_answer(code) == "True"  # a fresh interpreter, the session's cache
     assert main(["check", str(small_case), "-o", str(tmp_path / "r")]) == 0
     assert notice not in capsys.readouterr().err
     monkeypatch.setattr(_kernel, "compiled_code_cached", lambda: False)
@@ -369,3 +372,36 @@ def test_the_first_run_says_it_compiles(
     assert notice in capsys.readouterr().err
     assert main(["check", str(small_case), "-q", "-o", str(tmp_path / "r")]) == 0
     assert notice not in capsys.readouterr().err
+
+
+def test_the_first_interaction_study_says_it_compiles(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The interaction passage's kernel answers that it is not cached in a fresh interpreter
+    with an empty numba cache; ``ttbi check`` (its interaction bar) and ``ttbi run`` (its
+    second stage) say on stderr that the study compiles first exactly when the answer is
+    no, and not when told to be quiet."""
+    from solver.interaction import _kernel
+    from ttbi_excel.cli.check import interaction_notice
+    from ttbi_excel.cli.excel import _Bar
+
+    code = "from solver.interaction._kernel import compiled_code_cached as c; print(c())"
+    assert _fresh_answer(code, tmp_path / "empty-cache") == "False"
+
+    notice = "compiling the passage's loops"
+    for cached in (True, None):  # cached, or numba's cache unreadable: nothing said
+        monkeypatch.setattr(_kernel, "compiled_code_cached", lambda c=cached: c)
+        interaction_notice(enabled=True)
+        assert notice not in capsys.readouterr().err
+    monkeypatch.setattr(_kernel, "compiled_code_cached", lambda: False)
+    interaction_notice(enabled=False)
+    assert notice not in capsys.readouterr().err
+    interaction_notice(enabled=True)
+    assert notice in capsys.readouterr().err
+    bar = _Bar(enabled=True)
+    bar(0, 10)
+    bar(10, 10)
+    assert notice not in capsys.readouterr().err  # the moving-force stage
+    bar(0, 6)  # the interaction study starts
+    bar.close()
+    assert notice in capsys.readouterr().err

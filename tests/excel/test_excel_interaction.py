@@ -311,10 +311,12 @@ def test_log_has_the_seeds_and_the_run_time(small: Study) -> None:
 
 
 def test_progress_through_the_same_callback(small: Study) -> None:
-    """The moving-force passages, then the interaction passages up to their total."""
+    """The moving-force passages, then the interaction passages from 0 (reported before the
+    first passage, which compiles the kernel on a first run) up to their total."""
     totals = [n for _, n in small.progress]
     assert small.progress[-1] == (6, 6)
     assert totals[0] != 6 and 6 in totals
+    assert small.progress[totals.index(6)] == (0, 6)
 
 
 def test_report_tables_include_the_interaction(small: Study, tmp_path: Path) -> None:

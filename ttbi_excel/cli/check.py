@@ -127,6 +127,22 @@ def first_run_notice(enabled: bool) -> None:
         )
 
 
+def interaction_notice(enabled: bool) -> None:
+    """Tell the engineer on stderr, as ``ttbi check`` or ``ttbi run`` starts an interaction
+    study, when its passages will first compile their loops (the first study after
+    installing or updating): its progress bar stays at 0 for that half minute."""
+    from solver.interaction._kernel import compiled_code_cached
+
+    if enabled and compiled_code_cached() is False:
+        print(
+            "ttbi: first interaction study after installing or updating: compiling the "
+            "passage's loops (about half a minute, once; later runs load them from numba's "
+            "cache)",
+            file=sys.stderr,
+            flush=True,
+        )
+
+
 class _Progress:
     def __init__(self, enabled: bool, desc: str = "HSLM passages") -> None:
         self.bar: tqdm[Any] | None = None
@@ -324,6 +340,7 @@ def cmd_check(args: argparse.Namespace) -> int:
 
     def interaction_bar(train: int) -> _Progress:
         progress.close()
+        interaction_notice(enabled=not args.quiet)
         bars.append(_Progress(enabled=not args.quiet, desc=f"interaction HSLM-A{train}"))
         return bars[-1]
 

@@ -43,6 +43,9 @@ class _Bar:
             self.bar = tqdm(total=total, unit="passage", desc="HSLM passages", file=sys.stderr)
         elif done < self.bar.n:  # a second stage (the interaction study) starts from 0
             self.bar.close()
+            from ttbi_excel.cli.check import interaction_notice
+
+            interaction_notice(enabled=True)
             self.bar = tqdm(total=total, unit="passage", desc="interaction", file=sys.stderr)
         self.bar.total = total
         self.bar.n = done
