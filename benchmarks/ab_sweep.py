@@ -4,9 +4,10 @@ The core sweep of issue 13 is :meth:`MovingForceSolver.envelopes` (modal-load ta
 matrices and the compiled recurrence, every passage's maxima of deck displacement and
 acceleration) on the issue's case: a 2 × 20 m continuous bridge, m = 15 t/m,
 EI = 2.4317e10 N m², 1 % damping, 3 modes, all ten HSLM-A trains at 101 speeds (150–400
-km/h, step 2.5 km/h), 1010 passages, default settings, in the default environment (no
-thread variables set). One worker process per version builds the case and the two take
-turns, so that the load of a shared machine falls on both alike. Wall times per passage are
+km/h, step 2.5 km/h), 1010 passages, default settings, in the caller's environment (run it
+without thread variables set for the issue's default environment). One worker process per
+version builds the case and the two take turns, so that the load of a shared machine falls
+on both alike. Wall times per passage are
 printed with their best and median ratios, and the largest relative difference of the
 envelopes.
 

@@ -134,10 +134,12 @@ def main() -> None:
     )
     if other:
         them = [p[2] for p in other]
+        n_them = int(other[0][4])  # that code's passages of the case
         print(
-            f"  the same with {args.against}: best {min(them) / n_case * 1e3:6.3f} ms  median "
-            f"{statistics.median(them) / n_case * 1e3:6.3f} ms per passage; this code / that: "
-            f"best {min(after) / min(them):.2f}, median "
+            f"  the same with {args.against} ({n_them} passages): best "
+            f"{min(them) / n_them * 1e3:6.3f} ms  median "
+            f"{statistics.median(them) / n_them * 1e3:6.3f} ms per passage; this code / that "
+            f"(whole case): best {min(after) / min(them):.2f}, median "
             f"{statistics.median(after) / statistics.median(them):.2f}"
         )
 

@@ -56,9 +56,15 @@ def warm_up(parts: tuple[tuple[str, ...], ...]) -> float:
             )
             for args in parts
         ]
-        for p in procs:
-            if p.wait() != 0:
-                raise RuntimeError(f"{p.args!r} ended with {p.returncode}")
+        try:
+            for p in procs:
+                if p.wait() != 0:
+                    raise RuntimeError(f"{p.args!r} ended with {p.returncode}")
+        finally:  # the other one too, before its cache folder goes
+            for p in procs:
+                if p.poll() is None:
+                    p.kill()
+                    p.wait()
         return time.perf_counter() - t0
 
 

@@ -10,7 +10,8 @@ def compiled_for_this_processor(dispatcher: Any) -> bool | None:
     present source, compiled for this processor: ``False`` when its next call compiles it
     first, ``None`` when numba's cache cannot be read (the answer is then unknown). Reads
     numba's cache index, not a public interface: any error there answers ``None``. Code
-    compiled for another processor (a cache copied from another machine) does not count."""
+    compiled for another processor (a cache copied from another machine) does not count;
+    code for any argument types counts (the kernels are called with one set)."""
     try:
         index = dispatcher._cache._cache_file._load_index()
         here = dispatcher.targetctx.codegen().magic_tuple()

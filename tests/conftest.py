@@ -38,26 +38,26 @@ WARM = Path(__file__).resolve().parent / "helpers" / "warm_kernels.py"
 def _warm_kernels() -> None:
     """Run tests/helpers/warm_kernels.py in two processes at once (the README's check; the
     free vibration's chunks, then the interaction kernel; the first waits for the second's
-    chunks through a marker file) and wait for both, ten minutes at most in all: a warm-up
-    that hangs is stopped (and so is any left when the controller is interrupted), and the
-    tests then compile what they need. A failure is left to the tests that use the kernel to
-    report."""
+    chunks through a marker file, which the controller makes itself if the second ends
+    without it) and wait for both, ten minutes at most in all: a warm-up that hangs is
+    stopped (and so is any left when the controller is interrupted), and the tests then
+    compile what they need. A failure is left to the tests that use the kernel to report."""
     deadline = time.monotonic() + 600.0
     with tempfile.TemporaryDirectory() as tmp:
-        marker = str(Path(tmp) / "chunks-compiled")
+        marker = Path(tmp) / "chunks-compiled"
         procs = [
             subprocess.Popen(
-                [sys.executable, str(WARM), part, marker],
+                [sys.executable, str(WARM), part, str(marker)],
                 stdout=subprocess.DEVNULL,
                 stderr=subprocess.DEVNULL,
             )
             for part in ("moving_force", "chunks")
         ]
         try:
-            for proc in procs:
-                proc.wait(timeout=max(0.0, deadline - time.monotonic()))
-        except subprocess.TimeoutExpired:
-            pass
+            while any(p.poll() is None for p in procs) and time.monotonic() < deadline:
+                if procs[1].poll() is not None and not marker.exists():
+                    marker.touch()  # the chunks' process died: the check need not wait
+                time.sleep(0.1)
         finally:
             for proc in procs:
                 if proc.poll() is None:

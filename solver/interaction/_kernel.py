@@ -680,6 +680,7 @@ def run_kernel(motion, surface, structure, vehicle, contact, state, out):  # typ
 def compiled_code_cached() -> bool | None:
     """Whether numba's cache holds compiled code of the passage's kernel for its present
     source: ``False`` when the next passage compiles it first (after installing or updating;
-    about 20 s on the 2-core machine of docs/performance.md), ``None`` when numba's cache
-    cannot be read (:func:`solver._numba_cache.compiled_for_this_processor`)."""
+    about 20 s in each process of a study on the 2-core machine of docs/performance.md),
+    ``None`` when numba's cache cannot be read
+    (:func:`solver._numba_cache.compiled_for_this_processor`)."""
     return compiled_for_this_processor(run_kernel)

@@ -69,7 +69,8 @@ def test_json_text_is_the_indented_json(
     small_case: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     """The ``--json`` text reads back as ``json.dumps(payload, indent=2)`` does (NaN, nested
-    and empty containers, non-ASCII text included), one envelope record per line."""
+    and empty containers, non-ASCII text, keys that are not strings included), one envelope
+    record per line."""
     from ttbi_excel.cli.check import json_text
 
     payload = {
@@ -77,6 +78,7 @@ def test_json_text_is_the_indented_json(
         "b": {"c": [], "d": {}, "e": [{"f": "m/s²", "g": [1, {"h": 2}]}]},
         "": "x",
         "i": [[1, 2], [3]],
+        1: {None: True, 2.5: "y"},  # keys as json writes them
     }
     text = json_text(payload)
     assert text == json_text(json.loads(text))
@@ -378,9 +380,9 @@ def test_the_first_interaction_study_says_it_compiles(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """The interaction passage's kernel answers that it is not cached in a fresh interpreter
-    with an empty numba cache; ``ttbi check`` (its interaction bar) and ``ttbi run`` (its
-    second stage) say on stderr that the study compiles first exactly when the answer is
-    no, and not when told to be quiet."""
+    with an empty numba cache; the notice (which ``ttbi check`` gives as its interaction
+    bar opens) is said on stderr exactly when the answer is no and not when told to be
+    quiet, and ``ttbi run``'s bar gives it as its second stage starts."""
     from solver.interaction import _kernel
     from ttbi_excel.cli.check import interaction_notice
     from ttbi_excel.cli.excel import _Bar

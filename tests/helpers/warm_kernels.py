@@ -120,7 +120,8 @@ def chunks_then_interaction(marker: Path | None = None) -> None:
     then compiles them itself), then :func:`interaction` in any case."""
     try:
         chunks()
-    except Exception as exc:  # reported; the kernel's own tests say what is wrong
+    except Exception as exc:  # the kernel's own tests say what is wrong
+        # on stderr, which a run by hand shows (the test session's controller does not)
         print(f"warm-up: the chunks did not compile: {exc!r}", file=sys.stderr)
     finally:
         if marker is not None:

@@ -320,7 +320,10 @@ def json_text(obj: Any, depth: int = 2) -> str:
             return json.dumps(value)
         pad = "  " * (level + 1)
         if isinstance(value, dict):
-            items = [f"{pad}{json.dumps(str(k))}: {text(v, level + 1)}" for k, v in value.items()]
+            # each key as json writes it (a number or None as its JSON text, quoted)
+            items = [
+                f"{pad}{json.dumps({k: 0})[1:-4]}: {text(v, level + 1)}" for k, v in value.items()
+            ]
         else:
             items = [pad + text(v, level + 1) for v in value]
         opening, closing = ("{", "}") if isinstance(value, dict) else ("[", "]")
