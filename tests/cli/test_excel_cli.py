@@ -73,14 +73,19 @@ def test_run_says_when_its_first_run_compiles(
     small: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """``ttbi run`` says on stderr that it compiles the solver's loops first when numba's
-    cache has no kernel (as the kernel answers, patched), nothing of it with ``-q``, and
-    nothing when the answer is unknown (``None``)."""
+    cache has no kernel (as the kernel answers, patched), once, as its passages start: not
+    for a file that is no workbook, nothing of it with ``-q``, and nothing when the answer is
+    unknown (``None``)."""
     from solver.moving_force import _kernel
 
     notice = "compiling the solver's loops"
     monkeypatch.setattr(_kernel, "compiled_code_cached", lambda: False)
+    bad = tmp_path / "not_a_workbook.xlsx"
+    bad.write_text("not a workbook", encoding="utf-8")
+    assert main(["run", str(bad), "-o", str(tmp_path / "x.xlsx")]) == 2
+    assert notice not in capsys.readouterr().err
     assert main(["run", str(small), "-o", str(tmp_path / "a.xlsx")]) == 0
-    assert notice in capsys.readouterr().err
+    assert capsys.readouterr().err.count(notice) == 1
     assert main(["run", str(small), "-q", "-o", str(tmp_path / "b.xlsx")]) == 0
     assert notice not in capsys.readouterr().err
     monkeypatch.setattr(_kernel, "compiled_code_cached", lambda: None)

@@ -40,6 +40,10 @@ class _Bar:
         if not self.enabled:
             return
         if self.bar is None:
+            # the passages start (the workbook was read and checked): the first run compiles
+            from ttbi_excel.cli.check import first_run_notice
+
+            first_run_notice(enabled=True)
             self.bar = tqdm(total=total, unit="passage", desc="HSLM passages", file=sys.stderr)
         elif done < self.bar.n:  # a second stage (the interaction study) starts from 0
             self.bar.close()
@@ -81,10 +85,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     src = Path(args.workbook)
     if args.in_place and args.out:
         raise InputError(str(src), [InputProblem("-o/--in-place", "(both given)", "one of them")])
-    from ttbi_excel.cli.check import first_run_notice
-
-    bar = _Bar(enabled=not args.quiet)
-    first_run_notice(enabled=not args.quiet)
+    bar = _Bar(enabled=not args.quiet)  # says when the first run compiles, as it starts
     try:
         outcome, saved = run_file(src, args.out, in_place=args.in_place, progress=bar)
     finally:
