@@ -135,5 +135,7 @@ if __name__ == "__main__":
         moving_force(mark)
     elif sys.argv[1] == "chunks":
         chunks_then_interaction(mark)
+    elif sys.argv[1] == "interaction":
+        interaction()
     else:
-        {"interaction": interaction}[sys.argv[1]]()
+        sys.exit(f"unknown part {sys.argv[1]!r}: expected moving_force, chunks or interaction")

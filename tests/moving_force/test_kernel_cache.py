@@ -3,23 +3,11 @@ calls them with (tests/helpers/warm_kernels.py)."""
 
 from __future__ import annotations
 
-from typing import Any
-
 import pytest
 from helpers.warm_kernels import FREE_CHUNKS
 
+from solver._numba_cache import cached_signatures
 from solver.moving_force import _kernel
-
-
-def _cached_signatures() -> list[Any] | None:
-    """The argument types of ``_free_chunks`` in numba's cache index, for this processor
-    (None where numba's internals cannot be read)."""
-    try:
-        index = _kernel._free_chunks._cache._cache_file._load_index()  # type: ignore[attr-defined]
-        here = _kernel._free_chunks.targetctx.codegen().magic_tuple()  # type: ignore[attr-defined]
-    except Exception:
-        return None
-    return [key[0] for key in index if key[1] == here]
 
 
 def test_the_warm_up_compiles_the_chunks_the_passage_calls() -> None:
@@ -27,7 +15,7 @@ def test_the_warm_up_compiles_the_chunks_the_passage_calls() -> None:
     a passage that called them with other types would have compiled and cached its own (and
     the warm-up's would save no time). Reads the index written by this session's warm-up or
     by any check run since the kernel last changed."""
-    signatures = _cached_signatures()
+    signatures = cached_signatures(_kernel._free_chunks)
     if signatures is None:
         pytest.skip("numba's cache index cannot be read here")
     if not signatures:

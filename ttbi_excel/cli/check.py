@@ -8,7 +8,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -112,19 +112,25 @@ def cmd_modes(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _compiling_notice(enabled: bool, cached: Callable[[], bool | None], text: str) -> None:
+    """``ttbi: TEXT`` on stderr where ``enabled`` and numba's cache lacks the code
+    (``cached()`` is False; None, unknown, says nothing)."""
+    if enabled and cached() is False:
+        print(f"ttbi: {text}", file=sys.stderr, flush=True)
+
+
 def first_run_notice(enabled: bool) -> None:
     """Tell the engineer on stderr, before ``ttbi check``, ``ttbi run`` or ``ttbi study``
     runs the moving-force passages, when they will first compile the solver's loops (the
     first run after installing or updating): the progress bar stays at 0 for that minute."""
     from solver.moving_force._kernel import compiled_code_cached
 
-    if enabled and compiled_code_cached() is False:
-        print(
-            "ttbi: first run after installing or updating: compiling the solver's loops "
-            "(about a minute, once; later runs load them from numba's cache)",
-            file=sys.stderr,
-            flush=True,
-        )
+    _compiling_notice(
+        enabled,
+        compiled_code_cached,
+        "first run after installing or updating: compiling the solver's loops (about a "
+        "minute, once; later runs load them from numba's cache)",
+    )
 
 
 def interaction_notice(enabled: bool) -> None:
@@ -133,14 +139,12 @@ def interaction_notice(enabled: bool) -> None:
     installing or updating): its progress bar stays at 0 for that half minute."""
     from solver.interaction._kernel import compiled_code_cached
 
-    if enabled and compiled_code_cached() is False:
-        print(
-            "ttbi: first interaction study after installing or updating: compiling the "
-            "passage's loops (about half a minute, once; later runs load them from numba's "
-            "cache)",
-            file=sys.stderr,
-            flush=True,
-        )
+    _compiling_notice(
+        enabled,
+        compiled_code_cached,
+        "first interaction study after installing or updating: compiling the passage's "
+        "loops (about half a minute, once; later runs load them from numba's cache)",
+    )
 
 
 class _Progress:
