@@ -14,7 +14,9 @@ all alike:
    case, timing each: the one-passage run takes what any case costs first — numba's
    start-up (its registries, loaded on the first call of a compiled function) and the
    loading of the cached kernels —, so the case after it is the command with its start-up
-   excluded (case file, modal analysis, the sweep, LM71, the tables and the JSON written).
+   excluded (case file, modal analysis, the sweep, LM71, the tables and the JSON written);
+   its page faults are counted too (memory the process had not used before, which costs
+   several times as much to write as memory it uses again).
 
 It prints the best and the median of each, and per passage of the 1630: the whole process
 minus ``ttbi --version`` (the measure of issue 13's first table, made when ``--version``
@@ -23,7 +25,8 @@ imported everything), minus the imports, and the case after its start-up.
 With ``--against DIR`` (a folder holding other versions of ``solver`` and ``ttbi_excel``,
 e.g. ``git archive REV solver ttbi_excel | tar -x -C DIR``) the fresh process of 4. also runs
 with that code (``PYTHONPATH=DIR``), taking turns with this one, and the case after its
-start-up is compared.
+start-up is compared (the ratios of the best, of the medians, and the median of each turn's
+ratio, the steadiest of the three when the machine's load drifts during the run).
 
 Run:  python -m benchmarks.bench_cli_check [--reps 9] [--against DIR]
 """
@@ -53,7 +56,7 @@ ONE_PASSAGE = CASE.replace('trains = ["HSLM-A"]', 'trains = ["HSLM-A1"]').replac
 
 #: A fresh process: the imports, the one-passage run, then the case, each timed.
 PHASES = """
-import contextlib, io, json, sys, time
+import contextlib, io, json, resource, sys, time
 t0 = time.perf_counter()
 from ttbi_excel.cli.main import main
 import ttbi_excel.cli.check
@@ -65,9 +68,11 @@ def run(case, out):
     return len(json.loads(buf.getvalue())["envelope"])
 n_one = run("one.toml", "p1")
 t2 = time.perf_counter()
+f2 = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
 n_case = run("case.toml", "p2")
 t3 = time.perf_counter()
-print(json.dumps([t1 - t0, t2 - t1, t3 - t2, n_one, n_case]))
+f3 = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+print(json.dumps([t1 - t0, t2 - t1, t3 - t2, n_one, n_case, f3 - f2]))
 """
 
 
@@ -130,7 +135,8 @@ def main() -> None:
     after = times["  the case after it"]
     print(
         f"  the case after its start-up                   best {min(after) / n_case * 1e3:6.3f} ms"
-        f"  median {statistics.median(after) / n_case * 1e3:6.3f} ms per passage"
+        f"  median {statistics.median(after) / n_case * 1e3:6.3f} ms per passage; "
+        f"{statistics.median(p[5] for p in phases):.0f} page faults (median)"
     )
     if other:
         them = [p[2] for p in other]
@@ -140,7 +146,9 @@ def main() -> None:
             f"{min(them) / n_them * 1e3:6.3f} ms  median "
             f"{statistics.median(them) / n_them * 1e3:6.3f} ms per passage; this code / that "
             f"(whole case): best {min(after) / min(them):.2f}, median "
-            f"{statistics.median(after) / statistics.median(them):.2f}"
+            f"{statistics.median(after) / statistics.median(them):.2f}, median of the turns' "
+            f"ratios {statistics.median(a / b for a, b in zip(after, them, strict=True)):.2f}; "
+            f"that code {statistics.median(p[5] for p in other):.0f} page faults (median)"
         )
 
 

@@ -327,6 +327,26 @@ class _Tables:
     Rf: FloatArray | None  # (n_trains, n_forces, n_steps) static forces minus modal part
 
 
+class _Buffer:
+    """Memory for the load tables, kept from band to band and call to call: the tables of a
+    check are tens of megabytes, and writing memory the process has not used before costs
+    several times as much as writing memory it uses again (a page fault per 4 kB). ``take``
+    gives a C-contiguous array of the shape asked in the memory of its name, grown (by a
+    quarter at least) when too small; the values are left as they were: the caller writes
+    every entry."""
+
+    def __init__(self) -> None:
+        self._flat: dict[str, FloatArray] = {}
+
+    def take(self, name: str, shape: tuple[int, ...]) -> FloatArray:
+        n = math.prod(shape)
+        flat = self._flat.get(name)
+        if flat is None or flat.size < n:
+            grown = 0 if flat is None else flat.size + flat.size // 4
+            flat = self._flat[name] = np.empty(max(n, grown))
+        return flat[:n].reshape(shape)
+
+
 class MovingForceSolver:
     """Moving-force response of one bridge (its modes computed once) to many trains and speeds.
 
@@ -363,6 +383,8 @@ class MovingForceSolver:
         self.forces: ForceOutputs | None = None
         self._force_residual: FloatArray | None = None
         self._elem_fields: FloatArray | None = None
+        self._nodal: FloatArray | None = None  # the mode shapes and the residual lines
+        self._spare_tables: _Buffer | None = None  # memory of the load tables, for reuse
         self._phi_f = np.zeros((0, basis.n_modes))
         bridge = basis.bridge
         # hogging moments are tracked on continuous decks only (on simply supported spans
@@ -388,28 +410,32 @@ class MovingForceSolver:
             "[N m²], mass [kg/m] and the spans [m], or lower f_max / n_modes"
         )
 
-    def _tables(self, trains: Sequence[Train], dx: float) -> _Tables:
+    def _tables(self, trains: Sequence[Train], dx: float, into: _Buffer | None = None) -> _Tables:
+        """The load tables of a band, in the memory of ``into`` where given."""
         L = self.basis.bridge.length
-        mesh = self.basis.mesh
         n_on = max(front_positions_count(t, L, dx) for t in trains)
-        shapes = self.basis.nodal_shapes
-        n_modes = shapes.shape[1]
+        n_modes = self.basis.n_modes
         n_fields = n_modes + (0 if self._residual is None else self._residual.shape[1])
         n_fields += self._phi_f.shape[0]
         self._check_work(n_on, len(trains) * (n_fields + n_modes) * n_on, dx)
-        nodal = shapes if self._residual is None else np.hstack((shapes, self._residual))
+        mesh = self.basis.mesh
+        shapes = self.basis.nodal_shapes
+        if self._nodal is None:
+            self._nodal = shapes if self._residual is None else np.hstack((shapes, self._residual))
+        nodal = self._nodal
         n_nodal = nodal.shape[1]
         n_tr = len(trains)
-        F = np.empty((n_tr, n_on, n_modes))
-        S = np.empty((n_tr, n_on, n_modes))
+        buf = into if into is not None else _Buffer()
+        F = buf.take("F", (n_tr, n_on, n_modes))
+        S = buf.take("S", (n_tr, n_on, n_modes))
         # the residual tables point-major (a row per output), the layout the sweep reads
-        R = None if self._residual is None else np.empty((n_tr, n_nodal - n_modes, n_on))
+        R = None if self._residual is None else buf.take("R", (n_tr, n_nodal - n_modes, n_on))
         Rf = None
         if self._force_residual is not None:
             # one element-wise load operator per train serves the nodal fields and the forces
             if self._elem_fields is None:
                 self._elem_fields = np.hstack((element_fields(mesh, nodal), self._force_residual))
-            Rf = np.empty((n_tr, self._force_residual.shape[1], n_on))
+            Rf = buf.take("Rf", (n_tr, self._force_residual.shape[1], n_on))
         no_rows = np.empty((0, n_on))
         for i, t in enumerate(trains):
             # each table written in the layout the sweep reads, without a whole table first
@@ -480,8 +506,11 @@ class MovingForceSolver:
             # at the start as well: a progress bar then counts from here (the first band
             # also compiles the kernel on the first run after installing)
             progress(0, n_tr * v.size)
+        # the tables in memory used again from band to band and call to call (taken for the
+        # call: a call from another thread meanwhile gets memory of its own)
+        buffer = self.__dict__.pop("_spare_tables", None) or _Buffer()
         for band in _speed_bands(v, self._h_max, self.settings.speed_band_ratio):
-            tab = self._tables(trains, band.dx)
+            tab = self._tables(trains, band.dx, into=buffer)
             Phi, W = hold_matrices(self._omega, self._zeta, band.dx / band.speeds)
             n_cap = np.array(
                 [tab.n_on + self._cap_steps(float(s), band.dx) for s in band.speeds],
@@ -521,6 +550,7 @@ class MovingForceSolver:
             done += n_tr * band.speeds.size
             if progress is not None:
                 progress(done, n_tr * v.size)
+        self._spare_tables = buffer
         if self.forces is None:
             return Envelopes(Umax, Amax, None, None, None)
         return Envelopes(

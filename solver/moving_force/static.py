@@ -168,12 +168,16 @@ def lm71_extremes(
         pos = np.where((pos > -tol) & (pos < L + tol), np.clip(pos, 0.0, L), pos)
         return interp_rows(pos, xg, values)
 
+    # the point loads' effect on the lines of either sign: interpolation and sums are odd in
+    # the line to the bit (IEEE rounding is symmetric), so the negative lines' sums are
+    # 0.0 - those of the lines (an exact cancellation stays +0.0 either way)
+    point_up = np.zeros((I.shape[0], centres.size))
+    for P, e in zip(lm71.point_loads, lm71.point_positions, strict=True):
+        point_up += P * at(I, centres + e)
     results = []
     for sign in (1.0, -1.0):
-        Is = sign * I
-        point = np.zeros((Is.shape[0], centres.size))
-        for P, e in zip(lm71.point_loads, lm71.point_positions, strict=True):
-            point += P * at(Is, centres + e)
+        Is = I if sign > 0 else -I
+        point = point_up if sign > 0 else 0.0 - point_up
         pos_part = np.maximum(Is, 0.0)
         cum = np.concatenate(
             (

@@ -412,6 +412,26 @@ def test_envelopes_equal_history_maxima(train: Train, speed: float) -> None:
     np.testing.assert_allclose(A[0, 0], np.abs(h.acceleration).max(axis=1), rtol=1e-9)
 
 
+def test_envelopes_do_not_depend_on_the_calls_before() -> None:
+    """A solver writes each band's load tables in memory kept from its calls before (larger
+    bands, more trains, other values left in it). Reference: the same call on a fresh
+    solver, which has none; every envelope the same to the bit, with and without the
+    internal forces."""
+    basis = modes((L, L), 0.01)
+    x = deck_points(basis.bridge)
+    for forces in (False, True):
+        settings = SweepSettings(internal_forces=forces, max_tail_periods=4.0)
+        used = MovingForceSolver(basis, x, settings)
+        used.envelopes_all([hslm_a(1), hslm_a(7)], [40.0, 61.0, 95.0])  # slow: long tables
+        for trains, speeds in (([hslm_a(4)], [70.0, 88.0]), ([hslm_a(2), hslm_a(9)], [83.0])):
+            again = used.envelopes_all(trains, speeds)
+            fresh = MovingForceSolver(basis, x, settings).envelopes_all(trains, speeds)
+            for a, b in zip(again, fresh, strict=True):
+                assert (a is None and b is None) or (a is not None and b is not None)
+                if a is not None and b is not None:
+                    assert a.tobytes() == b.tobytes()
+
+
 def _parabola_peak(y: np.ndarray, bound: float) -> float:
     """Largest sample of ``y`` (its first occurrence) raised to the vertex of the parabola
     through it and its two neighbours, capped at ``bound`` times the sample: the peak

@@ -13,6 +13,7 @@ from solver.moving_force.static import (
     influence_nodal,
     interp_rows,
     lm71_envelope,
+    lm71_extremes,
     static_train_envelope,
 )
 
@@ -123,3 +124,22 @@ def test_interp_rows_is_numpy_interp_row_by_row() -> None:
     x = np.concatenate((np.arange(-5.0, 45.0, 0.05), xp, [40.0, 0.0, -1e-12, 40.0 + 1e-12]))
     ref = np.array([np.interp(x, xp, row, left=0.0, right=0.0) for row in fp])
     assert np.array_equal(interp_rows(x, xp, fp), ref)
+
+
+def test_lm71_extremes_of_negated_lines_are_negated_to_the_bit() -> None:
+    """The smallest effect of LM71 on lines ``I`` is minus its largest effect on ``-I``
+    (reference: the same search on the negated lines, evaluated directly), to the last bit
+    and the sign of a zero: ``lm71_extremes`` forms the point loads' sums once and takes
+    those of the negative lines as ``0.0 -`` them, exact because interpolation and sums
+    round symmetrically."""
+    rng = np.random.default_rng(7)
+    xg = np.linspace(0.0, 45.0, 901)
+    lines = rng.standard_normal((12, xg.size)) * 1e-6
+    lines[3] = 0.0  # an effect that is zero everywhere: its extremes are +0.0
+    lines[4, 300:] = 0.0
+    for alpha in (1.0, 1.33):
+        lm = LoadModel71(alpha=alpha)
+        top, bottom = lm71_extremes(lines, xg, lm)
+        top_neg, bottom_neg = lm71_extremes(-lines, xg, lm)
+        assert (-top_neg).tobytes() == bottom.tobytes()
+        assert (-bottom_neg).tobytes() == top.tobytes()
