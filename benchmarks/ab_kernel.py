@@ -4,7 +4,7 @@ The sweep's kernel (``solver/moving_force/_kernel.py``) needs only numpy, numba 
 llvmlite, so two versions of the file can be loaded side by side as modules of their own.
 This script records the arguments of every :func:`envelope_band` call of one design check
 of the benchmark case of ``benchmarks/ab_check.py`` (2 × 20 m, ten HSLM-A trains, 101
-speeds: three coarse bands of ten trains, the refinement bands of the governing trains and
+speeds: three coarse bands, a call per train, the refinement bands of the governing trains and
 the single-speed passages of the fine grid), made with the ``solver`` on the path; then a
 child process loads the two kernel files and replays the calls, the two versions taking
 turns at every repetition and group, so that the load of a shared machine falls on both
@@ -45,16 +45,21 @@ OUTPUTS = (13, 14, 19, 20)
 
 
 def capture(path: Path) -> int:
-    """Record the ``envelope_band`` calls of one check of the benchmark case into ``path``."""
+    """Record the ``envelope_band`` calls of one check of the benchmark case into ``path``,
+    each with its kind (:func:`_groups`)."""
     import solver.moving_force.solver as sweep
     from benchmarks.bench_check_scaling import check_input
     from solver.moving_force.check import run_eurocode_check
 
     calls: list[tuple[Any, ...]] = []
+    n_caps: list[
+        Any
+    ] = []  # each call's speed steps, the object itself (the trains of a band share it)
     kernel = sweep.envelope_band
 
     def recording(*args: Any) -> None:
         kernel(*args)
+        n_caps.append(args[4])
         calls.append(tuple(a.copy() if isinstance(a, np.ndarray) else a for a in args))
 
     sweep.envelope_band = recording  # type: ignore[assignment]
@@ -62,8 +67,15 @@ def capture(path: Path) -> int:
         run_eurocode_check(check_input())
     finally:
         sweep.envelope_band = kernel
+    shared = {id(c) for c in n_caps if sum(d is c for d in n_caps) > 1}
+    kinds = [
+        "coarse bands"
+        if id(c) in shared
+        else ("refinement bands" if c.shape[0] > 1 else "single speeds")
+        for c in n_caps
+    ]
     with path.open("wb") as fh:
-        pickle.dump(calls, fh)
+        pickle.dump(list(zip(kinds, calls, strict=True)), fh)
     return len(calls)
 
 
@@ -78,19 +90,20 @@ def _load(path: str) -> ModuleType:
     return mod
 
 
-def _groups(calls: list[tuple[Any, ...]]) -> dict[str, list[tuple[Any, ...]]]:
-    """The calls by kind: coarse bands (all trains), refinement bands, single speeds."""
+def _groups(calls: list[tuple[str, tuple[Any, ...]]]) -> dict[str, list[tuple[Any, ...]]]:
+    """The calls by kind: the coarse bands (a call per train, the trains of a band sharing
+    its speeds), the refinement bands (one train's speeds), the single speeds."""
     return {
-        "coarse bands": [c for c in calls if c[0].shape[0] > 1],
-        "refinement bands": [c for c in calls if c[0].shape[0] == 1 and c[4].shape[0] > 1],
-        "single speeds": [c for c in calls if c[4].shape[0] == 1],
+        kind: [c for k, c in calls if k == kind]
+        for kind in ("coarse bands", "refinement bands", "single speeds")
     }
 
 
 def replay(calls_file: str, old: str, new: str, reps: int) -> None:
     """Load both kernels, compare their outputs, then time them taking turns."""
     with open(calls_file, "rb") as fh:
-        calls = pickle.load(fh)
+        kinds_calls = pickle.load(fh)
+    calls = [c for _, c in kinds_calls]
     kernels = (_load(old), _load(new))
     outs = []
     for K in kernels:  # compile (or load from the cache) and keep each version's outputs
@@ -108,7 +121,7 @@ def replay(calls_file: str, old: str, new: str, reps: int) -> None:
     else:
         dev = max(float(np.max(np.abs(y - x)) / np.max(np.abs(x))) for x, y in pairs if x.size)
         print(f"outputs: largest |new - old| / max |old| of an output array = {dev:.1e}")
-    groups = _groups(calls)
+    groups = _groups(kinds_calls)
     times: dict[tuple[str, int], list[float]] = {(g, k): [] for g in groups for k in (0, 1)}
     for r in range(reps):
         for g, cs in groups.items():

@@ -48,7 +48,7 @@ event.register("numba:compile", Timer())
 from benchmarks.ab_kernel import _load
 K = _load(sys.argv[1])
 with open(sys.argv[2], "rb") as fh:
-    call = pickle.load(fh)[0]
+    call = pickle.load(fh)[0][1]  # (kind, arguments) of the first call
 t0 = time.perf_counter()
 K.envelope_band(*call)
 total = time.perf_counter() - t0

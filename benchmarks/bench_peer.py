@@ -13,11 +13,16 @@ all ten HSLM-A trains at 101 speeds, 150–400 km/h in steps of 2.5 km/h (1010 p
   bridge (default modes, 4 here; the resonance refinement adds about 620 passages; design
   load effects, LM71 and the static HSLM envelopes), the numba cache warm.
 * **ttbi, command line:** ``ttbi check CASE --json`` of the same case as a case file, minus
-  ``ttbi --version`` (the start-up), wall time of the processes.
+  ``ttbi --version`` (wall time of the processes: the imports of numpy, scipy and numba
+  count here, as the first table of issue 13 measured when ``--version`` imported them too).
+* **ttbi, command line after its start-up:** ``ttbi check CASE --json`` (the command's
+  ``main``) in a fresh process after a one-passage run of the same bridge, as
+  ``benchmarks/bench_cli_check.py`` measures it (issue 13's "startup excluded").
 
-The three take turns ``--reps`` times, so that the load of a shared machine falls on all
+The four take turns ``--reps`` times, so that the load of a shared machine falls on all
 alike; the best and the median of each are printed, in ms per passage of the 1010 coarse
-passages and of the passages run, with the ratios to the peer.
+passages and of the passages run, with the ratios to the peer (of the best times, of the
+medians, and the median of each turn's ratio).
 
 Run: ``python -m benchmarks.bench_peer --beamdyn DIR [--reps N]``.
 """
@@ -106,6 +111,7 @@ def main() -> None:
     if not (args.beamdyn / "beamdyn2d.js").is_file():
         sys.exit(f"{args.beamdyn}: no beamdyn2d.js there (expected a checkout of BeamDyn)")
 
+    from benchmarks.bench_cli_check import ONE_PASSAGE, _phases  # it imports CASE from here
     from solver.moving_force.check import run_eurocode_check
 
     inp = check_input()  # the base case of bench_check_scaling: this case
@@ -119,17 +125,20 @@ def main() -> None:
         driver.write_text(DRIVER, encoding="utf-8")
         case = work / "case.toml"
         case.write_text(CASE, encoding="utf-8")
+        (work / "one.toml").write_text(ONE_PASSAGE, encoding="utf-8")
         cli = [*ttbi, "check", str(case), "--json", "-q", "-o", str(work / "out")]
         wall_time(cli, work)  # the case's first run
         peer: list[dict[str, float]] = []
         inproc: list[float] = []
         end_to_end: list[float] = []
+        after: list[float] = []
         for _ in range(args.reps):
             peer.append(_peer(args.beamdyn, driver))
             t0 = time.perf_counter()
             run_eurocode_check(inp)
             inproc.append(time.perf_counter() - t0)
             end_to_end.append(wall_time(cli, work) - wall_time([*ttbi, "--version"], work))
+            after.append(_phases(sys.executable, work)[2])
     p_total = [1e-3 * (r["model"] + r["dyn"] + r["stat"]) for r in peer]
     p_dyn = [1e-3 * r["dyn"] for r in peer]
     print(f"machine: {machine()}; {_dt.date.today().isoformat()}")
@@ -152,14 +161,22 @@ def main() -> None:
     row("BeamDyn: dynamic runs only", p_dyn, n_coarse)
     ib, im = row("ttbi run_eurocode_check, in process", inproc, n_run)
     eb, em = row("ttbi check --json minus ttbi --version", end_to_end, n_run)
+    ab, am = row("ttbi check --json after its start-up", after, n_run)
+
+    def turns(t: list[float]) -> float:
+        return float(np.median([p / x for p, x in zip(p_total, t, strict=True)]))
+
     print(
-        f"whole job, peer / ttbi: in process {pb / ib:.1f} (best), {pm / im:.1f} (median); "
-        f"command line {pb / eb:.1f}, {pm / em:.1f}"
+        f"whole job, peer / ttbi: in process {pb / ib:.1f} (best), {pm / im:.1f} (median), "
+        f"{turns(inproc):.1f} (the turns' median); command line {pb / eb:.1f}, {pm / em:.1f}; "
+        f"after its start-up {pb / ab:.1f}, {pm / am:.1f}, {turns(after):.1f}"
     )
+    per = n_run / n_coarse  # a passage of the peer's against one of ttbi's
     print(
         f"per passage, peer (of {n_coarse}) / ttbi (of {n_run}): in process "
-        f"{pb / n_coarse / (ib / n_run):.1f} (best); command line "
-        f"{pb / n_coarse / (eb / n_run):.1f}"
+        f"{pb / ib * per:.1f} (best), {pm / im * per:.1f} (median), {turns(inproc) * per:.1f} "
+        f"(the turns' median); command line {pb / eb * per:.1f}; after its start-up "
+        f"{pb / ab * per:.1f}, {pm / am * per:.1f}, {turns(after) * per:.1f}"
     )
 
 

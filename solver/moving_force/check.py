@@ -101,6 +101,7 @@ __all__ = [
 
 
 FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
 
 log = logging.getLogger(__name__)
 
@@ -457,20 +458,25 @@ def _dynamic_factors(
 
 def _governing_fine(
     inp: EurocodeCheckInput, result: SweepResult, fine: MovingForceSolver, n_fine: int
-) -> tuple[FloatArray, FloatArray]:
+) -> tuple[IntArray, FloatArray, FloatArray]:
     """Deck accelerations and displacements on the fine grid at the speeds where each train
-    gives some span its largest acceleration or displacement (NaN elsewhere)."""
+    gives some span its largest acceleration or displacement: the indices of those speeds in
+    ``result.speeds`` (ascending) and the envelopes at them, shape (n_trains, n_those,
+    n_fine), NaN where a train was not run again. Only those speeds: the other columns would
+    be NaN alone (a few MB for a refined sweep, each written and scanned)."""
     supports = inp.bridge.support_positions
-    shape = (*result.max_acceleration.shape[:2], n_fine)
+    pairs = governing_pairs(result.x, supports, (result.max_acceleration, result.max_displacement))
+    cols = np.unique(np.array([k for _, k in pairs], dtype=np.int64))
+    shape = (result.max_acceleration.shape[0], cols.size, n_fine)
     acc_fine = np.full(shape, np.nan)
     dis_fine = np.full(shape, np.nan)
-    pairs = governing_pairs(result.x, supports, (result.max_acceleration, result.max_displacement))
     for i, k in pairs:
         # one passage per call: a speed band's load step depends on the speeds run together
         U, A = fine.envelopes([inp.trains[i]], [result.speeds[k]])
-        acc_fine[i, k] = A[0, 0]
-        dis_fine[i, k] = U[0, 0]
-    return acc_fine, dis_fine
+        c = int(np.searchsorted(cols, k))
+        acc_fine[i, c] = A[0, 0]
+        dis_fine[i, c] = U[0, 0]
+    return cols, acc_fine, dis_fine
 
 
 def _comfort_checks(
@@ -698,11 +704,12 @@ def run_eurocode_check(
     fine = MovingForceSolver(
         basis, fine_x, dataclasses.replace(inp.settings, internal_forces=False)
     )
-    acc_fine, dis_fine = _governing_fine(inp, result, fine, fine_x.size)
+    fine_cols, acc_fine, dis_fine = _governing_fine(inp, result, fine, fine_x.size)
+    fine_speeds = result.speeds[fine_cols]
     limit = inp.acceleration_limit if inp.acceleration_limit is not None else gamma_deck(inp.track)
     l600_max, l600_x = _span_maxima(supports, fine_x, lm71_a)
     acc_check = check_deck_acceleration(
-        result.train_names, result.speeds, fine_x, acc_fine, limit, supports, inp.track
+        result.train_names, fine_speeds, fine_x, acc_fine, limit, supports, inp.track
     )
     if inp.acceleration_limit is not None:
         acc_check = dataclasses.replace(acc_check, status=USER_DATA)
@@ -743,7 +750,7 @@ def run_eurocode_check(
         span_peaks=tuple(
             span_peaks(
                 result.train_names,
-                result.speeds,
+                fine_speeds,
                 fine_x,
                 supports,
                 acc_fine,

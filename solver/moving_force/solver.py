@@ -328,9 +328,10 @@ class _Tables:
 
 
 class _Buffer:
-    """Memory for the load tables, kept from band to band and call to call: the tables of a
-    check are tens of megabytes, and writing memory the process has not used before costs
-    several times as much as writing memory it uses again (a page fault per 4 kB). ``take``
+    """Memory for the load tables, kept from train to train, band to band and call to call:
+    a check's tables add up to tens of megabytes, and writing memory the process has not
+    used before costs several times as much as writing memory it uses again (a page fault
+    per 4 kB). ``take``
     gives a C-contiguous array of the shape asked in the memory of its name, grown (by a
     quarter at least) when too small; the values are left as they were: the caller writes
     every entry."""
@@ -410,16 +411,32 @@ class MovingForceSolver:
             "[N m²], mass [kg/m] and the spans [m], or lower f_max / n_modes"
         )
 
-    def _tables(self, trains: Sequence[Train], dx: float, into: _Buffer | None = None) -> _Tables:
-        """The load tables of a band, in the memory of ``into`` where given."""
+    def _table_steps(self, trains: Sequence[Train], dx: float) -> int:
+        """Front positions of a band's tables: until the last axle of every train has left
+        the bridge (refused beyond :mod:`solver.limits`, counting every train's tables)."""
         L = self.basis.bridge.length
         n_on = max(front_positions_count(t, L, dx) for t in trains)
         n_modes = self.basis.n_modes
         n_fields = n_modes + (0 if self._residual is None else self._residual.shape[1])
         n_fields += self._phi_f.shape[0]
         self._check_work(n_on, len(trains) * (n_fields + n_modes) * n_on, dx)
+        return n_on
+
+    def _tables(
+        self,
+        trains: Sequence[Train],
+        dx: float,
+        n_on: int | None = None,
+        into: _Buffer | None = None,
+    ) -> _Tables:
+        """The load tables of ``trains`` over ``n_on`` front positions (by default until the
+        last axle of every train has left the bridge), in the memory of ``into`` where
+        given."""
+        if n_on is None:
+            n_on = self._table_steps(trains, dx)
         mesh = self.basis.mesh
         shapes = self.basis.nodal_shapes
+        n_modes = shapes.shape[1]
         if self._nodal is None:
             self._nodal = shapes if self._residual is None else np.hstack((shapes, self._residual))
         nodal = self._nodal
@@ -506,43 +523,49 @@ class MovingForceSolver:
             # at the start as well: a progress bar then counts from here (the first band
             # also compiles the kernel on the first run after installing)
             progress(0, n_tr * v.size)
-        # the tables in memory used again from band to band and call to call (taken for the
-        # call: a call from another thread meanwhile gets memory of its own)
+        # one train at a time, its tables (a megabyte or two) in memory used again for every
+        # train, band and call: new memory costs a page fault per 4 kB, and the tables of all
+        # trains of a band would be tens of megabytes (the kernel takes the same time either
+        # way). The memory is taken for the call: a call from another thread meanwhile gets
+        # its own.
         buffer = self.__dict__.pop("_spare_tables", None) or _Buffer()
+        no_table = np.zeros((1, 1, 1))
         for band in _speed_bands(v, self._h_max, self.settings.speed_band_ratio):
-            tab = self._tables(trains, band.dx, into=buffer)
+            n_on = self._table_steps(trains, band.dx)
             Phi, W = hold_matrices(self._omega, self._zeta, band.dx / band.speeds)
             n_cap = np.array(
-                [tab.n_on + self._cap_steps(float(s), band.dx) for s in band.speeds],
+                [n_on + self._cap_steps(float(s), band.dx) for s in band.speeds],
                 dtype=np.int64,
             )
             out_u = np.empty((n_tr, band.speeds.size, n_p))
             out_a = np.empty((n_tr, band.speeds.size, n_p))
             out_fmax = np.empty((n_tr, band.speeds.size, n_f))
             out_fmin = np.zeros((n_tr, band.speeds.size, n_m))
-            envelope_band(
-                tab.F,
-                tab.S,
-                tab.R if tab.R is not None else np.zeros((1, 1, 1)),
-                tab.n_on,
-                n_cap,
-                Phi,
-                W,
-                self._omega,
-                self._zeta,
-                self._phi_x,
-                tab.R is not None,
-                self.settings.peak_refinement,
-                self._peak_bound,
-                out_u,
-                out_a,
-                self._phi_f,
-                tab.Rf if tab.Rf is not None else np.zeros((1, 1, 1)),
-                n_m,
-                self._hogging,
-                out_fmax,
-                out_fmin,
-            )
+            for i, train in enumerate(trains):
+                tab = self._tables([train], band.dx, n_on, buffer)
+                envelope_band(
+                    tab.F,
+                    tab.S,
+                    tab.R if tab.R is not None else no_table,
+                    n_on,
+                    n_cap,
+                    Phi,
+                    W,
+                    self._omega,
+                    self._zeta,
+                    self._phi_x,
+                    tab.R is not None,
+                    self.settings.peak_refinement,
+                    self._peak_bound,
+                    out_u[i : i + 1],
+                    out_a[i : i + 1],
+                    self._phi_f,
+                    tab.Rf if tab.Rf is not None else no_table,
+                    n_m,
+                    self._hogging,
+                    out_fmax[i : i + 1],
+                    out_fmin[i : i + 1],
+                )
             Umax[:, band.index] = out_u
             Amax[:, band.index] = out_a
             Fmax[:, band.index] = out_fmax

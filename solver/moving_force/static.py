@@ -134,6 +134,10 @@ def lm71_envelope(
     return StaticEnvelope(xs, np.maximum(top, 0.0), np.minimum(bottom, 0.0))
 
 
+#: Lines per block of :func:`lm71_extremes`.
+_LM71_ROWS = 16
+
+
 def lm71_extremes(
     lines: FloatArray, xg: FloatArray, lm71: LoadModel71, dx: float = 0.05
 ) -> tuple[FloatArray, FloatArray]:
@@ -156,6 +160,18 @@ def lm71_extremes(
         Largest and smallest value over the positions (point loads everywhere, the
         distributed load on the parts of the line of the sign sought).
     """
+    if lines.shape[0] > _LM71_ROWS:
+        # a block of lines at a time: each line's extremes are its own (every step below
+        # works line by line), and the temporaries of a block stay small (the whole of a
+        # check's deflection lines at once took about 8 MB of memory new to the process)
+        parts = [
+            lm71_extremes(lines[r : r + _LM71_ROWS], xg, lm71, dx)
+            for r in range(0, lines.shape[0], _LM71_ROWS)
+        ]
+        return (
+            np.concatenate([top for top, _ in parts]),
+            np.concatenate([bottom for _, bottom in parts]),
+        )
     I = lines  # noqa: E741
     L = float(xg[-1])
     half = float(np.max(np.abs(lm71.point_positions)))
