@@ -28,7 +28,11 @@ with that code (``PYTHONPATH=DIR``), taking turns with this one, and the case af
 start-up is compared (the ratios of the best, of the medians, and the median of each turn's
 ratio, the steadiest of the three when the machine's load drifts during the run).
 
-Run:  python -m benchmarks.bench_cli_check [--reps 9] [--against DIR]
+With ``--blas-one`` the fresh process of 4. also runs with ``OPENBLAS_NUM_THREADS=1`` in its
+turns: issue 13 asks that the check not depend on the thread variables (it found the default
+environment 1.5–13 ms per passage against 1.4–1.5 ms with one BLAS thread).
+
+Run:  python -m benchmarks.bench_cli_check [--reps 9] [--against DIR] [--blas-one]
 """
 
 from __future__ import annotations
@@ -46,6 +50,9 @@ from pathlib import Path
 from benchmarks.bench_moving_force import machine
 from benchmarks.bench_peer import CASE
 from benchmarks.bench_startup import wall_time
+
+#: One BLAS thread (``--blas-one``): the check should not depend on it (issue 13).
+BLAS_ONE = "OPENBLAS_NUM_THREADS=1"
 
 #: The same bridge with one passage: HSLM-A1 at 300 km/h.
 ONE_PASSAGE = CASE.replace('trains = ["HSLM-A"]', 'trains = ["HSLM-A1"]').replace(
@@ -76,10 +83,15 @@ print(json.dumps([t1 - t0, t2 - t1, t3 - t2, n_one, n_case, f3 - f2]))
 """
 
 
-def _phases(py: str, cwd: Path, code: str | None = None) -> list[float]:
-    """Imports, the one-passage run, the case after it [s], and the two runs' passages;
-    with the packages of the folder ``code`` instead of the installed ones where given."""
-    env = None if code is None else dict(os.environ, PYTHONPATH=str(Path(code).resolve()))
+def _phases(
+    py: str, cwd: Path, code: str | None = None, env_extra: dict[str, str] | None = None
+) -> list[float]:
+    """Imports, the one-passage run, the case after it [s], the two runs' passages and the
+    case's page faults; with the packages of the folder ``code`` instead of the installed
+    ones where given, and the environment variables ``env_extra`` added."""
+    env = dict(os.environ, **(env_extra or {}))
+    if code is not None:
+        env["PYTHONPATH"] = str(Path(code).resolve())
     out = subprocess.run(
         [py, "-c", PHASES], cwd=cwd, check=True, capture_output=True, text=True, env=env
     )
@@ -90,6 +102,12 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--reps", type=int, default=9)
     ap.add_argument("--against", help="folder with other versions of solver and ttbi_excel")
+    ap.add_argument(
+        "--blas-one",
+        action="store_true",
+        help=f"also the case after its start-up with {BLAS_ONE} (the default environment "
+        "against one BLAS thread)",
+    )
     args = ap.parse_args()
     assert ONE_PASSAGE != CASE
     py = sys.executable
@@ -109,12 +127,15 @@ def main() -> None:
         times: dict[str, list[float]] = {name: [] for name in cases}
         phases: list[list[float]] = []
         other: list[list[float]] = []
+        one_blas: list[list[float]] = []
         for _ in range(args.reps):
             for name, cmd in cases.items():
                 times[name].append(wall_time(cmd, work))
             phases.append(_phases(py, work))
             if args.against:
                 other.append(_phases(py, work, args.against))
+            if args.blas_one:
+                one_blas.append(_phases(py, work, env_extra=dict([BLAS_ONE.split("=")])))
     n_one, n_case = int(phases[0][3]), int(phases[0][4])
     times["  in it: the imports"] = [p[0] for p in phases]
     times["  the one-passage run first"] = [p[1] for p in phases]
@@ -150,6 +171,21 @@ def main() -> None:
             f"ratios {statistics.median(a / b for a, b in zip(after, them, strict=True)):.2f}; "
             f"that code {statistics.median(p[5] for p in other):.0f} page faults (median)"
         )
+
+    if one_blas:
+        _print_blas_one(after, one_blas, n_case)
+
+
+def _print_blas_one(after: list[float], one_blas: list[list[float]], n_case: int) -> None:
+    """The case after its start-up in the default environment against one BLAS thread."""
+    them = [p[2] for p in one_blas]
+    print(
+        f"  the same with {BLAS_ONE}: best {min(them) / n_case * 1e3:6.3f} ms  median "
+        f"{statistics.median(them) / n_case * 1e3:6.3f} ms per passage; default / one BLAS "
+        f"thread: best {min(after) / min(them):.2f}, median "
+        f"{statistics.median(after) / statistics.median(them):.2f}, median of the turns' "
+        f"ratios {statistics.median(a / b for a, b in zip(after, them, strict=True)):.2f}"
+    )
 
 
 if __name__ == "__main__":

@@ -81,6 +81,12 @@ __all__ = [
 log = logging.getLogger(__name__)
 
 FloatArray = npt.NDArray[np.float64]
+
+#: The profile of a smooth rail as the kernel gets it: read-only, as a Profile's arrays are,
+#: so that numba compiles the passage for one signature (a writable array is another type,
+#: and another compilation of about 20 s on a first run).
+_NO_PROFILE = np.zeros(0)
+_NO_PROFILE.setflags(write=False)
 IntArray = npt.NDArray[np.int64]
 
 
@@ -260,7 +266,7 @@ def simulate(
     op = step_operator(reduced, dt)
     x0_w = x_front0 - np.asarray(vehicle.wheel_offsets, dtype=float)
     t: FloatArray = dt * np.arange(1, n_steps + 1, dtype=np.float64)
-    px, pr = (profile.x, profile.r) if profile is not None else (np.zeros(0), np.zeros(0))
+    px, pr = (profile.x, profile.r) if profile is not None else (_NO_PROFILE, _NO_PROFILE)
     motion = Motion(
         n_steps=n_steps,
         dt=dt,

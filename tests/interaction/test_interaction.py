@@ -286,3 +286,21 @@ def test_energy_balance_without_damping() -> None:
     scale = np.max(np.abs(d[:, 1]))
     assert np.max(np.abs(d[:, 0] - d[:, 1])) < 1e-8 * scale
     assert np.max(np.abs(np.cumsum(d[:, 0] - d[:, 1]))) < 1e-7 * np.sum(np.abs(d[:, 1]))
+
+
+def test_smooth_and_irregular_rails_run_one_compiled_passage() -> None:
+    """A passage on a smooth rail (no profile) gives the compiled kernel the same argument
+    types as one on an irregular rail (a Profile's read-only arrays): numba compiles a
+    signature once (a writable empty profile was another, about 20 s on a first run).
+    Reference: the dispatcher's signatures in this process after both passages."""
+    from solver.interaction._kernel import run_kernel
+
+    bridge = Bridge.uniform([20.0], EI=2.4317e10, mass=15000.0, damping=0.01)
+    structure = build_structure(bridge, SlabTrack(), track_length=60.0)
+    reduced = reduce_structure(structure, 400.0)
+    settings = InteractionSettings(step_length=0.2)
+    for profile in (None, _sine_profile(-1.0, 61.0, 1e-3, 6.1)):
+        simulate(
+            reduced, V.carriage_10dof(), 70.0, profile, settings, x_front0=0.0, x_front_end=20.0
+        )
+    assert len(run_kernel.signatures) == 1, run_kernel.signatures
