@@ -67,6 +67,10 @@ def capture(path: Path) -> int:
         run_eurocode_check(check_input())
     finally:
         sweep.envelope_band = kernel
+    # a coarse band's trains share its speed steps (one object); a refinement band has a
+    # single train: this tells them apart for the benchmark case's ten trains (with one
+    # train, its coarse bands would count as refinement bands)
+    assert len(check_input().trains) > 1
     shared = {id(c) for c in n_caps if sum(d is c for d in n_caps) > 1}
     kinds = [
         "coarse bands"

@@ -109,6 +109,10 @@ def main() -> None:
         "against one BLAS thread)",
     )
     args = ap.parse_args()
+    if args.blas_one and BLAS_ONE.split("=")[0] in os.environ:
+        sys.exit(
+            f"--blas-one compares with the default environment: unset {BLAS_ONE.split('=')[0]}"
+        )
     assert ONE_PASSAGE != CASE
     py = sys.executable
     ttbi = [py, "-m", "ttbi_excel.cli.main"]

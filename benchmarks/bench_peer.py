@@ -138,7 +138,9 @@ def main() -> None:
             run_eurocode_check(inp)
             inproc.append(time.perf_counter() - t0)
             end_to_end.append(wall_time(cli, work) - wall_time([*ttbi, "--version"], work))
-            after.append(_phases(sys.executable, work)[2])
+            phases = _phases(sys.executable, work)
+            assert int(phases[4]) == n_run, "the case file and check_input() differ"
+            after.append(phases[2])
     p_total = [1e-3 * (r["model"] + r["dyn"] + r["stat"]) for r in peer]
     p_dyn = [1e-3 * r["dyn"] for r in peer]
     print(f"machine: {machine()}; {_dt.date.today().isoformat()}")

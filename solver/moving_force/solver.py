@@ -333,8 +333,9 @@ class _Buffer:
     used before costs several times as much as writing memory it uses again (a page fault
     per 4 kB). ``take``
     gives a C-contiguous array of the shape asked in the memory of its name, grown (by a
-    quarter at least) when too small; the values are left as they were: the caller writes
-    every entry."""
+    quarter at least) when too small, never shrunk (a solver keeps the memory of its largest
+    tables while it lives: a megabyte or two for the check's); the values are left as they
+    were: the caller writes every entry."""
 
     def __init__(self) -> None:
         self._flat: dict[str, FloatArray] = {}
@@ -530,50 +531,52 @@ class MovingForceSolver:
         # its own.
         buffer = self.__dict__.pop("_spare_tables", None) or _Buffer()
         no_table = np.zeros((1, 1, 1))
-        for band in _speed_bands(v, self._h_max, self.settings.speed_band_ratio):
-            n_on = self._table_steps(trains, band.dx)
-            Phi, W = hold_matrices(self._omega, self._zeta, band.dx / band.speeds)
-            n_cap = np.array(
-                [n_on + self._cap_steps(float(s), band.dx) for s in band.speeds],
-                dtype=np.int64,
-            )
-            out_u = np.empty((n_tr, band.speeds.size, n_p))
-            out_a = np.empty((n_tr, band.speeds.size, n_p))
-            out_fmax = np.empty((n_tr, band.speeds.size, n_f))
-            out_fmin = np.zeros((n_tr, band.speeds.size, n_m))
-            for i, train in enumerate(trains):
-                tab = self._tables([train], band.dx, n_on, buffer)
-                envelope_band(
-                    tab.F,
-                    tab.S,
-                    tab.R if tab.R is not None else no_table,
-                    n_on,
-                    n_cap,
-                    Phi,
-                    W,
-                    self._omega,
-                    self._zeta,
-                    self._phi_x,
-                    tab.R is not None,
-                    self.settings.peak_refinement,
-                    self._peak_bound,
-                    out_u[i : i + 1],
-                    out_a[i : i + 1],
-                    self._phi_f,
-                    tab.Rf if tab.Rf is not None else no_table,
-                    n_m,
-                    self._hogging,
-                    out_fmax[i : i + 1],
-                    out_fmin[i : i + 1],
+        try:
+            for band in _speed_bands(v, self._h_max, self.settings.speed_band_ratio):
+                n_on = self._table_steps(trains, band.dx)
+                Phi, W = hold_matrices(self._omega, self._zeta, band.dx / band.speeds)
+                n_cap = np.array(
+                    [n_on + self._cap_steps(float(s), band.dx) for s in band.speeds],
+                    dtype=np.int64,
                 )
-            Umax[:, band.index] = out_u
-            Amax[:, band.index] = out_a
-            Fmax[:, band.index] = out_fmax
-            Fmin[:, band.index] = out_fmin
-            done += n_tr * band.speeds.size
-            if progress is not None:
-                progress(done, n_tr * v.size)
-        self._spare_tables = buffer
+                out_u = np.empty((n_tr, band.speeds.size, n_p))
+                out_a = np.empty((n_tr, band.speeds.size, n_p))
+                out_fmax = np.empty((n_tr, band.speeds.size, n_f))
+                out_fmin = np.zeros((n_tr, band.speeds.size, n_m))
+                for i, train in enumerate(trains):
+                    tab = self._tables([train], band.dx, n_on, buffer)
+                    envelope_band(
+                        tab.F,
+                        tab.S,
+                        tab.R if tab.R is not None else no_table,
+                        n_on,
+                        n_cap,
+                        Phi,
+                        W,
+                        self._omega,
+                        self._zeta,
+                        self._phi_x,
+                        tab.R is not None,
+                        self.settings.peak_refinement,
+                        self._peak_bound,
+                        out_u[i : i + 1],
+                        out_a[i : i + 1],
+                        self._phi_f,
+                        tab.Rf if tab.Rf is not None else no_table,
+                        n_m,
+                        self._hogging,
+                        out_fmax[i : i + 1],
+                        out_fmin[i : i + 1],
+                    )
+                Umax[:, band.index] = out_u
+                Amax[:, band.index] = out_a
+                Fmax[:, band.index] = out_fmax
+                Fmin[:, band.index] = out_fmin
+                done += n_tr * band.speeds.size
+                if progress is not None:
+                    progress(done, n_tr * v.size)
+        finally:
+            self._spare_tables = buffer
         if self.forces is None:
             return Envelopes(Umax, Amax, None, None, None)
         return Envelopes(

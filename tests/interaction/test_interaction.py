@@ -292,15 +292,18 @@ def test_smooth_and_irregular_rails_run_one_compiled_passage() -> None:
     """A passage on a smooth rail (no profile) gives the compiled kernel the same argument
     types as one on an irregular rail (a Profile's read-only arrays): numba compiles a
     signature once (a writable empty profile was another, about 20 s on a first run).
-    Reference: the dispatcher's signatures in this process after both passages."""
+    Reference: the dispatcher's signatures in this process after the irregular passage and
+    after the smooth one (whatever other tests of the process compiled before)."""
     from solver.interaction._kernel import run_kernel
 
     bridge = Bridge.uniform([20.0], EI=2.4317e10, mass=15000.0, damping=0.01)
     structure = build_structure(bridge, SlabTrack(), track_length=60.0)
     reduced = reduce_structure(structure, 400.0)
     settings = InteractionSettings(step_length=0.2)
-    for profile in (None, _sine_profile(-1.0, 61.0, 1e-3, 6.1)):
+    signatures = []
+    for profile in (_sine_profile(-1.0, 61.0, 1e-3, 6.1), None):
         simulate(
             reduced, V.carriage_10dof(), 70.0, profile, settings, x_front0=0.0, x_front_end=20.0
         )
-    assert len(run_kernel.signatures) == 1, run_kernel.signatures
+        signatures.append(set(run_kernel.signatures))
+    assert signatures[1] == signatures[0], signatures[1] - signatures[0]
