@@ -156,8 +156,9 @@ def test_ttbi_study_runs_writes_tables_and_resumes(tmp_path, capsys) -> None:
 
 def test_ttbi_study_says_when_its_first_run_compiles(tmp_path, capsys, monkeypatch) -> None:
     """A study run on this machine says on stderr that it compiles the solver's loops first
-    when numba's cache has no kernel (here: as the kernel answers, patched), and says
-    nothing of it with ``--json`` or ``-q``."""
+    when numba's cache has no kernel (here: as the kernel answers, patched) and a case is
+    left to run; it says nothing of it with ``--json`` or ``-q``, nor when a resumed study
+    has every case in its results already."""
     from solver.moving_force import _kernel
 
     f = tmp_path / "tiny_study.toml"
@@ -166,7 +167,10 @@ def test_ttbi_study_says_when_its_first_run_compiles(tmp_path, capsys, monkeypat
     notice = "compiling the solver's loops"
     assert main(["study", str(f), "--json"]) == 0
     assert notice not in capsys.readouterr().err
-    assert main(["study", str(f)]) == 0
+    assert main(["study", str(f)]) == 0  # resumed: nothing left to run
+    assert notice not in capsys.readouterr().err
+    other = tmp_path / "other.results.sqlite"
+    assert main(["study", str(f), "--results", str(other)]) == 0
     assert notice in capsys.readouterr().err
 
 

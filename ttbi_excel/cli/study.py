@@ -264,12 +264,19 @@ def cmd_study(args: argparse.Namespace) -> int:
         executor = make_executor(executor_name, workers, scheduler)
     except (RuntimeError, ValueError) as exc:
         raise InputError(sf.source, [InputProblem("executor", executor_name, str(exc))]) from None
-    if executor_name != "dask":
-        # the cases run on this machine (numba's cache here): the first run compiles
-        from ttbi_excel.cli.check import first_run_notice
-
-        first_run_notice(not quiet)
     bar = StudyProgressBar(not quiet)
+    # the cases run on this machine (numba's cache here): the first run compiles, which is
+    # said as the first case is about to run (not when a resumed study has none left)
+    notice = [executor_name != "dask" and not quiet]
+
+    def progress(p: StudyProgress) -> None:
+        if notice[0] and p.done < p.total:
+            notice[0] = False
+            from ttbi_excel.cli.check import first_run_notice
+
+            first_run_notice(True)
+        bar(p)
+
     # a terminated run (SIGTERM, e.g. a batch system's time limit) stops like Ctrl+C
     previous = signal.signal(signal.SIGTERM, _terminate)
     try:
@@ -278,7 +285,7 @@ def cmd_study(args: argparse.Namespace) -> int:
                 sf.study,
                 results,
                 ex,
-                progress=bar,
+                progress=progress,
                 retry_failed=args.retry_failed or run.retry_failed,
                 wait=args.wait,
                 notify=_note,
