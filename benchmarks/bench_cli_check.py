@@ -164,31 +164,24 @@ def main() -> None:
         f"{statistics.median(p[5] for p in phases):.0f} page faults (median)"
     )
     if other:
-        them = [p[2] for p in other]
-        n_them = int(other[0][4])  # that code's passages of the case
-        print(
-            f"  the same with {args.against} ({n_them} passages): best "
-            f"{min(them) / n_them * 1e3:6.3f} ms  median "
-            f"{statistics.median(them) / n_them * 1e3:6.3f} ms per passage; this code / that "
-            f"(whole case): best {min(after) / min(them):.2f}, median "
-            f"{statistics.median(after) / statistics.median(them):.2f}, median of the turns' "
-            f"ratios {statistics.median(a / b for a, b in zip(after, them, strict=True)):.2f}; "
-            f"that code {statistics.median(p[5] for p in other):.0f} page faults (median)"
-        )
-
+        _print_beside(f"{args.against}", "this code / that", after, other)
     if one_blas:
-        _print_blas_one(after, one_blas, n_case)
+        _print_beside(BLAS_ONE, "default / one BLAS thread", after, one_blas)
 
 
-def _print_blas_one(after: list[float], one_blas: list[list[float]], n_case: int) -> None:
-    """The case after its start-up in the default environment against one BLAS thread."""
-    them = [p[2] for p in one_blas]
+def _print_beside(label: str, ratio: str, after: list[float], runs: list[list[float]]) -> None:
+    """The case after its start-up run the other way (``runs``, the phases of each turn)
+    beside this one (``after``): per passage, the ratios of the best, of the medians and the
+    median of the turns' ratios, and the page faults."""
+    them = [p[2] for p in runs]
+    n = int(runs[0][4])  # the passages of the case run that way
     print(
-        f"  the same with {BLAS_ONE}: best {min(them) / n_case * 1e3:6.3f} ms  median "
-        f"{statistics.median(them) / n_case * 1e3:6.3f} ms per passage; default / one BLAS "
-        f"thread: best {min(after) / min(them):.2f}, median "
+        f"  the same with {label} ({n} passages): best {min(them) / n * 1e3:6.3f} ms  median "
+        f"{statistics.median(them) / n * 1e3:6.3f} ms per passage; {ratio} (whole case): "
+        f"best {min(after) / min(them):.2f}, median "
         f"{statistics.median(after) / statistics.median(them):.2f}, median of the turns' "
-        f"ratios {statistics.median(a / b for a, b in zip(after, them, strict=True)):.2f}"
+        f"ratios {statistics.median(a / b for a, b in zip(after, them, strict=True)):.2f}; "
+        f"{statistics.median(p[5] for p in runs):.0f} page faults (median)"
     )
 
 

@@ -81,13 +81,13 @@ __all__ = [
 log = logging.getLogger(__name__)
 
 FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
 
 #: The profile of a smooth rail as the kernel gets it: read-only, as a Profile's arrays are,
 #: so that numba compiles the passage for one signature (a writable array is another type,
 #: and another compilation of about 20 s on a first run).
 _NO_PROFILE = np.zeros(0)
 _NO_PROFILE.setflags(write=False)
-IntArray = npt.NDArray[np.int64]
 
 
 @dataclass(frozen=True, eq=False)

@@ -331,11 +331,10 @@ class _Buffer:
     """Memory for the load tables, kept from train to train, band to band and call to call:
     a check's tables add up to tens of megabytes, and writing memory the process has not
     used before costs several times as much as writing memory it uses again (a page fault
-    per 4 kB). ``take``
-    gives a C-contiguous array of the shape asked in the memory of its name, grown (by a
-    quarter at least) when too small, never shrunk (a solver keeps the memory of its largest
-    tables while it lives: a megabyte or two for the check's); the values are left as they
-    were: the caller writes every entry."""
+    per 4 kB). ``take`` gives a C-contiguous array of the shape asked in the memory of its
+    name, grown (by a quarter at least) when too small, never shrunk (a solver keeps the
+    memory of its largest tables while it lives: a megabyte or two for the check's); the
+    values are left as they were: the caller writes every entry."""
 
     def __init__(self) -> None:
         self._flat: dict[str, FloatArray] = {}

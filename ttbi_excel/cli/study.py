@@ -267,11 +267,12 @@ def cmd_study(args: argparse.Namespace) -> int:
     bar = StudyProgressBar(not quiet)
     # the cases run on this machine (numba's cache here): the first run compiles, which is
     # said as the first case is about to run (not when a resumed study has none left)
-    notice = [executor_name != "dask" and not quiet]
+    notice = executor_name != "dask" and not quiet
 
     def progress(p: StudyProgress) -> None:
-        if notice[0] and p.done < p.total:
-            notice[0] = False
+        nonlocal notice
+        if notice and p.done < p.total:
+            notice = False
             from ttbi_excel.cli.check import first_run_notice
 
             first_run_notice(True)
